@@ -48,7 +48,17 @@ bool PathInterpolator::step(const std::deque<PlannedSegment>& segments, const Sp
     out.segment = seg.index;
     out.curve = seg.curve.get();
     out.u = u;
-    out.machine = seg.curve->point(u);
+    if (seg.orientation) {
+      const CurveDerivatives d = seg.curve->derivatives(u);
+      const double fraction = local / seg.length();
+      out.machine = d.point;
+      out.orientation = seg.orientation->orientation(fraction, d);
+      out.angular_speed_rad_s = seg.orientation->angular_rate(fraction, d) * x.v;
+    } else {
+      out.machine = seg.curve->point(u);
+      out.orientation.reset();
+      out.angular_speed_rad_s = 0.0;
+    }
     out.program = out.machine - seg.offset_mm;
     out.line = seg.line;
   }

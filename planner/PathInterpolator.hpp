@@ -7,6 +7,7 @@
 #include <Eigen/Core>
 #include <cstddef>
 #include <deque>
+#include <optional>
 
 #include "planner/PlannedSegment.hpp"
 #include "planner/SpeedPlan.hpp"
@@ -18,6 +19,9 @@ struct PathSetpoint {
   PathState path;   // s, v, a, j along the whole path
   Eigen::Vector3d machine = Eigen::Vector3d::Zero();  // mm, machine coordinates
   Eigen::Vector3d program = Eigen::Vector3d::Zero();  // mm, the block's program coordinates
+  // Tool orientation of a segment that carries one (machine coordinates); empty: the machine's fixed one.
+  std::optional<Eigen::Quaterniond> orientation;
+  double angular_speed_rad_s = 0.0;  // of that orientation, at path speed v
   int line = 0;     // source line of the segment
   std::size_t segment = 0;       // PlannedSegment::index
   const Curve* curve = nullptr;  // the segment's curve, valid until the next step

@@ -90,6 +90,7 @@ void PathPlanner::add(PathItem& item) {
   seg.predictor = std::make_unique<ParameterPredictor>(*item.table);
   seg.curve = std::move(item.curve);
   seg.table = std::move(item.table);
+  seg.orientation = std::move(item.orientation);
   seg.line = item.line;
   seg.offset_mm = item.offset_mm;
   const MotionLimits& l = options_.limits;

@@ -9,12 +9,15 @@
 
 #include "planner/ArcLengthTable.hpp"
 #include "planner/Curve.hpp"
+#include "planner/RotationalInterpolation.hpp"
 
 namespace nurbsd::planner {
 
 struct PathItem {
   std::unique_ptr<const Curve> curve;  // machine coordinates, mm; null for a stop
   std::unique_ptr<const ArcLengthTable> table;  // of curve, built where the curve's source is known
+  // The tool orientation along curve (a robot move); null: the machine's fixed tool orientation.
+  std::unique_ptr<const RotationalInterpolation> orientation;
   double feed_mm_s = 0.0;              // programmed feed (ignored for rapids)
   bool rapid = false;                  // G0: at the machine's rapid speed
   bool exact_stop = false;             // G61: come to rest at the end of this move

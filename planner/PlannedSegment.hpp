@@ -10,6 +10,7 @@
 #include "planner/ArcLengthTable.hpp"
 #include "planner/Curve.hpp"
 #include "planner/ParameterPredictor.hpp"
+#include "planner/RotationalInterpolation.hpp"
 
 namespace nurbsd::planner {
 
@@ -17,6 +18,7 @@ struct PlannedSegment {
   std::unique_ptr<const Curve> curve;
   std::unique_ptr<const ArcLengthTable> table;
   std::unique_ptr<ParameterPredictor> predictor;
+  std::unique_ptr<const RotationalInterpolation> orientation;  // null: the machine's fixed one
   double s_begin = 0.0;  // path length at its start (the lookahead's s), mm
   std::size_t index = 0; // 0, 1, 2, ... in path order
   int line = 0;          // source line

@@ -13,6 +13,7 @@
 #include "planner/Line.hpp"
 #include "planner/Nurbs.hpp"
 #include "planner/ParameterPredictor.hpp"
+#include "planner/RotationalInterpolation.hpp"
 #include "planner/Trajectory.hpp"
 
 namespace nurbsd::planner {
@@ -131,6 +132,35 @@ TEST(Trajectory, DwellStaysAtRestForItsTime) {
   // 0.5 s at 1 kHz, plus the cycles that land within rounding of the stop on either side.
   EXPECT_GE(at_rest, 500);
   EXPECT_LE(at_rest, 503);
+}
+
+TEST(Trajectory, CarriesAMoveOrientationAtItsPathFraction) {
+  // FULL_POSE: one rotation about the screw axis whose angle grows with the path length, from the
+  // start to the target orientation; a move without one leaves the setpoint's orientation empty.
+  const Eigen::Quaterniond start(Eigen::AngleAxisd(0.3, Vector3d::UnitX()));
+  const Eigen::Quaterniond target = Eigen::Quaterniond(Eigen::AngleAxisd(1.1, Vector3d(1, 2, 3).normalized())) * start;
+  ListSource source;
+  source.move(std::make_unique<Line>(Vector3d(0, 0, 0), Vector3d(40, 30, 0)), 100, false, 1);
+  RotationalInterpolationInput in;
+  in.mode = OrientationMode::FullPose;
+  in.start = start;
+  in.target = target;
+  in.path_length_mm = 50.0;
+  source.items.back().orientation = make_rotational_interpolation(in, *source.items.back().curve);
+  source.move(std::make_unique<Line>(Vector3d(40, 30, 0), Vector3d(40, 60, 0)), 100, false, 2);
+  int oriented = 0;
+  for (const PathSetpoint& p : run(source)) {
+    if (p.line != 1) {
+      EXPECT_FALSE(p.orientation.has_value());
+      continue;
+    }
+    ASSERT_TRUE(p.orientation.has_value());
+    ++oriented;
+    const double fraction = p.machine.norm() / 50.0;
+    EXPECT_NEAR(p.orientation->angularDistance(start), 1.1 * fraction, 1e-9);
+    EXPECT_NEAR(p.angular_speed_rad_s, 1.1 / 50.0 * p.path.v, 1e-9);
+  }
+  EXPECT_GT(oriented, 400);  // 50 mm at up to 100 mm/s
 }
 
 TEST(ParameterPredictor, LeavesAStartWhereTheDerivativeIsZero) {

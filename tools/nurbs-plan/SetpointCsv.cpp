@@ -30,14 +30,14 @@ void SetpointCsv::write(const planner::PathSetpoint& sp) {
                  sp.program.z(), sp.path.v, sp.line, sp.machine.x(), sp.machine.y(), sp.machine.z());
   const kin::Kinematics& k = *machine_->kinematics;
   Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
-  pose.linear() = machine_->tool_orientation.toRotationMatrix();
+  const Eigen::Quaterniond o = sp.orientation.value_or(machine_->tool_orientation);
+  pose.linear() = o.toRotationMatrix();
   pose.translation() = sp.machine;
   const kin::JointVector seed = q_;
   if (const kin::IkResult r = k.inverse(pose, seed, q_); !r)
     throw std::runtime_error(fmt::format("the machine cannot reach ({:.3f}, {:.3f}, {:.3f}) mm: {}", sp.machine.x(),
                                          sp.machine.y(), sp.machine.z(), kin::describe(r, k)));
   if (robot_) {
-    const Eigen::Quaterniond& o = machine_->tool_orientation;
     fmt::format_to(out, ",{:.9f},{:.9f},{:.9f},{:.9f}", o.w(), o.x(), o.y(), o.z());
   }
   const auto joints = k.joints();
