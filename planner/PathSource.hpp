@@ -4,6 +4,7 @@
 // type so the planner never depends on the interpreter (interp/ProgramPathSource adapts it).
 
 #include <Eigen/Core>
+#include <limits>
 #include <memory>
 #include <optional>
 
@@ -21,6 +22,11 @@ struct PathItem {
   double feed_mm_s = 0.0;              // programmed feed (ignored for rapids)
   bool rapid = false;                  // G0: at the machine's rapid speed
   bool exact_stop = false;             // G61: come to rest at the end of this move
+  // G64 P / KRL C_DIS: the corner into the next move may be rounded by a blend within this, mm;
+  // 0: no blend (the corner is passed at the junction's speed limit, or stopped at).
+  double blend_tolerance_mm = 0.0;
+  // The program's own orientation speed limit ($VEL.ORI1), rad/s; the machine's applies as well.
+  double max_orientation_speed_rad_s = std::numeric_limits<double>::infinity();
   double stop_s = 0.0;                 // for a stop: how long to stay at rest
   int line = 0;                        // source line of the block
   Eigen::Vector3d offset_mm = Eigen::Vector3d::Zero();  // machine - program coordinates
