@@ -24,7 +24,7 @@ add_library(nurbsd_planner
   Trajectory.cpp
 )
 target_include_directories(nurbsd_planner PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(nurbsd_planner PUBLIC Eigen3::Eigen PRIVATE fmt::fmt)
+target_link_libraries(nurbsd_planner PUBLIC Eigen3::Eigen nurbsd_kinematics PRIVATE fmt::fmt)
 
 # G64 corner blends (branch blend): trimmed curves, the quintic blend and its measured deviation.
 target_sources(nurbsd_planner PRIVATE
@@ -43,4 +43,10 @@ target_sources(nurbsd_planner PRIVATE
   ScrewOrientation.cpp
   TangentOrientation.cpp
   ZAxisOrientation.cpp
+)
+
+# The joints' limits through the planner: speed limits from q'(s) and q''(s), refusals before motion.
+target_sources(nurbsd_planner PRIVATE
+  JointSpeedLimit.cpp
+  MoveSpeedLimits.cpp
 )

@@ -13,6 +13,8 @@ std::string check_limits(const MotionLimits& l) {
   if (!positive(l.max_feed_mm_s)) return fmt::format("max feed must be > 0 mm/s, got {}", l.max_feed_mm_s);
   if (!positive(l.max_accel_mm_s2)) return fmt::format("max accel must be > 0 mm/s^2, got {}", l.max_accel_mm_s2);
   if (!positive(l.max_jerk_mm_s3)) return fmt::format("max jerk must be > 0 mm/s^3, got {}", l.max_jerk_mm_s3);
+  if (!(l.max_orientation_rad_s > 0.0))
+    return fmt::format("max orientation speed must be > 0 rad/s, got {}", l.max_orientation_rad_s);
   static constexpr const char* names[] = {"X", "Y", "Z"};
   for (int i = 0; i < 3; ++i) {
     const AxisLimit& a = l.axes[static_cast<std::size_t>(i)];

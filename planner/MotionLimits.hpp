@@ -21,11 +21,13 @@ struct MotionLimits {
   double max_accel_mm_s2 = 1500.0;
   double max_jerk_mm_s3 = 50000.0;
   std::array<AxisLimit, 3> axes{};
+  // Of the tool orientation, for moves that carry one ([path] max_orientation_deg_s); +inf: none.
+  double max_orientation_rad_s = std::numeric_limits<double>::infinity();
 };
 
 // Empty when usable, else what is wrong: every value finite and > 0 (axes may be infinite), and
 // the path acceleration below every axis's, so that tangential acceleration alone never breaks
-// an axis and some is left for curves.
+// an axis and some is left for curves; the orientation limit > 0 (may be infinite).
 std::string check_limits(const MotionLimits& limits);
 
 }  // namespace nurbsd::planner

@@ -6,6 +6,8 @@
 #include <stdexcept>
 #include <vector>
 
+#include "planner/SampledMaximum.hpp"
+
 namespace nurbsd::planner {
 
 namespace {
@@ -53,6 +55,22 @@ double orientation_speed_limit(const RotationalInterpolation& orientation, const
   if (!(max_rad_s > 0.0)) throw std::invalid_argument("orientation speed limit must be > 0 rad/s");
   const double worst = max_angular_rate(orientation, table);
   return worst > 0.0 ? max_rad_s / worst : std::numeric_limits<double>::infinity();
+}
+
+std::vector<SpeedLimitInterval> orientation_speed_limits(const RotationalInterpolation& orientation,
+                                                         const ArcLengthTable& table, double max_rad_s) {
+  if (!(max_rad_s > 0.0)) throw std::invalid_argument("orientation speed limit must be > 0 rad/s");
+  constexpr int samples = 4;  // per interval; the intervals are already short where the curve bends
+  const double s_origin = table.intervals().front().s0;
+  std::vector<SpeedLimitInterval> out;
+  out.reserve(table.intervals().size());
+  for (const ArcLengthInterval& in : table.intervals()) {
+    const double worst =
+        sampled_maximum([&](double u) { return rate_at(orientation, table, u); }, in.u0, in.u1, samples).value;
+    out.push_back({in.s1 - s_origin, worst > 0.0 ? max_rad_s / worst : std::numeric_limits<double>::infinity()});
+  }
+  out.back().s_end = table.length();
+  return out;
 }
 
 }  // namespace nurbsd::planner

@@ -4,7 +4,10 @@
 // every arc-length interval (they are already fine where the curve bends) and each local maximum is
 // refined by golden-section search, so the peak is found to the search's resolution, not a grid's.
 
+#include <vector>
+
 #include "planner/ArcLengthTable.hpp"
+#include "planner/PathSpeedLimit.hpp"
 #include "planner/RotationalInterpolation.hpp"
 
 namespace nurbsd::planner {
@@ -16,5 +19,10 @@ double max_angular_rate(const RotationalInterpolation& orientation, const ArcLen
 // unless max_rad_s > 0.
 double orientation_speed_limit(const RotationalInterpolation& orientation, const ArcLengthTable& table,
                                double max_rad_s);
+
+// The same per interval of the table (as curve_speed_limits gives them), each interval's peak rate
+// found by sampled_maximum over it; infinite where the orientation does not turn.
+std::vector<SpeedLimitInterval> orientation_speed_limits(const RotationalInterpolation& orientation,
+                                                         const ArcLengthTable& table, double max_rad_s);
 
 }  // namespace nurbsd::planner

@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <stdexcept>
 
-#include "planner/CurveSpeedLimit.hpp"
 #include "planner/JunctionSpeedLimit.hpp"
+#include "planner/MoveSpeedLimits.hpp"
 
 namespace nurbsd::planner {
 
@@ -19,7 +19,10 @@ LookaheadLimits lookahead_limits(const PathPlannerOptions& o) {
 }  // namespace
 
 PathPlanner::PathPlanner(PathSource& source, const PathPlannerOptions& options)
-    : source_(&source), options_(options), lookahead_(lookahead_limits(options)) {}
+    : source_(&source), options_(options), lookahead_(lookahead_limits(options)) {
+  if (options.kinematics)
+    joints_.emplace(*options.kinematics, options.tool_orientation, JointSpeedLimitOptions{options.limits.max_accel_mm_s2});
+}
 
 void PathPlanner::plan_until(double t) {
   while (!finished_ && published_until_ < t) {
@@ -94,7 +97,8 @@ void PathPlanner::add(PathItem& item) {
   seg.line = item.line;
   seg.offset_mm = item.offset_mm;
   const MotionLimits& l = options_.limits;
-  PathSegment limits{seg.length(), item.rapid ? l.max_feed_mm_s : item.feed_mm_s, curve_speed_limits(*seg.table, l), 0.0};
+  PathSegment limits{seg.length(), item.rapid ? l.max_feed_mm_s : item.feed_mm_s,
+                     move_speed_limits(seg, l, item.max_orientation_speed_rad_s, joints_ ? &*joints_ : nullptr), 0.0};
   if (pending_) flush_pending(pending_stop_ ? 0.0 : junction_speed_limit(*pending_->table, *seg.table, l));
   pending_ = std::move(seg);
   pending_limits_ = std::move(limits);

@@ -15,6 +15,10 @@
 #include <optional>
 #include <string>
 
+#include <Eigen/Geometry>
+
+#include "kinematics/Kinematics.hpp"
+#include "planner/JointSpeedLimit.hpp"
 #include "planner/LookaheadPlanner.hpp"
 #include "planner/MotionLimits.hpp"
 #include "planner/PathSource.hpp"
@@ -26,6 +30,11 @@ struct PathPlannerOptions {
   MotionLimits limits;
   double plan_step_s = 0.02;  // planning clock step between re-plans
   std::size_t min_window_segments = 200;
+  // The machine's kinematics (kept by reference) when its joints' limits bound the path
+  // (JointSpeedLimit: slowed where a joint would pass its speed or acceleration, PathError where
+  // the path leaves the workspace or travel or meets a singularity); null: the Cartesian limits only.
+  const kin::Kinematics* kinematics = nullptr;
+  Eigen::Quaterniond tool_orientation = Eigen::Quaterniond::Identity();  // of moves without their own
 };
 
 struct PathPlannerStats {
@@ -84,6 +93,7 @@ class PathPlanner {
   PathSource* source_;
   PathPlannerOptions options_;
   LookaheadPlanner lookahead_;
+  std::optional<JointSpeedLimit> joints_;  // with options.kinematics
   std::deque<PlannedSegment> segments_;
   SpeedPlan pieces_;
   // The last move, waiting for the next to know the junction at its end.

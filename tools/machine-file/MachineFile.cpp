@@ -30,6 +30,8 @@ void read_path(const std::filesystem::path& file, const toml::table& root, Machi
   m.limits.max_accel_mm_s2 = r.positive("max_accel_mm_s2", "the path acceleration limit (mm/s^2)");
   m.limits.max_jerk_mm_s3 = r.positive("max_jerk_mm_s3", "the path jerk limit (mm/s^3)");
   m.interpreter.start_mm = r.vector3_or("start_mm", Eigen::Vector3d::Zero());
+  if (r.has("max_orientation_deg_s"))
+    m.limits.max_orientation_rad_s = r.positive("max_orientation_deg_s", "the tool orientation speed limit (deg/s)") * M_PI / 180.0;
 }
 
 void read_work_offsets(const std::filesystem::path& file, const toml::table& root, MachineFile& m) {

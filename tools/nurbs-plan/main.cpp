@@ -12,11 +12,13 @@
 
 #include "ChordErrorMeter.hpp"
 #include "MachineFile.hpp"
+#include "MachinePlannerOptions.hpp"
 #include "ProgressBar.hpp"
 #include "SetpointCsv.hpp"
 #include "interp/GcodeInterpreter.hpp"
 #include "interp/ProgramCheck.hpp"
 #include "interp/ProgramPathSource.hpp"
+#include "planner/PathError.hpp"
 #include "planner/Trajectory.hpp"
 
 namespace fs = std::filesystem;
@@ -55,14 +57,23 @@ void apply_overrides(const Arguments& a, tools::MachineFile& m) {
     throw tools::MachineFileError("nurbs-plan: error: " + err);
 }
 
+// The next setpoint; a path the machine cannot follow is reported at its program line.
+bool next_setpoint(planner::Trajectory& trajectory, const std::string& program, planner::PathSetpoint& sp) {
+  try {
+    return trajectory.next(sp);
+  } catch (const planner::PathError& e) {
+    throw interp::ProgramError(interp::SourceLocation{std::make_shared<const std::string>(program), e.line(), 1},
+                               e.what());
+  }
+}
+
 // Plans the whole program, writing rows to csv (if any). Throws interp::ProgramError.
 Summary plan(const Arguments& a, const tools::MachineFile& m, std::ostream* csv) {
   std::ifstream in(a.program);
   interp::GcodeInterpreter interpreter(in, a.program, m.interpreter);
   const Eigen::Vector3d start = interp::start_position(m.interpreter);
   interp::ProgramPathSource source(interpreter, start);
-  planner::PathPlannerOptions options;
-  options.limits = m.limits;
+  const planner::PathPlannerOptions options = tools::planner_options(m);
   planner::Trajectory trajectory(source, options, start);
   std::optional<tools::SetpointCsv> rows;
   if (csv) rows.emplace(*csv, m.kinematics), rows->write_header();
@@ -70,7 +81,7 @@ Summary plan(const Arguments& a, const tools::MachineFile& m, std::ostream* csv)
   tools::ProgressBar progress(fs::file_size(a.program));
   Summary s;
   planner::PathSetpoint sp;
-  while (trajectory.next(sp)) {
+  while (next_setpoint(trajectory, a.program, sp)) {
     ++s.cycles;
     if (rows) {
       try {

@@ -5,6 +5,8 @@
 
 #include <fmt/format.h>
 
+#include "tools/machine-file/MachinePlannerOptions.hpp"
+
 namespace nurbsd {
 
 namespace {
@@ -14,12 +16,6 @@ constexpr auto idle_wait = std::chrono::milliseconds(1);
 // A command waits this long for the planning thread's answer (a re-plan takes a few ms).
 constexpr auto answer_wait = std::chrono::milliseconds(500);
 
-planner::PathPlannerOptions planner_options(const tools::MachineFile& machine) {
-  planner::PathPlannerOptions o;
-  o.limits = machine.limits;
-  return o;
-}
-
 }  // namespace
 
 JobPlanner::JobPlanner(const ProgramText& program, const tools::MachineFile& machine,
@@ -28,7 +24,7 @@ JobPlanner::JobPlanner(const ProgramText& program, const tools::MachineFile& mac
     : text_(program.text),
       interpreter_(text_, program.name, machine.interpreter),
       source_(interpreter_, start_machine),
-      planner_(source_, planner_options(machine)),
+      planner_(source_, tools::planner_options(machine)),
       interpolator_(machine.limits.cycle_s, start_machine),
       queue_(queue),
       options_(options),

@@ -7,7 +7,9 @@
 #include "interp/GcodeInterpreter.hpp"
 #include "interp/ProgramCheck.hpp"
 #include "interp/ProgramPathSource.hpp"
+#include "planner/PathError.hpp"
 #include "planner/Trajectory.hpp"
+#include "tools/machine-file/MachinePlannerOptions.hpp"
 
 namespace nurbsd {
 
@@ -25,8 +27,7 @@ DryRun dry_run(const ProgramText& program, const tools::MachineFile& machine, co
   std::istringstream text(program.text);
   interp::GcodeInterpreter interpreter(text, program.name, machine.interpreter);
   interp::ProgramPathSource source(interpreter, start_machine);
-  planner::PathPlannerOptions options;
-  options.limits = machine.limits;
+  const planner::PathPlannerOptions options = tools::planner_options(machine);
   const kin::Kinematics& k = *machine.kinematics.kinematics;
   kin::JointVector q = kin::JointVector::Zero(k.joint_count()), solved = q;
   Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
@@ -48,6 +49,10 @@ DryRun dry_run(const ProgramText& program, const tools::MachineFile& machine, co
       if (sp.last) result.duration_s = sp.t;
     }
     result.length_mm = trajectory.planner().stats().path_length_mm;
+  } catch (const planner::PathError& e) {
+    // Found while planning, before any setpoint of that move: the move's line.
+    result.error = fmt::format("{}:{}:1: {}", program.name, e.line(), e.what());
+    return result;
   } catch (const std::exception& e) {
     // ProgramError says file:line:col itself; a planner refusal names what it refused.
     result.error = e.what();

@@ -1,0 +1,23 @@
+#pragma once
+// The path planner's options for a machine, the same for nurbs-plan, the daemon's dry run and its
+// jobs: the machine file's limits, and on a robot its kinematics and fixed tool orientation, so that
+// the joints' limits bound the path (a gantry's motors are its Cartesian axes: their limits are
+// already in MotionLimits::axes).
+
+#include "MachineFile.hpp"
+#include "planner/PathPlanner.hpp"
+
+namespace nurbsd::tools {
+
+// Keeps a reference to machine's kinematics in the result.
+inline planner::PathPlannerOptions planner_options(const MachineFile& machine) {
+  planner::PathPlannerOptions o;
+  o.limits = machine.limits;
+  if (machine.kinematics.kinematics->cartesian_dof() == 6) {
+    o.kinematics = machine.kinematics.kinematics.get();
+    o.tool_orientation = machine.kinematics.tool_orientation;
+  }
+  return o;
+}
+
+}  // namespace nurbsd::tools
