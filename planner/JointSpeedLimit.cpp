@@ -153,7 +153,9 @@ PathError JointSpeedLimit::jump_error(const Move& move, const Sample& a, const S
 }
 
 PathError JointSpeedLimit::failure_after(const Move& move, const Sample& good, double u, const PathError& failure) const {
-  // Where between the last good sample and u the kinematics give up, and whether the joints swing there.
+  // Where between the last good sample and u a joint leaves its travel, and whether the joints
+  // swing there; the edge of the workspace is news enough (the arm stretches into it).
+  if (failure.joint() < 0) return failure;
   Sample last = good;
   double bad = u;
   for (int k = 0; k < kMaxDepth; ++k) {

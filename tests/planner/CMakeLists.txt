@@ -45,7 +45,7 @@ target_sources(planner_tests PRIVATE
 )
 
 # Per-cycle poses of one robot motion mapped to the KR6's joints (planner over kinematics).
-add_executable(planner_robot_tests test_pose_interpolator_kr6.cpp)
+add_executable(planner_robot_tests test_pose_interpolator_kr6.cpp test_joint_speed_limit.cpp)
 target_link_libraries(planner_robot_tests PRIVATE nurbsd_planner nurbsd_kinematics GTest::gtest_main)
 target_compile_definitions(planner_robot_tests PRIVATE NURBSD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(planner_robot_tests PROPERTIES LABELS unit)
