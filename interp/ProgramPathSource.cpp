@@ -1,6 +1,19 @@
 #include "interp/ProgramPathSource.hpp"
 
+#include <stdexcept>
+#include <string>
+
+#include "planner/RotationalInterpolation.hpp"
+
 namespace nurbsd::interp {
+
+void ProgramPathSource::set_orientation(planner::OrientationMode mode, const Eigen::Quaterniond& tool) {
+  if (mode != planner::OrientationMode::FixedOrient && mode != planner::OrientationMode::XTangentPose)
+    throw std::invalid_argument(std::string(planner::to_string(mode)) +
+                                " needs a target orientation per move, which G-code's XYZ does not give");
+  orientation_mode_ = mode;
+  tool_ = tool.normalized();
+}
 
 std::optional<planner::PathItem> ProgramPathSource::next() {
   while (std::optional<MotionBlock> block = interpreter_->next_block()) {
@@ -25,6 +38,9 @@ std::optional<planner::PathItem> ProgramPathSource::next() {
     item.rapid = std::holds_alternative<RapidMove>(block->payload);
     item.feed_mm_s = block->modal.feed_mm_s;
     item.exact_stop = block->modal.path_mode == PathMode::ExactStop;
+    if (orientation_mode_ != planner::OrientationMode::FixedOrient)
+      item.orientation = planner::make_rotational_interpolation(
+          {orientation_mode_, tool_, tool_, item.table->length(), planner::TangentReference{}}, *item.curve);
     return item;
   }
   return std::nullopt;

@@ -7,6 +7,7 @@
 
 #include "interp/CurveBuilder.hpp"
 #include "interp/GcodeInterpreter.hpp"
+#include "planner/OrientationMode.hpp"
 #include "planner/PathSource.hpp"
 
 namespace nurbsd::interp {
@@ -16,6 +17,12 @@ class ProgramPathSource final : public planner::PathSource {
   // Keeps a reference to the interpreter. start_machine: the machine's position before the program.
   ProgramPathSource(GcodeInterpreter& interpreter, const Eigen::Vector3d& start_machine)
       : interpreter_(&interpreter), builder_(start_machine) {}
+
+  // How the tool turns along G-code moves on a robot: FixedOrient (the default) leaves each item's
+  // orientation null, the machine's fixed one; XTangentPose turns tool X along the path, keeping the
+  // tool's roll about it as `tool` has it. Throws std::invalid_argument for the modes that need a
+  // target orientation, which G-code's XYZ does not give.
+  void set_orientation(planner::OrientationMode mode, const Eigen::Quaterniond& tool);
 
   std::optional<planner::PathItem> next() override;
 
@@ -27,6 +34,8 @@ class ProgramPathSource final : public planner::PathSource {
   CurveBuilder builder_;
   std::size_t blocks_ = 0;
   std::size_t moves_ = 0;
+  planner::OrientationMode orientation_mode_ = planner::OrientationMode::FixedOrient;
+  Eigen::Quaterniond tool_ = Eigen::Quaterniond::Identity();
 };
 
 // Where a program starts, in machine coordinates: settings.start_mm in G54.

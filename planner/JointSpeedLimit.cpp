@@ -127,9 +127,10 @@ double JointSpeedLimit::interval_limit(const Move& move, const kin::JointVector&
   if (v < options_.min_speed_mm_s) {
     const kin::JointLimit& j = joints[std::size_t(binding)];
     throw PathError(move.line, binding,
-                    fmt::format("the path passes a singularity near {}: joint '{}' turns {:.1f} {} per mm of path, so "
-                                "its limits allow only {:.3g} mm/s there",
-                                at_point(where), j.name, kin::to_user_units(j, peak_dq[binding]), kin::user_unit(j), v));
+                    fmt::format("joint '{}' turns {:.3f} {} per mm of path near {} and its rate changes so fast that "
+                                "its limits allow only {:.3g} mm/s there: a singularity, or a jump of the joint's rate "
+                                "(a curvature jump where the tool turns with the tangent)",
+                                j.name, kin::to_user_units(j, peak_dq[binding]), kin::user_unit(j), at_point(where), v));
   }
   return v;
 }
@@ -172,15 +173,24 @@ bool JointSpeedLimit::smooth(const Sample& a, const Sample& b) const {
   const double h = b.s - a.s;
   for (int i = 0; i < a.q.size(); ++i) {
     // The trapezoid rule over h: off by h^3/12 of the next derivative on a smooth stretch.
-    if (std::abs(b.q[i] - a.q[i] - 0.5 * (a.dq[i] + b.dq[i]) * h) > kJointTolerance) return false;
-    if (std::abs(b.dq[i] - a.dq[i] - 0.5 * (a.ddq[i] + b.ddq[i]) * h) > kRateTolerance) return false;
+    const double dq = std::max(std::abs(a.dq[i]), std::abs(b.dq[i]));
+    if (std::abs(b.q[i] - a.q[i] - 0.5 * (a.dq[i] + b.dq[i]) * h) > kJointTolerance + kRelativeTolerance * dq * h)
+      return false;
+    if (std::abs(b.dq[i] - a.dq[i] - 0.5 * (a.ddq[i] + b.ddq[i]) * h) > kRateTolerance + kRelativeTolerance * dq)
+      return false;
   }
   return true;
 }
 
 void JointSpeedLimit::cover(const Move& move, const Sample& a, const Sample& b, Peaks& peaks, int depth) const {
   if (!smooth(a, b)) {
-    if (depth >= kMaxDepth) throw jump_error(move, a, b);
+    // A rate no path speed over min_speed_mm_s can keep is a singularity already: no need to split on.
+    const auto joints = kinematics_->joints();
+    bool unbounded = depth >= kMaxDepth;
+    for (int i = 0; i < a.q.size(); ++i)
+      unbounded = unbounded || joints[std::size_t(i)].max_velocity <
+                                   options_.min_speed_mm_s * std::max(std::abs(a.dq[i]), std::abs(b.dq[i]));
+    if (unbounded) throw jump_error(move, a, b);
     Sample mid;
     try {
       mid = sample(move, 0.5 * (a.u + b.u), a.q);
@@ -206,7 +216,31 @@ std::vector<SpeedLimitInterval> JointSpeedLimit::limits(const ArcLengthTable& ta
   const Move move{&table, orientation, line, intervals.front().s0};
   std::vector<SpeedLimitInterval> out;
   out.reserve(intervals.size());
+  if (!started_) {
+    // The machine stands at the first move's start with the fixed tool orientation (as the
+    // daemon's drives and nurbs-plan's first setpoint are solved from the zero seed).
+    Eigen::Isometry3d start = Eigen::Isometry3d::Identity();
+    start.linear() = fixed_orientation_.toRotationMatrix();
+    start.translation() = table.curve().point(intervals.front().u0);
+    const kin::JointVector zero = q_;
+    if (const kin::IkResult r = kinematics_->inverse(start, zero, q_); !r)
+      throw PathError(line, r.joint,
+                      fmt::format("the path starts out of reach at {}: {}", at_point(start.translation()),
+                                  kin::describe(r, *kinematics_)));
+    started_ = true;
+  }
   Sample prev = sample(move, intervals.front().u0, q_);
+  // The same pose solved from the last joints gives them back, unless the orientation jumps here.
+  const kin::JointVector jump = (prev.q - q_).cwiseAbs();
+  if (int j = 0; jump.maxCoeff(&j) > kJointTolerance) {
+    const kin::JointLimit& limit = kinematics_->joints()[std::size_t(j)];
+    throw PathError(line, j,
+                    fmt::format("joint '{}' would jump by {:.3f} {} where this move starts at {}: the tool "
+                                "orientation changes there (a corner, or the first move's tangent away from the "
+                                "fixed tool orientation), and a turn on the spot is not planned",
+                                limit.name, kin::to_user_units(limit, jump[j]), kin::user_unit(limit),
+                                at_point(table.curve().point(intervals.front().u0))));
+  }
   for (const ArcLengthInterval& in : intervals) {
     const int n = std::max(2, static_cast<int>(std::ceil((in.s1 - in.s0) / options_.max_spacing_mm)));
     Peaks peaks{kin::JointVector::Zero(prev.q.size()), kin::JointVector::Zero(prev.q.size())};
@@ -226,6 +260,7 @@ std::vector<SpeedLimitInterval> JointSpeedLimit::limits(const ArcLengthTable& ta
   }
   out.back().s_end = table.length();
   q_ = prev.q;
+  started_ = true;
   return out;
 }
 

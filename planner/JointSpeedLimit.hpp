@@ -12,13 +12,15 @@
 // tool's angular velocity per mm, a central difference of the orientation) and q'' is the central
 // difference of q' over +-difference_mm. Two neighbouring samples whose joints (or q') differ from
 // the trapezoid rule over their q' (or q'') by more than a tolerance are split in the middle until
-// they agree: a sharp peak (a near-singularity, where a wrist joint swings fast) is found, not
+// they agree (to 1e-6 absolute, or 0.1 % of the rate): a sharp peak (a near-singularity, where a wrist joint swings fast) is found, not
 // stepped over. The largest |q'_i| and |q''_i| of a pair are widened by what they can grow to the
 // middle between them (|q''_i| h/2, and half the step of q''_i), so a peak between samples is covered.
 //
 // IK is seeded continuously from the previous move's end (the first move from the zero seed, as the
 // setpoints' IK is): the joints the limits are measured on are the ones the interpolator will give.
-// Refused with a PathError naming the joint: a move that leaves the workspace or crosses a joint's
+// Refused with a PathError naming the joint: a move whose start needs other joints than the last
+// move's end (the first: than the start with the fixed orientation; the tool orientation jumps), a
+// move that leaves the workspace or crosses a joint's
 // travel, meets a singularity (joint_rates not ok, or a joint speed limit under min_speed_mm_s), or
 // whose path acceleration alone needs more than a joint's acceleration (|q'_i| A > qdd_max_i: the
 // machine's path acceleration is too high for this geometry; it is never lowered silently).
@@ -73,6 +75,7 @@ class JointSpeedLimit {
   // these are split (at most kMaxDepth times: a joint that still jumps has an unbounded speed).
   static constexpr double kJointTolerance = 1e-6;  // rad or mm
   static constexpr double kRateTolerance = 1e-6;   // rad/mm or 1
+  static constexpr double kRelativeTolerance = 1e-3;  // of the larger |q'_i| of the pair (times h for q)
   static constexpr int kMaxDepth = 24;
   // A split this deep whose middle leaves the travel or workspace is a swing through a singularity.
   static constexpr int kSwingDepth = 6;
@@ -95,6 +98,7 @@ class JointSpeedLimit {
   Eigen::Quaterniond fixed_orientation_;
   JointSpeedLimitOptions options_;
   kin::JointVector q_;
+  bool started_ = false;  // q_ is the start or the end of a move (not the zero seed)
 };
 
 }  // namespace nurbsd::planner

@@ -41,5 +41,7 @@ function(nurbs_plan_test target label)
 endfunction()
 
 nurbs_plan_test(nurbs_plan_tests unit NurbsPlanLimitsTest.cpp MachineFileTest.cpp)
+# A robot's joints through the planner: the KR6's setpoints inside its joint limits, refusals before motion.
+nurbs_plan_test(nurbs_plan_joint_tests unit NurbsPlanJointLimitsTest.cpp)
 # The LinuxCNC example programs, read in place; geomdl (in the venv) as the independent evaluator.
 nurbs_plan_test(nurbs_plan_corpus_tests corpus NurbsPlanCorpusTest.cpp)

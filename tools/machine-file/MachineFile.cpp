@@ -78,6 +78,20 @@ void read_axis_limits(MachineFile& m) {
   }
 }
 
+// "fixed_orient" (tool_orientation_rpy_deg throughout) or "x_tangent_pose" (tool X along the path);
+// the other modes need a target orientation per move, which G-code does not give.
+void read_orientation_mode(const std::filesystem::path& file, const toml::table& root, MachineFile& m) {
+  const toml::table* kin = root["kinematics"].as_table();
+  if (!kin || !kin->contains("orientation_mode")) return;
+  const kin::MachineTableReader r(file, *kin, "[kinematics]");
+  const std::string expected = "\"fixed_orient\" or \"x_tangent_pose\"";
+  const std::string mode = r.string("orientation_mode", expected);
+  if (m.kind != "serial_6r") r.fail("orientation_mode", "only a robot (kind = \"serial_6r\") has a tool orientation");
+  if (mode == "fixed_orient") m.orientation_mode = planner::OrientationMode::FixedOrient;
+  else if (mode == "x_tangent_pose") m.orientation_mode = planner::OrientationMode::XTangentPose;
+  else r.fail("orientation_mode", "expected " + expected + ", got \"" + mode + "\"");
+}
+
 }  // namespace
 
 MachineFile load_machine_file(const std::filesystem::path& file) {
@@ -97,6 +111,7 @@ MachineFile load_machine_file(const std::filesystem::path& file) {
   read_work_offsets(file, root, m);
   read_tools(file, root, m);
   read_axis_limits(m);
+  read_orientation_mode(file, root, m);
   if (const std::string err = planner::check_limits(m.limits); !err.empty())
     throw MachineFileError(file.string() + ": [path]: " + err);
   return m;

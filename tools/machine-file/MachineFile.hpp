@@ -10,6 +10,7 @@
 #include "interp/InterpreterSettings.hpp"
 #include "kinematics/KinematicsFactory.hpp"
 #include "planner/MotionLimits.hpp"
+#include "planner/OrientationMode.hpp"
 
 namespace nurbsd::tools {
 
@@ -23,6 +24,8 @@ struct MachineFile {
   planner::MotionLimits limits;          // cycle from [cycle].hz, the rest from [path] and [[joints]]
   interp::InterpreterSettings interpreter;
   kin::MachineKinematics kinematics;
+  // A robot's tool orientation along G-code moves ([kinematics] orientation_mode).
+  planner::OrientationMode orientation_mode = planner::OrientationMode::FixedOrient;
 };
 
 // Throws MachineFileError.

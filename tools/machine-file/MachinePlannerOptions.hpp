@@ -1,10 +1,11 @@
 #pragma once
-// The path planner's options for a machine, the same for nurbs-plan, the daemon's dry run and its
+// The path planner's options and the tool orientation of G-code moves for a machine, the same for nurbs-plan, the daemon's dry run and its
 // jobs: the machine file's limits, and on a robot its kinematics and fixed tool orientation, so that
 // the joints' limits bound the path (a gantry's motors are its Cartesian axes: their limits are
 // already in MotionLimits::axes).
 
 #include "MachineFile.hpp"
+#include "interp/ProgramPathSource.hpp"
 #include "planner/PathPlanner.hpp"
 
 namespace nurbsd::tools {
@@ -18,6 +19,12 @@ inline planner::PathPlannerOptions planner_options(const MachineFile& machine) {
     o.tool_orientation = machine.kinematics.tool_orientation;
   }
   return o;
+}
+
+// A robot's G-code moves carry the tool orientation its orientation_mode gives.
+inline void set_tool_orientation(interp::ProgramPathSource& source, const MachineFile& machine) {
+  if (machine.kinematics.kinematics->cartesian_dof() == 6)
+    source.set_orientation(machine.orientation_mode, machine.kinematics.tool_orientation);
 }
 
 }  // namespace nurbsd::tools

@@ -29,7 +29,7 @@ namespace {
 struct Arguments {
   std::string program, machine, csv, plot;
   std::optional<double> cycle_hz, tolerance, max_feed, max_accel, max_jerk;
-  bool json = false, check = false;
+  bool json = false, check = false, no_joint_limits = false;
 };
 
 struct Summary {
@@ -73,7 +73,9 @@ Summary plan(const Arguments& a, const tools::MachineFile& m, std::ostream* csv)
   interp::GcodeInterpreter interpreter(in, a.program, m.interpreter);
   const Eigen::Vector3d start = interp::start_position(m.interpreter);
   interp::ProgramPathSource source(interpreter, start);
-  const planner::PathPlannerOptions options = tools::planner_options(m);
+  tools::set_tool_orientation(source, m);
+  planner::PathPlannerOptions options = tools::planner_options(m);
+  if (a.no_joint_limits) options.kinematics = nullptr;
   planner::Trajectory trajectory(source, options, start);
   std::optional<tools::SetpointCsv> rows;
   if (csv) rows.emplace(*csv, m.kinematics), rows->write_header();
@@ -189,6 +191,8 @@ int main(int argc, char** argv) {
   app.add_option("--csv", a.csv, "write one row per cycle: t,x,y,z,feed,line,mx,my,mz,... ");
   app.add_flag("--json", a.json, "print a JSON summary on stdout");
   app.add_flag("--check", a.check, "only validate the program");
+  app.add_flag("--no-joint-limits", a.no_joint_limits,
+               "plan a robot's Cartesian path only, as if its joints had no speed or acceleration limits (to compare)");
   app.add_option("--plot", a.plot, "draw the path and the speed over time (PNG)");
   CLI11_PARSE(app, argc, argv);
   try {

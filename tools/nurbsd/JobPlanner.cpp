@@ -29,6 +29,7 @@ JobPlanner::JobPlanner(const ProgramText& program, const tools::MachineFile& mac
       queue_(queue),
       options_(options),
       primed_(std::move(primed)) {
+  tools::set_tool_orientation(source_, machine);
   if (options_.lead_cycles < 1 || options_.lead_cycles >= queue.capacity())
     throw std::invalid_argument("job planner: the lead must be shorter than the queue");
   if (options_.feed_override != 1.0) planner_.set_override(options_.feed_override, 0.0);
@@ -90,6 +91,11 @@ bool JobPlanner::produce() {
     MotionSetpoint m;
     m.job = options_.job;
     for (int k = 0; k < 3; ++k) m.machine[std::size_t(k)] = sp.machine[k], m.program[std::size_t(k)] = sp.program[k];
+    if (sp.orientation) {
+      const Eigen::Quaterniond& o = *sp.orientation;
+      m.orientation = {o.w(), o.x(), o.y(), o.z()};
+      m.has_orientation = true;
+    }
     m.s = sp.path.s;
     m.v = sp.path.v;
     m.line = sp.line;

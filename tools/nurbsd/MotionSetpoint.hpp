@@ -12,6 +12,9 @@ struct MotionSetpoint {
   std::array<double, 3> program{};   // mm, the block's program coordinates (status)
   double s = 0.0;                    // path length from the job's start, mm
   double v = 0.0;                    // path speed, mm/s
+  // Tool orientation (w, x, y, z) of a move that carries one; has_orientation false: the machine's fixed one.
+  std::array<double, 4> orientation{1.0, 0.0, 0.0, 0.0};
+  bool has_orientation = false;
   std::int32_t line = 0;             // source line
   bool last = false;                 // the job's end: at rest, nothing follows
 };

@@ -27,11 +27,11 @@ DryRun dry_run(const ProgramText& program, const tools::MachineFile& machine, co
   std::istringstream text(program.text);
   interp::GcodeInterpreter interpreter(text, program.name, machine.interpreter);
   interp::ProgramPathSource source(interpreter, start_machine);
+  tools::set_tool_orientation(source, machine);
   const planner::PathPlannerOptions options = tools::planner_options(machine);
   const kin::Kinematics& k = *machine.kinematics.kinematics;
   kin::JointVector q = kin::JointVector::Zero(k.joint_count()), solved = q;
   Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
-  pose.linear() = machine.kinematics.tool_orientation.toRotationMatrix();
   try {
     planner::Trajectory trajectory(source, options, start_machine);
     planner::PathSetpoint sp;
@@ -39,6 +39,7 @@ DryRun dry_run(const ProgramText& program, const tools::MachineFile& machine, co
     while (trajectory.next(sp)) {
       ++result.cycles;
       pose.translation() = sp.machine;
+      pose.linear() = sp.orientation.value_or(machine.kinematics.tool_orientation).toRotationMatrix();
       // The first point is solved from the zero seed; then each from the last, as the loop does.
       const kin::IkResult r = k.inverse(pose, seeded ? q : solved, solved);
       if (!r)

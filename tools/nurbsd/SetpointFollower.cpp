@@ -6,7 +6,7 @@ SetpointFollower::SetpointFollower(const kin::MachineKinematics& machine, std::s
     : kinematics_(*machine.kinematics), queue_(queue_capacity) {
   q_ = kin::JointVector::Zero(kinematics_.joint_count());
   solved_ = q_;
-  pose_.linear() = machine.tool_orientation.toRotationMatrix();
+  fixed_orientation_ = machine.tool_orientation.toRotationMatrix();
 }
 
 void SetpointFollower::begin(std::uint32_t job) {
@@ -58,6 +58,9 @@ void SetpointFollower::update(const hal::CycleContext&, hal::JointIo& io) noexce
     return;
   }
   pose_.translation() = Eigen::Vector3d(sp.machine[0], sp.machine[1], sp.machine[2]);
+  pose_.linear() = sp.has_orientation ? Eigen::Quaterniond(sp.orientation[0], sp.orientation[1], sp.orientation[2],
+                                                           sp.orientation[3]).toRotationMatrix()
+                                      : fixed_orientation_;
   if (const kin::IkResult r = kinematics_.inverse(pose_, q_, solved_); !r) {
     refused_ = sp;
     refusal_ = r;

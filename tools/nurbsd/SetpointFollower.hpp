@@ -1,6 +1,7 @@
 #pragma once
 // The real-time side of a job, as the RealtimeLoop's cycle callback: each cycle the next setpoint
-// from the planning thread's queue -> inverse kinematics seeded with the last joints -> joint
+// from the planning thread's queue -> inverse kinematics (its orientation, or the machine's fixed
+// one) seeded with the last joints -> joint
 // targets, which the CANopen master turns into counts and RPDOs. It never waits for the planner:
 // an empty queue holds the last target and counts a starved cycle. No allocation, no lock; the
 // daemon thread reads what it reports through relaxed atomics.
@@ -55,7 +56,8 @@ class SetpointFollower final : public hal::CycleCallback {
   hal::SpscQueue<MotionSetpoint> queue_;
   kin::JointVector q_;        // last commanded joints (rad / mm), the seed of the next inverse
   kin::JointVector solved_;
-  Eigen::Isometry3d pose_ = Eigen::Isometry3d::Identity();  // the tool orientation is fixed for G-code
+  Eigen::Isometry3d pose_ = Eigen::Isometry3d::Identity();
+  Eigen::Matrix3d fixed_orientation_;  // the machine's, for setpoints without their own
   std::uint32_t following_job_ = 0;
   std::atomic<std::uint32_t> job_{0};
   std::atomic<bool> primed_{false};
