@@ -19,8 +19,9 @@
 namespace nurbsd::test {
 namespace {
 
-// The shipped KR6 machine file with one [kinematics] key changed or added, written beside the test.
-std::string kr6_variant(const std::string& name, const std::string& from, const std::string& to) {
+// The shipped KR6 machine file with some lines changed or keys added, written beside the test.
+using Edit = std::pair<std::string, std::string>;  // from, to
+std::string kr6_variant(const std::string& name, const std::vector<Edit>& edits) {
   std::ifstream in(NURBSD_KR6_TOML);
   std::stringstream text;
   text << in.rdbuf();
@@ -32,13 +33,19 @@ std::string kr6_variant(const std::string& name, const std::string& from, const 
   };
   const std::string urdf = std::filesystem::path(NURBSD_KR6_TOML).parent_path() / "kr6r900.urdf";
   replace("urdf = \"kr6r900.urdf\"", "urdf = \"" + urdf + "\"");
-  replace(from, to);
+  for (const auto& [from, to] : edits) replace(from, to);
   return write_file(temp_dir("joints") / (name + ".toml"), toml);
+}
+
+const Edit kTangentMode{"solver = \"opw\"", "solver = \"opw\"\norientation_mode = \"x_tangent_pose\""};
+Edit orientation_speed(const std::string& deg_s) {
+  return {"max_jerk_mm_s3 = 20000", "max_jerk_mm_s3 = 20000\nmax_orientation_deg_s = " + deg_s};
 }
 
 struct JointTrace {
   std::vector<double> t;
   std::vector<kin::JointVector> q;  // rad
+  std::vector<Eigen::Quaterniond> tool;
 };
 
 JointTrace read_joints(const std::string& csv, int joints) {
@@ -61,6 +68,8 @@ JointTrace read_joints(const std::string& csv, int joints) {
     for (int j = 0; j < joints; ++j) q[j] = v[std::size_t(column.at("j" + std::to_string(j + 1)))] * M_PI / 180.0;
     tr.t.push_back(v[0]);
     tr.q.push_back(q);
+    tr.tool.emplace_back(v[std::size_t(column.at("qw"))], v[std::size_t(column.at("qx"))], v[std::size_t(column.at("qy"))],
+                         v[std::size_t(column.at("qz"))]);
   }
   return tr;
 }
@@ -125,7 +134,7 @@ constexpr const char* kHook =
 
 TEST(NurbsPlanJointLimits, Kr6SetpointsKeepEveryJointInsideItsLimits) {
   const std::string machine_file =
-      kr6_variant("kr6-tangent", "solver = \"opw\"", "solver = \"opw\"\norientation_mode = \"x_tangent_pose\"");
+      kr6_variant("kr6-tangent", {kTangentMode});
   const tools::MachineFile machine = tools::load_machine_file(machine_file);
   const auto limits = machine.kinematics.kinematics->joints();
   const auto dir = temp_dir("joints");
@@ -194,10 +203,49 @@ TEST(NurbsPlanJointLimits, Kr6RefusesThePathThroughTheWristSingularity) {
   // With the tool tilted 30 degrees off down, the wrist is straight (J5 = 0) at about G54 X109.409
   // Z72.939 on Y0; the move along X a micrometre beside it would swing joint 4 half a turn at once.
   // (With the tool straight down, the wrist passes J5 = 0 with joint 4 standing still: no refusal.)
-  const std::string tilted = kr6_variant("kr6-tilted", "tool_orientation_rpy_deg = [0.0, 180.0, 0.0]",
-                                         "tool_orientation_rpy_deg = [0.0, 150.0, 0.0]");
+  const std::string tilted = kr6_variant(
+      "kr6-tilted", {{"tool_orientation_rpy_deg = [0.0, 180.0, 0.0]", "tool_orientation_rpy_deg = [0.0, 150.0, 0.0]"}});
   expect_refused(tilted, {"wrist", "G21 G90 G54\nG0 X60 Y0 Z72.939\nG1 F3000 Y0.001\nG1 X150\nM2\n", ":4:1:", "joint_a4",
                           "singularity"});
+}
+
+TEST(NurbsPlanJointLimits, MachineFileOrientationKeys) {
+  const tools::MachineFile fixed = tools::load_machine_file(NURBSD_KR6_TOML);
+  EXPECT_EQ(fixed.orientation_mode, planner::OrientationMode::FixedOrient);
+  EXPECT_TRUE(std::isinf(fixed.limits.max_orientation_rad_s));
+  const tools::MachineFile tangent =
+      tools::load_machine_file(kr6_variant("kr6-keys", {kTangentMode, orientation_speed("90")}));
+  EXPECT_EQ(tangent.orientation_mode, planner::OrientationMode::XTangentPose);
+  EXPECT_NEAR(tangent.limits.max_orientation_rad_s, M_PI / 2, 1e-15);
+  auto expect_error = [](const std::string& file, const std::string& text) {
+    try {
+      tools::load_machine_file(file);
+      ADD_FAILURE() << "no error, expected " << text;
+    } catch (const tools::MachineFileError& e) {
+      EXPECT_NE(std::string(e.what()).find(text), std::string::npos) << e.what();
+    }
+  };
+  expect_error(kr6_variant("kr6-bad-mode", {{"solver = \"opw\"", "solver = \"opw\"\norientation_mode = \"z_pose\""}}),
+               "[kinematics].orientation_mode: expected \"fixed_orient\" or \"x_tangent_pose\", got \"z_pose\"");
+  expect_error(kr6_variant("kr6-bad-speed", {orientation_speed("0")}),
+               "[path].max_orientation_deg_s");
+}
+
+TEST(NurbsPlanJointLimits, OrientationSpeedStaysInsideTheMachinesLimit) {
+  // The hook turns the tool with its tangent; [path] max_orientation_deg_s = 60 bounds how fast.
+  const double w_max = 60.0;
+  const std::string machine_file = kr6_variant("kr6-tangent-slow", {kTangentMode, orientation_speed("60")});
+  const auto dir = temp_dir("joints");
+  const std::string ngc = write_file(dir / "hook-slow.ngc", kHook), csv = (dir / "hook-slow.csv").string();
+  const RunResult r = run_nurbs_plan(ngc + " --machine " + machine_file + " --csv " + csv);
+  ASSERT_EQ(r.status, 0) << r.out;
+  const JointTrace tr = read_joints(csv, 6);
+  double worst = 0.0;
+  for (std::size_t k = 1; k < tr.t.size(); ++k)
+    worst = std::max(worst, tr.tool[k].angularDistance(tr.tool[k - 1]) / (tr.t[k] - tr.t[k - 1]) * 180 / M_PI);
+  std::printf("[ orientation ] largest tool turn between setpoints: %.4f deg/s (limit %.0f)\n", worst, w_max);
+  EXPECT_LE(worst, w_max * (1 + 1e-6));
+  EXPECT_GT(worst, 0.9 * w_max);  // the limit binds: the hook turns faster than that at full feed
 }
 
 }  // namespace
