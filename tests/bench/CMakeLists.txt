@@ -14,6 +14,10 @@ if(NURBSD_BENCHMARKS)
   # Program path planning throughput and peak memory (nurbs-plan's pipeline)
   add_executable(bench_trajectory bench_trajectory.cpp)
   target_link_libraries(bench_trajectory PRIVATE nurbsd_interp nurbsd_planner benchmark::benchmark)
+  # What the joints' limits cost the planner per move (KR6).
+  add_executable(bench_joint_speed_limit bench_joint_speed_limit.cpp)
+  target_link_libraries(bench_joint_speed_limit PRIVATE nurbsd_planner nurbsd_kinematics benchmark::benchmark)
+  target_compile_definitions(bench_joint_speed_limit PRIVATE NURBSD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   add_executable(bench_realtime_loop bench_realtime_loop.cpp)
   target_link_libraries(bench_realtime_loop PRIVATE nurbsd_hal benchmark::benchmark)
 

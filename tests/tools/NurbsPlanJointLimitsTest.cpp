@@ -114,12 +114,12 @@ void print(const char* what, const JointPeaks& p, std::span<const kin::JointLimi
                 p.fd_speed[j], p.fit_accel[j], p.fd_accel[j], p.step[j]);
 }
 
-// A C2 quartic G06.2 hook within 150 mm of G54: the tool X follows its tangent (x_tangent_pose), so
+// A C2 cubic G06.2 hook (P4: order 4) within 150 mm of G54: the tool X follows its tangent (x_tangent_pose), so
 // joint 6 turns with the curvature, and at F15000 (the machine's 250 mm/s) the curvature changes too
 // fast for joint 6's 2500 deg/s^2 unless the planner slows down there. It starts along -X, where the
 // tool X points with the machine's fixed tool orientation, so the first setpoint needs no turn.
 constexpr const char* kHook =
-    "(quartic hook: tool X along the tangent)\n"
+    "(cubic hook: tool X along the tangent)\n"
     "G21 G90 G17 G64 G54\n"
     "G1 F15000\n"
     "G06.2 P4 K0 X0 Y0 Z0\n"
