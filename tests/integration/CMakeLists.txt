@@ -79,8 +79,9 @@ set_tests_properties(run_job_simulated_drives PROPERTIES LABELS integration TIME
   ENVIRONMENT "NURBSD_DAEMON=$<TARGET_FILE:nurbsd>;NURBSD_CTL=$<TARGET_FILE:nurbsctl>"
   PASS_REGULAR_EXPRESSION "gantry-xyz sample-mix.ngc: done after [0-9.]+ s, 100.0 % of the path, last line 21.*nurbsd real-time loop: [0-9]+ cycles, [0-9]+ overruns, [0-9]+ starved")
 
-# LOAD's dry run on the KR6: the joints' travel and the wrist singularity refused before motion.
-add_executable(dry_run_joint_tests DryRunJointLimitsTest.cpp)
+# The KR6 in the daemon: LOAD's dry run refuses the joints' travel and the wrist singularity before
+# motion; the real-time follower solves each setpoint with the orientation it carries.
+add_executable(dry_run_joint_tests DryRunJointLimitsTest.cpp SetpointFollowerOrientationTest.cpp)
 target_link_libraries(dry_run_joint_tests PRIVATE nurbsd_motion GTest::gtest_main)
 target_compile_definitions(dry_run_joint_tests PRIVATE NURBSD_KR6_TOML="${PROJECT_SOURCE_DIR}/machines/kr6r900.toml")
 gtest_discover_tests(dry_run_joint_tests PROPERTIES LABELS unit)
