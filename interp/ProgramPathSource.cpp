@@ -3,6 +3,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "interp/ProgramError.hpp"
 #include "planner/RotationalInterpolation.hpp"
 
 namespace nurbsd::interp {
@@ -38,9 +39,15 @@ std::optional<planner::PathItem> ProgramPathSource::next() {
     item.rapid = std::holds_alternative<RapidMove>(block->payload);
     item.feed_mm_s = block->modal.feed_mm_s;
     item.exact_stop = block->modal.path_mode == PathMode::ExactStop;
-    if (orientation_mode_ != planner::OrientationMode::FixedOrient)
-      item.orientation = planner::make_rotational_interpolation(
-          {orientation_mode_, tool_, tool_, item.table->length(), planner::TangentReference{}}, *item.curve);
+    if (orientation_mode_ != planner::OrientationMode::FixedOrient) {
+      try {
+        item.orientation = planner::make_rotational_interpolation(
+            {orientation_mode_, tool_, tool_, item.table->length(), planner::TangentReference{}}, *item.curve);
+      } catch (const std::invalid_argument& e) {
+        // E.g. a vertical move under X_TANGENT_POSE: its tangent is the surface normal.
+        throw ProgramError(block->source, e.what());
+      }
+    }
     return item;
   }
   return std::nullopt;

@@ -209,6 +209,16 @@ TEST(NurbsPlanJointLimits, Kr6RefusesThePathThroughTheWristSingularity) {
                           "singularity"});
 }
 
+TEST(NurbsPlanJointLimits, TangentToolRefusesCornersAndVerticalMoves) {
+  const std::string tangent = kr6_variant("kr6-tangent-refusals", {kTangentMode});
+  // The first move starts along -X, where the fixed tool X points; the second turns the tool at the corner.
+  expect_refused(tangent, {"corner", "G21 G90 G54\nG1 F6000 X-50\nG1 Y50\nM2\n", ":3:1:", "joint_a6",
+                           "the tool orientation changes there"});
+  // Along the surface normal the tool X has no tangent to follow.
+  expect_refused(tangent, {"vertical", "G21 G90 G54\nG1 F6000 X-50\nG1 Z50\nM2\n", ":3:1:", "",
+                           "the path tangent is parallel to the surface normal"});
+}
+
 TEST(NurbsPlanJointLimits, MachineFileOrientationKeys) {
   const tools::MachineFile fixed = tools::load_machine_file(NURBSD_KR6_TOML);
   EXPECT_EQ(fixed.orientation_mode, planner::OrientationMode::FixedOrient);

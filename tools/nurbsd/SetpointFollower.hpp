@@ -1,8 +1,8 @@
 #pragma once
 // The real-time side of a job, as the RealtimeLoop's cycle callback: each cycle the next setpoint
-// from the planning thread's queue -> inverse kinematics (its orientation, or the machine's fixed
-// one) seeded with the last joints -> joint
-// targets, which the CANopen master turns into counts and RPDOs. It never waits for the planner:
+// from the planning thread's queue -> inverse kinematics of its pose (its orientation, or the
+// machine's fixed one) seeded with the last joints -> joint targets, which the CANopen master turns
+// into counts and RPDOs. It never waits for the planner:
 // an empty queue holds the last target and counts a starved cycle. No allocation, no lock; the
 // daemon thread reads what it reports through relaxed atomics.
 #include <array>
