@@ -12,11 +12,13 @@
 
 #include "ChordErrorMeter.hpp"
 #include "MachineFile.hpp"
+#include "MachinePlannerOptions.hpp"
 #include "ProgressBar.hpp"
 #include "SetpointCsv.hpp"
 #include "interp/GcodeInterpreter.hpp"
 #include "interp/ProgramCheck.hpp"
 #include "interp/ProgramPathSource.hpp"
+#include "planner/PathError.hpp"
 #include "planner/Trajectory.hpp"
 
 namespace fs = std::filesystem;
@@ -27,7 +29,7 @@ namespace {
 struct Arguments {
   std::string program, machine, csv, plot;
   std::optional<double> cycle_hz, tolerance, max_feed, max_accel, max_jerk;
-  bool json = false, check = false;
+  bool json = false, check = false, no_joint_limits = false;
 };
 
 struct Summary {
@@ -55,14 +57,25 @@ void apply_overrides(const Arguments& a, tools::MachineFile& m) {
     throw tools::MachineFileError("nurbs-plan: error: " + err);
 }
 
+// The next setpoint; a path the machine cannot follow is reported at its program line.
+bool next_setpoint(planner::Trajectory& trajectory, const std::string& program, planner::PathSetpoint& sp) {
+  try {
+    return trajectory.next(sp);
+  } catch (const planner::PathError& e) {
+    throw interp::ProgramError(interp::SourceLocation{std::make_shared<const std::string>(program), e.line(), 1},
+                               e.what());
+  }
+}
+
 // Plans the whole program, writing rows to csv (if any). Throws interp::ProgramError.
 Summary plan(const Arguments& a, const tools::MachineFile& m, std::ostream* csv) {
   std::ifstream in(a.program);
   interp::GcodeInterpreter interpreter(in, a.program, m.interpreter);
   const Eigen::Vector3d start = interp::start_position(m.interpreter);
   interp::ProgramPathSource source(interpreter, start);
-  planner::PathPlannerOptions options;
-  options.limits = m.limits;
+  tools::set_tool_orientation(source, m);
+  planner::PathPlannerOptions options = tools::planner_options(m);
+  if (a.no_joint_limits) options.kinematics = nullptr;
   planner::Trajectory trajectory(source, options, start);
   std::optional<tools::SetpointCsv> rows;
   if (csv) rows.emplace(*csv, m.kinematics), rows->write_header();
@@ -70,7 +83,7 @@ Summary plan(const Arguments& a, const tools::MachineFile& m, std::ostream* csv)
   tools::ProgressBar progress(fs::file_size(a.program));
   Summary s;
   planner::PathSetpoint sp;
-  while (trajectory.next(sp)) {
+  while (next_setpoint(trajectory, a.program, sp)) {
     ++s.cycles;
     if (rows) {
       try {
@@ -178,6 +191,8 @@ int main(int argc, char** argv) {
   app.add_option("--csv", a.csv, "write one row per cycle: t,x,y,z,feed,line,mx,my,mz,... ");
   app.add_flag("--json", a.json, "print a JSON summary on stdout");
   app.add_flag("--check", a.check, "only validate the program");
+  app.add_flag("--no-joint-limits", a.no_joint_limits,
+               "plan a robot's Cartesian path only, as if its joints had no speed or acceleration limits (to compare)");
   app.add_option("--plot", a.plot, "draw the path and the speed over time (PNG)");
   CLI11_PARSE(app, argc, argv);
   try {

@@ -5,6 +5,8 @@
 
 #include <fmt/format.h>
 
+#include "tools/machine-file/MachinePlannerOptions.hpp"
+
 namespace nurbsd {
 
 namespace {
@@ -14,12 +16,6 @@ constexpr auto idle_wait = std::chrono::milliseconds(1);
 // A command waits this long for the planning thread's answer (a re-plan takes a few ms).
 constexpr auto answer_wait = std::chrono::milliseconds(500);
 
-planner::PathPlannerOptions planner_options(const tools::MachineFile& machine) {
-  planner::PathPlannerOptions o;
-  o.limits = machine.limits;
-  return o;
-}
-
 }  // namespace
 
 JobPlanner::JobPlanner(const ProgramText& program, const tools::MachineFile& machine,
@@ -28,11 +24,12 @@ JobPlanner::JobPlanner(const ProgramText& program, const tools::MachineFile& mac
     : text_(program.text),
       interpreter_(text_, program.name, machine.interpreter),
       source_(interpreter_, start_machine),
-      planner_(source_, planner_options(machine)),
+      planner_(source_, tools::planner_options(machine)),
       interpolator_(machine.limits.cycle_s, start_machine),
       queue_(queue),
       options_(options),
       primed_(std::move(primed)) {
+  tools::set_tool_orientation(source_, machine);
   if (options_.lead_cycles < 1 || options_.lead_cycles >= queue.capacity())
     throw std::invalid_argument("job planner: the lead must be shorter than the queue");
   if (options_.feed_override != 1.0) planner_.set_override(options_.feed_override, 0.0);
@@ -94,6 +91,11 @@ bool JobPlanner::produce() {
     MotionSetpoint m;
     m.job = options_.job;
     for (int k = 0; k < 3; ++k) m.machine[std::size_t(k)] = sp.machine[k], m.program[std::size_t(k)] = sp.program[k];
+    if (sp.orientation) {
+      const Eigen::Quaterniond& o = *sp.orientation;
+      m.orientation = {o.w(), o.x(), o.y(), o.z()};
+      m.has_orientation = true;
+    }
     m.s = sp.path.s;
     m.v = sp.path.v;
     m.line = sp.line;
