@@ -44,3 +44,10 @@ target_sources(nurbsd_planner PRIVATE
   TangentOrientation.cpp
   ZAxisOrientation.cpp
 )
+
+# Dense CAM output: runs of short lines fitted with one cubic within a tolerance (issue #4).
+target_sources(nurbsd_planner PRIVATE
+  LineRunFitter.cpp
+  PolylineDeviation.cpp
+  SplineFit.cpp
+)

@@ -49,3 +49,9 @@ add_executable(planner_robot_tests test_pose_interpolator_kr6.cpp)
 target_link_libraries(planner_robot_tests PRIVATE nurbsd_planner nurbsd_kinematics GTest::gtest_main)
 target_compile_definitions(planner_robot_tests PRIVATE NURBSD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(planner_robot_tests PROPERTIES LABELS unit)
+
+# Dense CAM output: runs of short lines fitted with one cubic within a tolerance (issue #4).
+target_sources(planner_tests PRIVATE
+  test_spline_fit.cpp
+  test_line_run_fitter.cpp
+)
