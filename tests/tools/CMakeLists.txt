@@ -43,3 +43,5 @@ endfunction()
 nurbs_plan_test(nurbs_plan_tests unit NurbsPlanLimitsTest.cpp MachineFileTest.cpp)
 # The LinuxCNC example programs, read in place; geomdl (in the venv) as the independent evaluator.
 nurbs_plan_test(nurbs_plan_corpus_tests corpus NurbsPlanCorpusTest.cpp)
+# Dense CAM output (rounded 0.01 mm chords) fitted into curves, measured from nurbs-plan's CSV (issue #4).
+nurbs_plan_test(nurbs_plan_camfit_tests unit NurbsPlanCamFitTest.cpp)

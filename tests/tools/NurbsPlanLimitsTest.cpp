@@ -96,11 +96,12 @@ struct Outcome {
   double duration = 0, lower_bound = 0;
 };
 
-Outcome plan_and_measure(const std::string& name, const std::string& program, const ExactPath& exact) {
+Outcome plan_and_measure(const std::string& name, const std::string& program, const ExactPath& exact,
+                         const std::string& extra_args = "") {
   const auto dir = temp_dir("limits");
   const std::string ngc = write_file(dir / (name + ".ngc"), program);
   const std::string csv = (dir / (name + ".csv")).string();
-  const RunResult r = run_nurbs_plan(ngc + " --machine " + NURBSD_GANTRY_TOML + " --csv " + csv);
+  const RunResult r = run_nurbs_plan(ngc + " --machine " + NURBSD_GANTRY_TOML + " --csv " + csv + extra_args);
   EXPECT_EQ(r.status, 0) << r.out;
   const Trace tr = read_trace(csv);
   EXPECT_EQ(tr.header.rfind("t,x,y,z,feed,line", 0), 0u) << tr.header;
@@ -179,7 +180,8 @@ TEST(NurbsPlanLimits, DensePolylineCircle) {
     add_line(exact, v[i], v[i + 1], 250);
     if (i + 1 < n) exact.limit_last(corner_cap((v[i + 1] - v[i]).normalized(), (v[i + 2] - v[i + 1]).normalized(), (v[i + 1] - v[i]).norm()));
   }
-  expect_within_limits(plan_and_measure("polyline-circle", program.str(), exact), 250);
+  // The lines as programmed, each kink a junction (fitted into curves: NurbsPlanCamFitTest).
+  expect_within_limits(plan_and_measure("polyline-circle", program.str(), exact, " --fit-tolerance 0"), 250);
 }
 
 TEST(NurbsPlanLimits, LinesArcsAndNurbsMixed) {

@@ -9,6 +9,7 @@
 
 #include "interp/InterpreterSettings.hpp"
 #include "kinematics/KinematicsFactory.hpp"
+#include "planner/LineRunFitter.hpp"
 #include "planner/MotionLimits.hpp"
 
 namespace nurbsd::tools {
@@ -21,6 +22,7 @@ struct MachineFile {
   std::string kind;
   double cycle_hz = 1000.0;
   planner::MotionLimits limits;          // cycle from [cycle].hz, the rest from [path] and [[joints]]
+  planner::LineRunFitterOptions fit;     // tolerance from [path].fit_tolerance_mm
   interp::InterpreterSettings interpreter;
   kin::MachineKinematics kinematics;
 };

@@ -17,6 +17,7 @@
 #include "interp/GcodeInterpreter.hpp"
 #include "interp/ProgramCheck.hpp"
 #include "interp/ProgramPathSource.hpp"
+#include "planner/LineRunFitter.hpp"
 #include "planner/Trajectory.hpp"
 
 namespace fs = std::filesystem;
@@ -26,12 +27,12 @@ namespace {
 
 struct Arguments {
   std::string program, machine, csv, plot;
-  std::optional<double> cycle_hz, tolerance, max_feed, max_accel, max_jerk;
+  std::optional<double> cycle_hz, tolerance, max_feed, max_accel, max_jerk, fit_tolerance;
   bool json = false, check = false;
 };
 
 struct Summary {
-  std::size_t blocks = 0, moves = 0, cycles = 0;
+  std::size_t blocks = 0, moves = 0, cycles = 0, lines_fitted = 0, fitted_curves = 0;
   double length = 0.0, duration = 0.0, peak_feed = 0.0, chord_error = 0.0;
 };
 
@@ -51,6 +52,7 @@ void apply_overrides(const Arguments& a, tools::MachineFile& m) {
   if (a.max_feed) m.limits.max_feed_mm_s = *a.max_feed;
   if (a.max_accel) m.limits.max_accel_mm_s2 = *a.max_accel;
   if (a.max_jerk) m.limits.max_jerk_mm_s3 = *a.max_jerk;
+  if (a.fit_tolerance) m.fit.tolerance_mm = *a.fit_tolerance;
   if (const std::string err = planner::check_limits(m.limits); !err.empty())
     throw tools::MachineFileError("nurbs-plan: error: " + err);
 }
@@ -61,9 +63,10 @@ Summary plan(const Arguments& a, const tools::MachineFile& m, std::ostream* csv)
   interp::GcodeInterpreter interpreter(in, a.program, m.interpreter);
   const Eigen::Vector3d start = interp::start_position(m.interpreter);
   interp::ProgramPathSource source(interpreter, start);
+  planner::LineRunFitter fitter(source, m.fit);
   planner::PathPlannerOptions options;
   options.limits = m.limits;
-  planner::Trajectory trajectory(source, options, start);
+  planner::Trajectory trajectory(fitter, options, start);
   std::optional<tools::SetpointCsv> rows;
   if (csv) rows.emplace(*csv, m.kinematics), rows->write_header();
   tools::ChordErrorMeter meter;
@@ -88,6 +91,8 @@ Summary plan(const Arguments& a, const tools::MachineFile& m, std::ostream* csv)
   progress.finish();
   s.blocks = source.blocks();
   s.moves = source.moves();
+  s.lines_fitted = fitter.stats().lines_fitted;
+  s.fitted_curves = fitter.stats().curves;
   s.length = trajectory.planner().stats().path_length_mm;
   s.chord_error = meter.max_error();
   if (const auto& st = trajectory.planner().stats(); st.failed_replans > 0)
@@ -142,9 +147,9 @@ int run(const Arguments& a) {
     std::cout << fmt::format(
         "{{\"program\": {}, \"machine\": {}, \"blocks\": {}, \"moves\": {}, \"path_length_mm\": {:.6f}, "
         "\"duration_s\": {:.6f}, \"cycles\": {}, \"cycle_hz\": {}, \"peak_feed_mm_s\": {:.6f}, "
-        "\"tolerance_mm\": {}, \"max_chord_error_mm\": {:.9f}}}\n",
+        "\"tolerance_mm\": {}, \"max_chord_error_mm\": {:.9f}, \"lines_fitted\": {}, \"fitted_curves\": {}}}\n",
         json_string(a.program), json_string(machine.name), s.blocks, s.moves, s.length, s.duration, s.cycles,
-        machine.cycle_hz, s.peak_feed, machine.limits.tolerance_mm, s.chord_error);
+        machine.cycle_hz, s.peak_feed, machine.limits.tolerance_mm, s.chord_error, s.lines_fitted, s.fitted_curves);
   else
     std::cout << fmt::format("{}: {} blocks, {} moves, {:.3f} mm in {:.3f} s ({} cycles at {} Hz), peak feed {:.3f} mm/s, "
                              "max chord error {:.6f} mm (tolerance {} mm)\n",
@@ -175,6 +180,9 @@ int main(int argc, char** argv) {
   app.add_option("--max-feed", a.max_feed, "path speed limit, mm/s (default: [path].max_feed_mm_s)");
   app.add_option("--max-accel", a.max_accel, "path acceleration limit, mm/s^2 (default: [path].max_accel_mm_s2)");
   app.add_option("--max-jerk", a.max_jerk, "path jerk limit, mm/s^3 (default: [path].max_jerk_mm_s3)");
+  app.add_option("--fit-tolerance", a.fit_tolerance,
+                 "fit runs of short lines with one curve within this, mm; 0: off (default: [path].fit_tolerance_mm)")
+      ->check(CLI::NonNegativeNumber);
   app.add_option("--csv", a.csv, "write one row per cycle: t,x,y,z,feed,line,mx,my,mz,... ");
   app.add_flag("--json", a.json, "print a JSON summary on stdout");
   app.add_flag("--check", a.check, "only validate the program");

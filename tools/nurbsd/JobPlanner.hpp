@@ -17,6 +17,7 @@
 #include "hal/SpscQueue.hpp"
 #include "interp/GcodeInterpreter.hpp"
 #include "interp/ProgramPathSource.hpp"
+#include "planner/LineRunFitter.hpp"
 #include "planner/PathInterpolator.hpp"
 #include "planner/PathPlanner.hpp"
 #include "tools/machine-file/MachineFile.hpp"
@@ -64,6 +65,7 @@ class JobPlanner {
   std::istringstream text_;
   interp::GcodeInterpreter interpreter_;
   interp::ProgramPathSource source_;
+  planner::LineRunFitter fitter_;  // runs of short lines as curves, between the program and the planner
   planner::PathPlanner planner_;
   planner::PathInterpolator interpolator_;
   hal::SpscQueue<MotionSetpoint>& queue_;

@@ -7,6 +7,7 @@
 #include "interp/GcodeInterpreter.hpp"
 #include "interp/ProgramCheck.hpp"
 #include "interp/ProgramPathSource.hpp"
+#include "planner/LineRunFitter.hpp"
 #include "planner/Trajectory.hpp"
 
 namespace nurbsd {
@@ -25,6 +26,7 @@ DryRun dry_run(const ProgramText& program, const tools::MachineFile& machine, co
   std::istringstream text(program.text);
   interp::GcodeInterpreter interpreter(text, program.name, machine.interpreter);
   interp::ProgramPathSource source(interpreter, start_machine);
+  planner::LineRunFitter fitter(source, machine.fit);  // as the job will run it
   planner::PathPlannerOptions options;
   options.limits = machine.limits;
   const kin::Kinematics& k = *machine.kinematics.kinematics;
@@ -32,7 +34,7 @@ DryRun dry_run(const ProgramText& program, const tools::MachineFile& machine, co
   Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
   pose.linear() = machine.kinematics.tool_orientation.toRotationMatrix();
   try {
-    planner::Trajectory trajectory(source, options, start_machine);
+    planner::Trajectory trajectory(fitter, options, start_machine);
     planner::PathSetpoint sp;
     bool seeded = false;
     while (trajectory.next(sp)) {
