@@ -101,6 +101,10 @@ void LineRunFitter::flush(bool cut) {
         item.max_orientation_speed_rad_s = last.max_orientation_speed_rad_s;
         item.offset_mm = last.offset_mm;
         item.line = run_.front().line;
+        auto lines = std::make_unique<SourceLines>();
+        lines->u.assign(fit->parameters.begin(), fit->parameters.end() - 1);
+        for (const PathItem& line : run_) lines->line.push_back(line.line);
+        item.lines = std::move(lines);
         stats_.max_deviation_mm = std::max(stats_.max_deviation_mm, fit->deviation_mm);
         fitted = std::move(item);
       }

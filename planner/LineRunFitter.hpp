@@ -6,7 +6,8 @@
 // at every rounded point. Everything else passes unchanged, in order.
 //
 // Tolerance: the run's G64 P / C_DIS (blend_tolerance_mm) when > 0, else options.tolerance_mm;
-// 0 for both leaves the lines as they are. A fitted curve reports the first line of its run.
+// 0 for both leaves the lines as they are. A fitted curve reports the first line of its run, and
+// along it (SourceLines) the line of the programmed segment each part was fitted to.
 // Runs are bounded in points and length, so memory and latency stay bounded on any program;
 // where a run was cut only by those bounds the next curve leaves along the last one's end
 // tangent, so the cut is no corner. A run that does not fit within the tolerance passes as lines.

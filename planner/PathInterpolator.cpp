@@ -60,7 +60,7 @@ bool PathInterpolator::step(const std::deque<PlannedSegment>& segments, const Sp
       out.angular_speed_rad_s = 0.0;
     }
     out.program = out.machine - seg.offset_mm;
-    out.line = seg.line;
+    out.line = seg.lines ? seg.lines->at(u) : seg.line;
   }
   last_ = out;
   return true;

@@ -92,6 +92,7 @@ void PathPlanner::add(PathItem& item) {
   seg.table = std::move(item.table);
   seg.orientation = std::move(item.orientation);
   seg.line = item.line;
+  seg.lines = std::move(item.lines);
   seg.offset_mm = item.offset_mm;
   const MotionLimits& l = options_.limits;
   PathSegment limits{seg.length(), item.rapid ? l.max_feed_mm_s : item.feed_mm_s, curve_speed_limits(*seg.table, l), 0.0};

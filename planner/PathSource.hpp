@@ -11,6 +11,7 @@
 #include "planner/ArcLengthTable.hpp"
 #include "planner/Curve.hpp"
 #include "planner/RotationalInterpolation.hpp"
+#include "planner/SourceLines.hpp"
 
 namespace nurbsd::planner {
 
@@ -29,6 +30,7 @@ struct PathItem {
   double max_orientation_speed_rad_s = std::numeric_limits<double>::infinity();
   double stop_s = 0.0;                 // for a stop: how long to stay at rest
   int line = 0;                        // source line of the block
+  std::unique_ptr<const SourceLines> lines;  // a curve of many lines (LineRunFitter): line along it
   Eigen::Vector3d offset_mm = Eigen::Vector3d::Zero();  // machine - program coordinates
 };
 

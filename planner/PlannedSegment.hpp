@@ -11,6 +11,7 @@
 #include "planner/Curve.hpp"
 #include "planner/ParameterPredictor.hpp"
 #include "planner/RotationalInterpolation.hpp"
+#include "planner/SourceLines.hpp"
 
 namespace nurbsd::planner {
 
@@ -22,6 +23,7 @@ struct PlannedSegment {
   double s_begin = 0.0;  // path length at its start (the lookahead's s), mm
   std::size_t index = 0; // 0, 1, 2, ... in path order
   int line = 0;          // source line
+  std::unique_ptr<const SourceLines> lines;  // null: all of it is `line`
   Eigen::Vector3d offset_mm = Eigen::Vector3d::Zero();  // machine - program coordinates
 
   double length() const { return table->length(); }

@@ -67,6 +67,19 @@ TEST(LineRunFitter, ARoundedArcBecomesOneCurveWithinToleranceReportingItsFirstLi
   ASSERT_EQ(out.size(), 1u);
   ASSERT_TRUE(is_nurbs(out[0]));
   EXPECT_EQ(out[0].line, 101);
+  // Along the curve, each programmed segment's line where the segment's points were fitted.
+  ASSERT_TRUE(out[0].lines);
+  EXPECT_EQ(out[0].lines->at(0.0), 101);
+  EXPECT_EQ(out[0].lines->at(1.0), 400);
+  int last = 101;
+  for (int i = 0; i <= 300; ++i) {
+    const Vector3d x = out[0].curve->point(i / 300.0);
+    const int line = out[0].lines->at(i / 300.0);
+    EXPECT_GE(line, last);
+    last = line;
+    // The point lies near the segment that line programmed (points are 0.01 mm apart).
+    EXPECT_LT(test::segment_distance(x, p[line - 101], p[line - 100]), 0.005 + 0.01) << i;
+  }
   EXPECT_EQ(out[0].feed_mm_s, 100);
   EXPECT_LE(test::polyline_distance(*out[0].curve, p, 2000.0), 0.005 * (1 + 1e-6) + 1e-7);
   EXPECT_NEAR(out[0].table->length(), 3.0, 1e-3);

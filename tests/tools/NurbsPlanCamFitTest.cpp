@@ -144,8 +144,10 @@ TEST_P(RoundedCircle, ReachesTheExactCirclesSpeedWithinToleranceOfThePoints) {
   EXPECT_GE(fitted.peaks.speed, 0.97 * circle_cap(r));
   EXPECT_LT(fitted.duration / bound, 1.15);
   EXPECT_LT(fitted.duration, lines.duration);
-  // The lines' run starts at its first line (3: after the two set-up lines) and moves on.
+  // The lines move on through each fitted curve: from the first (3: after two set-up lines) to the last.
   EXPECT_EQ(fitted.trace.line.front(), 3);
+  EXPECT_TRUE(std::is_sorted(fitted.trace.line.begin(), fitted.trace.line.end()));
+  EXPECT_EQ(fitted.trace.line.back(), n + 2);
 }
 
 INSTANTIATE_TEST_SUITE_P(Radii, RoundedCircle, testing::Values(5.0, 20.0, 50.0),
