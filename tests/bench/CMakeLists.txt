@@ -14,6 +14,9 @@ if(NURBSD_BENCHMARKS)
   # Program path planning throughput and peak memory (nurbs-plan's pipeline)
   add_executable(bench_trajectory bench_trajectory.cpp)
   target_link_libraries(bench_trajectory PRIVATE nurbsd_interp nurbsd_planner benchmark::benchmark)
+  # Fitting runs of short lines (dense CAM output) into curves, points per second
+  add_executable(bench_line_run_fit bench_line_run_fit.cpp)
+  target_link_libraries(bench_line_run_fit PRIVATE nurbsd_planner benchmark::benchmark)
   add_executable(bench_realtime_loop bench_realtime_loop.cpp)
   target_link_libraries(bench_realtime_loop PRIVATE nurbsd_hal benchmark::benchmark)
 

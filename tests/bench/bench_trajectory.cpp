@@ -14,6 +14,7 @@
 #include "CamProgramSource.hpp"
 #include "interp/GcodeInterpreter.hpp"
 #include "interp/ProgramPathSource.hpp"
+#include "planner/LineRunFitter.hpp"
 #include "planner/PathPlanner.hpp"
 #include "planner/Trajectory.hpp"
 
@@ -74,16 +75,19 @@ planner::PathPlannerOptions options() {
 }
 
 // The planning side alone, as the daemon's planning thread runs it; what is published is freed
-// at once (no interpolator holds on to it).
+// at once (no interpolator holds on to it). fit: runs of short lines fitted first, as nurbs-plan does.
 template <class Source>
-void plan_program(benchmark::State& state, long size) {
+void plan_program(benchmark::State& state, long size, bool fit = false) {
   std::size_t blocks = 0;
   for (auto _ : state) {
     Source text(size);
     std::istream in(&text);
     interp::GcodeInterpreter interpreter(in, "bench.ngc");
     interp::ProgramPathSource source(interpreter, Eigen::Vector3d::Zero());
-    planner::PathPlanner planner(source, options());
+    planner::LineRunFitterOptions fit_options;
+    fit_options.tolerance_mm = fit ? 0.005 : 0.0;
+    planner::LineRunFitter fitter(source, fit_options);
+    planner::PathPlanner planner(fitter, options());
     for (double t = 1.0; !planner.finished(); t += 1.0) {
       planner.plan_until(t);
       planner.release(planner.segments().size(), planner.pieces().size());
@@ -99,6 +103,9 @@ void plan_program(benchmark::State& state, long size) {
 
 void BM_PlanCamProgram(benchmark::State& state) { plan_program<CamProgramSource>(state, state.range(0)); }
 BENCHMARK(BM_PlanCamProgram)->Arg(100000)->Arg(1000000)->Iterations(1)->Unit(benchmark::kSecond);
+
+void BM_PlanCamProgramFitted(benchmark::State& state) { plan_program<CamProgramSource>(state, state.range(0), true); }
+BENCHMARK(BM_PlanCamProgramFitted)->Arg(100000)->Arg(1000000)->Iterations(1)->Unit(benchmark::kSecond);
 
 void BM_PlanNurbsProgram(benchmark::State& state) { plan_program<NurbsProgramSource>(state, state.range(0)); }
 BENCHMARK(BM_PlanNurbsProgram)->Arg(10000)->Arg(100000)->Iterations(1)->Unit(benchmark::kSecond);
