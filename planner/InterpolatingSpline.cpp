@@ -5,29 +5,9 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "planner/BSplineBasis.hpp"
+
 namespace nurbsd::planner {
-
-namespace {
-
-// The p+1 non-zero basis functions N_(span-p..span),p(u) (Piegl & Tiller A2.2).
-std::vector<double> basis(int span, double u, int p, const std::vector<double>& knots) {
-  std::vector<double> n(p + 1, 0.0), left(p + 1), right(p + 1);
-  n[0] = 1.0;
-  for (int j = 1; j <= p; ++j) {
-    left[j] = u - knots[span + 1 - j];
-    right[j] = knots[span + j] - u;
-    double saved = 0.0;
-    for (int r = 0; r < j; ++r) {
-      const double t = n[r] / (right[r + 1] + left[j - r]);
-      n[r] = saved + right[r + 1] * t;
-      saved = left[j - r] * t;
-    }
-    n[j] = saved;
-  }
-  return n;
-}
-
-}  // namespace
 
 InterpolatingSpline interpolate_points(const std::vector<Eigen::Vector3d>& points, int max_degree) {
   const int count = static_cast<int>(points.size());
@@ -60,7 +40,8 @@ InterpolatingSpline interpolate_points(const std::vector<Eigen::Vector3d>& point
     // The span holding u[k]; the last point sits on the last non-empty span.
     int span = p;
     while (span < count - 1 && knots[span + 1] <= u[k]) ++span;
-    const std::vector<double> n = basis(span, u[k], p, knots);
+    std::vector<double> n(p + 1);
+    bspline_basis(knots, span, u[k], p, n);
     for (int j = 0; j <= p; ++j) a(k, span - p + j) = n[j];
   }
   Eigen::MatrixXd q(count, 3);

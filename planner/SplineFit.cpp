@@ -6,6 +6,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "planner/BSplineBasis.hpp"
 #include "planner/PolylineDeviation.hpp"
 
 namespace nurbsd::planner {
@@ -14,24 +15,6 @@ namespace {
 
 constexpr int degree = 3;
 constexpr std::size_t min_points_per_span = 4;
-
-// The four non-zero cubic basis functions N_(span-3..span)(u) (Piegl & Tiller A2.2).
-std::array<double, degree + 1> cubic_basis(const std::vector<double>& knots, int span, double u) {
-  std::array<double, degree + 1> n{1.0, 0.0, 0.0, 0.0};
-  std::array<double, degree + 1> left{}, right{};
-  for (int j = 1; j <= degree; ++j) {
-    left[j] = u - knots[span + 1 - j];
-    right[j] = knots[span + j] - u;
-    double saved = 0.0;
-    for (int r = 0; r < j; ++r) {
-      const double t = n[r] / (right[r + 1] + left[j - r]);
-      n[r] = saved + right[r + 1] * t;
-      saved = left[j - r] * t;
-    }
-    n[j] = saved;
-  }
-  return n;
-}
 
 int span_of(const std::vector<double>& knots, int control_points, double u) {
   return static_cast<int>(std::upper_bound(knots.begin() + degree, knots.begin() + control_points, u) - knots.begin()) - 1;
@@ -61,7 +44,8 @@ std::optional<Nurbs> least_squares(std::span<const Eigen::Vector3d> q, const std
   Eigen::MatrixXd rhs = Eigen::MatrixXd::Zero(unknowns, 3);
   for (std::size_t k = 1; k + 1 < q.size(); ++k) {
     const int span = span_of(knots, count, u[k]);
-    const auto n = cubic_basis(knots, span, u[k]);
+    std::array<double, degree + 1> n;
+    bspline_basis(knots, span, u[k], degree, n);
     Eigen::Vector3d r = q[k];
     for (int j = 0; j <= degree; ++j)
       if (fixed[span - degree + j]) r -= n[j] * control[span - degree + j];

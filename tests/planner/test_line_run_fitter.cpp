@@ -6,8 +6,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <deque>
 
+#include "ListPathSource.hpp"
 #include "PolylineDistance.hpp"
 #include "planner/FixedOrientation.hpp"
 #include "planner/LineRunFitter.hpp"
@@ -19,36 +19,23 @@ namespace {
 
 using Eigen::Vector3d;
 
-class ListSource : public PathSource {
- public:
-  std::deque<PathItem> items;
-  std::optional<PathItem> next() override {
-    if (items.empty()) return std::nullopt;
-    PathItem i = std::move(items.front());
-    items.pop_front();
-    return i;
+// A short straight move of the list, for the fitter to collect.
+PathItem& add_line(ListSource& src, const Vector3d& a, const Vector3d& b, double feed = 100, int line_no = 0) {
+  src.move(std::make_unique<const Line>(a, b), feed, false, line_no);
+  return src.items.back();
+}
+
+// Points on a circle of radius r about the origin, every `step` mm from angle phi0, rounded to
+// 1e-4 mm, as lines numbered first_line + 1, + 2, ...
+std::vector<Vector3d> add_arc(ListSource& src, double r, double phi0, int count, double step, int first_line) {
+  std::vector<Vector3d> p;
+  for (int i = 0; i <= count; ++i) {
+    const double phi = phi0 + i * step / r;
+    p.emplace_back(std::round(r * std::cos(phi) * 1e4) / 1e4, std::round(r * std::sin(phi) * 1e4) / 1e4, 0);
+    if (i > 0) add_line(src, p[i - 1], p[i], 100, first_line + i);
   }
-  PathItem& line(const Vector3d& a, const Vector3d& b, double feed = 100, int line_no = 0) {
-    PathItem item;
-    auto curve = std::make_unique<const Line>(a, b);
-    item.table = std::make_unique<const ArcLengthTable>(*curve);
-    item.curve = std::move(curve);
-    item.feed_mm_s = feed;
-    item.line = line_no;
-    items.push_back(std::move(item));
-    return items.back();
-  }
-  // Points on a circle of radius r about the origin, every `step` mm from angle phi0, rounded to 1e-4 mm.
-  std::vector<Vector3d> arc(double r, double phi0, int count, double step, int first_line) {
-    std::vector<Vector3d> p;
-    for (int i = 0; i <= count; ++i) {
-      const double phi = phi0 + i * step / r;
-      p.emplace_back(std::round(r * std::cos(phi) * 1e4) / 1e4, std::round(r * std::sin(phi) * 1e4) / 1e4, 0);
-      if (i > 0) line(p[i - 1], p[i], 100, first_line + i);
-    }
-    return p;
-  }
-};
+  return p;
+}
 
 std::vector<PathItem> drain(PathSource& s) {
   std::vector<PathItem> out;
@@ -61,7 +48,7 @@ bool is_nurbs(const PathItem& i) { return dynamic_cast<const Nurbs*>(i.curve.get
 
 TEST(LineRunFitter, ARoundedArcBecomesOneCurveWithinToleranceReportingItsFirstLine) {
   ListSource src;
-  const std::vector<Vector3d> p = src.arc(10, 0, 300, 0.01, 100);
+  const std::vector<Vector3d> p = add_arc(src, 10, 0, 300, 0.01, 100);
   LineRunFitter fitter(src, {});
   const std::vector<PathItem> out = drain(fitter);
   ASSERT_EQ(out.size(), 1u);
@@ -91,7 +78,7 @@ TEST(LineRunFitter, ARoundedArcBecomesOneCurveWithinToleranceReportingItsFirstLi
 TEST(LineRunFitter, CornersSettingsAndOtherItemsEndRunsAndPassUnchangedInOrder) {
   ListSource src;
   auto run = [&](Vector3d from, const Vector3d& dir, int n, double feed) {
-    for (int i = 0; i < n; ++i) src.line(from, from + 0.01 * dir, feed), from += 0.01 * dir;
+    for (int i = 0; i < n; ++i) add_line(src, from, from + 0.01 * dir, feed), from += 0.01 * dir;
     return from;
   };
   Vector3d at = run({0, 0, 0}, {1, 0, 0}, 10, 100);            // run 1
@@ -99,10 +86,10 @@ TEST(LineRunFitter, CornersSettingsAndOtherItemsEndRunsAndPassUnchangedInOrder) 
   at = run(at, {0, 1, 0}, 10, 50);                             // another feed: run 3
   src.items.emplace_back();                                    // a dwell
   at = run(at, {0, 1, 0}, 3, 50);                              // too short a run: lines
-  src.line(at, at + Vector3d(0, 5, 0)), at += Vector3d(0, 5, 0);  // a long line
-  src.line(at, at + Vector3d(0, 0.01, 0)).rapid = true, at += Vector3d(0, 0.01, 0);
+  add_line(src, at, at + Vector3d(0, 5, 0)), at += Vector3d(0, 5, 0);  // a long line
+  add_line(src, at, at + Vector3d(0, 0.01, 0)).rapid = true, at += Vector3d(0, 0.01, 0);
   for (int i = 0; i < 5; ++i)                                  // oriented moves (a robot's)
-    src.line(at, at + Vector3d(0.01, 0, 0)).orientation = std::make_unique<FixedOrientation>(Eigen::Quaterniond::Identity()),
+    add_line(src, at, at + Vector3d(0.01, 0, 0)).orientation = std::make_unique<FixedOrientation>(Eigen::Quaterniond::Identity()),
         at += Vector3d(0.01, 0, 0);
   LineRunFitter fitter(src, {});
   const std::vector<PathItem> out = drain(fitter);
@@ -120,7 +107,7 @@ TEST(LineRunFitter, CornersSettingsAndOtherItemsEndRunsAndPassUnchangedInOrder) 
 
 TEST(LineRunFitter, LongRunsAreCutIntoBoundedCurvesJoinedWithoutAKink) {
   ListSource src;
-  const std::vector<Vector3d> p = src.arc(20, 0, 5000, 0.01, 1);  // 50 mm in 5000 lines
+  const std::vector<Vector3d> p = add_arc(src, 20, 0, 5000, 0.01, 1);  // 50 mm in 5000 lines
   LineRunFitterOptions o;
   o.max_segments = 400;
   LineRunFitter fitter(src, o);
@@ -146,7 +133,7 @@ TEST(LineRunFitter, BlendToleranceWinsAndNoToleranceFitsNothing) {
     Vector3d a(0, 0, 0);
     for (int i = 1; i <= 200; ++i) {
       const Vector3d b(0.05 * i, i % 2 ? 0.003 : 0.0, 0);
-      src.line(a, b).blend_tolerance_mm = blend;
+      add_line(src, a, b).blend_tolerance_mm = blend;
       a = b;
     }
   };
