@@ -30,8 +30,8 @@ void read_path(const std::filesystem::path& file, const toml::table& root, Machi
   m.limits.max_accel_mm_s2 = r.positive("max_accel_mm_s2", "the path acceleration limit (mm/s^2)");
   m.limits.max_jerk_mm_s3 = r.positive("max_jerk_mm_s3", "the path jerk limit (mm/s^3)");
   m.interpreter.start_mm = r.vector3_or("start_mm", Eigen::Vector3d::Zero());
-  // Runs of short lines become one curve within this (G64 P wins where given); default the chord tolerance.
-  const std::string fit = "the tolerance for fitting runs of short lines (mm, 0: off)";
+  // Runs of short lines become one curve within this (a G64 P wins); default the chord tolerance.
+  const std::string fit = "the tolerance for fitting runs of short lines (mm; 0: only where G64 P gives one)";
   m.fit.tolerance_mm = r.number_or("fit_tolerance_mm", m.limits.tolerance_mm, fit);
   if (m.fit.tolerance_mm < 0.0) r.fail("fit_tolerance_mm", "expected " + fit + " of at least 0");
 }

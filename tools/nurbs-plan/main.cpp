@@ -181,7 +181,8 @@ int main(int argc, char** argv) {
   app.add_option("--max-accel", a.max_accel, "path acceleration limit, mm/s^2 (default: [path].max_accel_mm_s2)");
   app.add_option("--max-jerk", a.max_jerk, "path jerk limit, mm/s^3 (default: [path].max_jerk_mm_s3)");
   app.add_option("--fit-tolerance", a.fit_tolerance,
-                 "fit runs of short lines with one curve within this, mm; 0: off (default: [path].fit_tolerance_mm)")
+                 "fit runs of short lines with one curve within this, mm; 0: only where G64 P gives one "
+                 "(default: [path].fit_tolerance_mm)")
       ->check(CLI::NonNegativeNumber);
   app.add_option("--csv", a.csv, "write one row per cycle: t,x,y,z,feed,line,mx,my,mz,... ");
   app.add_flag("--json", a.json, "print a JSON summary on stdout");
