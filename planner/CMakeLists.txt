@@ -50,3 +50,10 @@ target_sources(nurbsd_planner PRIVATE
   JointSpeedLimit.cpp
   MoveSpeedLimits.cpp
 )
+
+# Dense CAM output: runs of short lines fitted with one cubic within a tolerance (issue #4).
+target_sources(nurbsd_planner PRIVATE
+  LineRunFitter.cpp
+  PolylineDeviation.cpp
+  SplineFit.cpp
+)

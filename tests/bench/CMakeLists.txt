@@ -18,6 +18,9 @@ if(NURBSD_BENCHMARKS)
   add_executable(bench_joint_speed_limit bench_joint_speed_limit.cpp)
   target_link_libraries(bench_joint_speed_limit PRIVATE nurbsd_planner nurbsd_kinematics benchmark::benchmark)
   target_compile_definitions(bench_joint_speed_limit PRIVATE NURBSD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  # Fitting runs of short lines (dense CAM output) into curves, points per second
+  add_executable(bench_line_run_fit bench_line_run_fit.cpp)
+  target_link_libraries(bench_line_run_fit PRIVATE nurbsd_planner benchmark::benchmark)
   add_executable(bench_realtime_loop bench_realtime_loop.cpp)
   target_link_libraries(bench_realtime_loop PRIVATE nurbsd_hal benchmark::benchmark)
 

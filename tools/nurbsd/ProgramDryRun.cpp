@@ -7,6 +7,7 @@
 #include "interp/GcodeInterpreter.hpp"
 #include "interp/ProgramCheck.hpp"
 #include "interp/ProgramPathSource.hpp"
+#include "planner/LineRunFitter.hpp"
 #include "planner/PathError.hpp"
 #include "planner/Trajectory.hpp"
 #include "tools/machine-file/MachinePlannerOptions.hpp"
@@ -28,12 +29,13 @@ DryRun dry_run(const ProgramText& program, const tools::MachineFile& machine, co
   interp::GcodeInterpreter interpreter(text, program.name, machine.interpreter);
   interp::ProgramPathSource source(interpreter, start_machine);
   tools::set_tool_orientation(source, machine);
+  planner::LineRunFitter fitter(source, machine.fit);  // as the job will run it
   const planner::PathPlannerOptions options = tools::planner_options(machine);
   const kin::Kinematics& k = *machine.kinematics.kinematics;
   kin::JointVector q = kin::JointVector::Zero(k.joint_count()), solved = q;
   Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
   try {
-    planner::Trajectory trajectory(source, options, start_machine);
+    planner::Trajectory trajectory(fitter, options, start_machine);
     planner::PathSetpoint sp;
     bool seeded = false;
     while (trajectory.next(sp)) {
