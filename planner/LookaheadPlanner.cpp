@@ -293,7 +293,12 @@ LookaheadPlanner::WindowResult LookaheadPlanner::plan_window(const Origin& o, Sp
       back_[q] = q == 0 ? SCurveProfile::max_ramp_speed(back_[1], d, a_max, j_max)
                         : std::min(boundary_cap_[anchors_[q]], reach(back_[q + 1], d, a_max, j_max));
     }
-    if (exceeds(o.v, back_[0])) {
+    // Strictly: the origin's speed is the old plan's, and the first piece must ramp from it to
+    // the next anchor in what is left of the path. Above back_[0] by even a rounding, that ramp
+    // does not fit, and for a stop no end speed near the asked one does either (a ramp down
+    // from v0 is longest toward v0 / 3, not at 0). Such an origin is where the old plan was
+    // already slowing at the limit; the caller keeps more of the old plan instead.
+    if (o.v > back_[0]) {
       result.max_start_speed = back_[0];
       return result;
     }

@@ -29,9 +29,9 @@ struct Limits {
   double end = 0.0;
 };
 
-Limits read_limits(const std::vector<PathSegment>& segments, double override, double v_machine) {
+Limits read_limits(const std::vector<PathSegment>& segments, double override, double v_machine, double s_start = 0.0) {
   Limits out;
-  double s = 0.0;
+  double s = s_start;
   for (const PathSegment& seg : segments) {
     const double feed = std::min(seg.feed * override, v_machine);
     if (seg.limits.empty()) {
@@ -92,16 +92,19 @@ struct StreamedRun {
 };
 
 using Event = std::function<void(LookaheadPlanner&, double now)>;
+using PlanCheck = std::function<void(const LookaheadPlanner&, double now)>;
 
+// The path starts at s_start; after_plan, if given, sees the planner after every re-plan.
 StreamedRun stream(const std::vector<PathSegment>& segments, const std::vector<std::pair<double, Event>>& events = {},
-           double dt = 0.004, LookaheadLimits lim = limits) {
-  LookaheadPlanner planner(lim);
+           double dt = 0.004, LookaheadLimits lim = limits, double s_start = 0.0, const PlanCheck& after_plan = {}) {
+  LookaheadPlanner planner(lim, s_start);
   StreamedRun run;
   std::size_t next = 0, next_event = 0;
   double now = 0.0;
   for (int step = 0; step < 2000000; ++step) {
     while (next < segments.size() && planner.wants_segments(now)) planner.append(segments[next++]);
     if (!planner.plan(now)) ++run.failed_plans;
+    if (after_plan) after_plan(planner, now);
     while (next_event < events.size() && events[next_event].first <= now) events[next_event++].second(planner, now);
     // After every re-plan the plan ends at rest at the end of the known path (or earlier, when
     // holding or aborting).
@@ -430,6 +433,33 @@ TEST(LookaheadPlanner, SlowlyVaryingLimit) {
     seg.limits.push_back({s, s < 50 ? 250.0 : s < 250 ? 250.0 - (s - 50) : s < 300 ? 50.0 : 50.0 + 0.8 * (s - 300)});
   }
   expect_time_optimal("slowly varying limit", {seg}, 0.99);
+}
+
+// Found by recording the calls PathPlanner made in the 1M-line CAM benchmark up to its first
+// failed re-plan (301 s of plan time, 4.1 m along the path): a short move into an exact stop,
+// re-planned while it ramps up, is cut at its peak, and from there only the ramp down to the
+// stop fits. What is left of the path is a difference of path lengths of some metres, which
+// rounds by ~1e-12 mm, more than the profile's rounding slack over a fraction of a millimetre.
+TEST(LookaheadPlanner, ReplanAtThePeakOfAShortMoveIntoAStopFarAlongThePath) {
+  const LookaheadLimits cam{250.0, 1500.0, 50000.0};  // the CAM benchmark's machine
+  for (int i = 0; i < 100; ++i) {
+    const double s_start = 4000.0 + 37.1 * i, length = 0.3 + 0.001 * (i % 97);
+    LookaheadPlanner planner(cam, s_start);
+    planner.append({length, 20.0, {}, 0.0});  // an exact stop at its end
+    planner.append({3.0, 20.0, {}, 0.0});
+    ASSERT_TRUE(planner.plan(0.0));
+    const SCurveProfile move = planner.pieces().front().profile;
+    ASSERT_LT(move.peak_speed(), 20.0);  // up to a peak below the feed and straight down
+    bool ok = false;
+    EXPECT_NO_THROW(ok = planner.plan(0.25 * move.duration())) << "s_start " << s_start << ", length " << length;
+    EXPECT_TRUE(ok) << "s_start " << s_start << ", length " << length;
+    // Still at rest at the stop.
+    bool stops = false;
+    for (const PlannedPiece& p : planner.pieces())
+      stops |= std::abs(p.s_end() - (s_start + length)) < 1e-9 && p.profile.end_speed() == 0.0;
+    EXPECT_TRUE(stops) << "s_start " << s_start << ", length " << length;
+    if (HasFailure()) return;
+  }
 }
 
 }  // namespace
