@@ -88,6 +88,7 @@ bool LookaheadPlanner::set_override(double factor, double now) {
   if (!(factor >= 0.0 && factor <= 2.0)) throw std::invalid_argument("feed override must be within 0..2");
   // While changing, what ran under the old factor may still run until it has slowed down.
   relaxed_override_ = std::max(override_, factor);
+  previous_override_ = override_;
   override_ = factor;
   bool ok = true;
   if (!holding_) ok = replan(now, moving_goal(), right_away_, 3);
@@ -113,6 +114,19 @@ bool LookaheadPlanner::abort(double now) {
 }
 
 bool LookaheadPlanner::replan(double now, Goal goal, const Cut* cuts, int cut_count) {
+  if (try_replan(now, goal, cuts, cut_count)) return true;
+  if (goal != Goal::stop || previous_override_ <= relaxed_override_) return false;
+  // A stop only slows down from the plan it leaves, and that plan may still be slowing from
+  // the factor before the last change (to a lower one, or to 0): such a stop is held to the
+  // feed at that factor, as the motion it leaves is. Only when it does not fit the current one.
+  const double relaxed = relaxed_override_;
+  relaxed_override_ = previous_override_;
+  const bool ok = try_replan(now, goal, cuts, cut_count);
+  relaxed_override_ = relaxed;
+  return ok;
+}
+
+bool LookaheadPlanner::try_replan(double now, Goal goal, const Cut* cuts, int cut_count) {
   // The piece running at `now`; if none runs, the machine is at rest where the plan ended.
   std::size_t p = plan_.size();
   if (!plan_.empty() && now < plan_.back().t_end()) {

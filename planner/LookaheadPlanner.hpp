@@ -87,6 +87,7 @@ class LookaheadPlanner {
   // An override of 0 is a stop that the next override change ends.
   Goal moving_goal() const { return override_ == 0.0 ? Goal::stop : Goal::follow; }
   bool replan(double now, Goal goal, const Cut* cuts, int cut_count);
+  bool try_replan(double now, Goal goal, const Cut* cuts, int cut_count);
   bool plan_from(const Origin& o, Goal goal, SpeedPlan& out);
   WindowResult plan_window(const Origin& o, SpeedPlan& out);
   bool plan_transition(const Origin& o, SpeedPlan& out);
@@ -99,6 +100,7 @@ class LookaheadPlanner {
   double rest_s_, rest_t_ = 0.0;  // where the machine is when the plan is empty
   double override_ = 1.0;
   double relaxed_override_ = 1.0;  // the larger of the old and new factor while one changes
+  double previous_override_ = 1.0;  // the factor before the last change
   bool holding_ = false;
 
   // Workspace of plan_window, kept to avoid reallocating on every re-plan.

@@ -185,7 +185,11 @@ Measured check_motion(const StreamedRun& run, const Limits& lim, double t_from =
       const double t = time_at(p, lim.points[j].first);
       if (t < t_from) continue;
       const double v = p.at(t).v;
-      EXPECT_LE(v, lim.points[j].second + eps_v + 1e-6) << "junction at s = " << lim.points[j].first;
+      // The place of the junction is known to the rounding of path lengths there (far along
+      // the path, ~1e-10 mm): allow what the speed can change over a few of those.
+      const double s_j = lim.points[j].first, d = 4.0 * (std::nextafter(s_j, inf) - s_j);
+      const double eps_place = 2.0 * std::cbrt(l.j_max * d * d) + std::sqrt(2.0 * l.a_max * d);
+      EXPECT_LE(v, lim.points[j].second + eps_v + eps_place + 1e-6) << "junction at s = " << s_j;
       if (lim.points[j].second > 0) m.worst_speed_ratio = std::max(m.worst_speed_ratio, v / lim.points[j].second);
     }
   }
@@ -460,6 +464,75 @@ TEST(LookaheadPlanner, ReplanAtThePeakOfAShortMoveIntoAStopFarAlongThePath) {
     EXPECT_TRUE(stops) << "s_start " << s_start << ", length " << length;
     if (HasFailure()) return;
   }
+}
+
+// Segments of 0.01 to 10 mm (log-uniform), feeds up to the machine's, junctions from exact
+// stops to unlimited, limits inside segments.
+std::vector<PathSegment> random_long_path(std::mt19937& rng, int count, double v_max) {
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  std::vector<PathSegment> segs;
+  for (int i = 0; i < count; ++i) {
+    PathSegment seg{std::pow(10.0, -2.0 + 3.0 * u(rng)), v_max * (0.05 + u(rng)), {}, v_max * 1.2 * u(rng)};
+    if (u(rng) < 0.15) seg.junction_v_max = 0.0;
+    if (u(rng) < 0.1) seg.junction_v_max = inf;
+    if (u(rng) < 0.4) {
+      const int parts = 1 + static_cast<int>(5 * u(rng));
+      for (int p = 1; p <= parts; ++p) seg.limits.push_back({seg.length * p / parts, v_max * (0.02 + u(rng))});
+    }
+    segs.push_back(seg);
+  }
+  return segs;
+}
+
+// Long streams far along the path (where path lengths keep fewer digits for a short stretch),
+// with random limits, segments and operator actions, re-planned every 4 ms: no re-plan or action
+// fails, every plan can stop within the known path (stream() counts it), the plans checked
+// keep every limit, and so does the motion that ran.
+TEST(LookaheadPlanner, LongStreamsFarAlongThePathNeverFailAReplan) {
+  std::mt19937 rng(2026);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  int replans = 0;
+  for (int trial = 0; trial < 10; ++trial) {
+    const double s_start = std::pow(10.0, 3.0 + 3.0 * u(rng));
+    const LookaheadLimits lim{50.0 + 350.0 * u(rng), 500.0 + 4500.0 * u(rng), 1e4 + 2e5 * u(rng)};
+    const std::vector<PathSegment> segs = random_long_path(rng, 300, lim.v_max);
+    int refused_actions = 0;
+    std::vector<std::pair<double, Event>> events;
+    double t = 0.0;
+    for (int e = 0; e < 12; ++e) {
+      t += 0.5 * u(rng);
+      if (u(rng) < 0.7) {
+        const double factor = u(rng) < 0.1 ? 0.0 : 2.0 * u(rng);
+        events.push_back({t, [factor, &refused_actions](LookaheadPlanner& p, double now) {
+                            refused_actions += !p.set_override(factor, now);
+                          }});
+      } else {
+        events.push_back({t, [&refused_actions](LookaheadPlanner& p, double now) { refused_actions += !p.hold(now); }});
+        t += 0.3 * u(rng);
+        events.push_back({t, [&refused_actions](LookaheadPlanner& p, double now) { refused_actions += !p.resume(now); }});
+      }
+    }
+    events.push_back({t + 0.01, [&refused_actions](LookaheadPlanner& p, double now) {
+                        refused_actions += !p.set_override(1.0, now);
+                      }});
+    const Limits hard = read_limits(segs, 2.0, lim.v_max, s_start);
+    // Every 50th plan is checked whole, from its running piece to its stop.
+    const PlanCheck check_plan = [&](const LookaheadPlanner& planner, double) {
+      if (++replans % 50 != 0 || planner.pieces().empty()) return;
+      StreamedRun plan;
+      plan.executed.assign(planner.pieces().begin(), planner.pieces().end());
+      check_motion(plan, hard, 0.0, lim);
+    };
+    const StreamedRun run = stream(segs, events, 0.004, lim, s_start, check_plan);
+    expect_reaches_end_at_rest(run, hard);
+    EXPECT_EQ(refused_actions, 0);
+    check_motion(run, hard, 0.0, lim);
+    if (HasFailure()) {
+      ADD_FAILURE() << "trial " << trial << ", s_start " << s_start;
+      return;
+    }
+  }
+  std::printf("%d re-plans\n", replans);
 }
 
 }  // namespace
