@@ -159,16 +159,22 @@ bool LookaheadPlanner::try_replan(double now, Goal goal, const Cut* cuts, int cu
     for (PlannedPiece& q : fresh) plan_.push_back(q);
     return true;
   }
-  // Refinement can pin the new plan at zero acceleration where the old one passed with some:
-  // keep a few more of the old pieces (which fit) and plan on from the end of one of them.
-  if (goal == Goal::follow)
-    for (std::size_t keep = p + 1; keep < plan_.size() && keep <= p + 8; ++keep) {
+  // Refinement can pin the new plan at zero acceleration where the old one passed with some
+  // (along a slowly falling limit, closer anchors descend more slowly than the old plan did,
+  // and the new plan's limit at the origin comes out below the speed there): keep more of the
+  // old pieces (which fit) and plan on from the end of one of them. One by one, then doubling,
+  // up to the last, which ends at rest, from where a plan can always be made.
+  if (goal == Goal::follow && plan_.size() > p + 1)
+    for (std::size_t step = 1;; step = step < 8 ? step + 1 : 2 * step) {
+      const std::size_t keep = std::min(p + step, plan_.size() - 1);
       const PlannedPiece& last = plan_[keep];
       fresh.clear();
-      if (!plan_from({last.t_end(), last.s_end(), last.profile.end_speed()}, goal, fresh)) continue;
-      plan_.resize(keep + 1);
-      for (PlannedPiece& q : fresh) plan_.push_back(q);
-      return true;
+      if (plan_from({last.t_end(), last.s_end(), last.profile.end_speed()}, goal, fresh)) {
+        plan_.resize(keep + 1);
+        for (PlannedPiece& q : fresh) plan_.push_back(q);
+        return true;
+      }
+      if (keep == plan_.size() - 1) break;
     }
   return false;
 }

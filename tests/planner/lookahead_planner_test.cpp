@@ -439,6 +439,19 @@ TEST(LookaheadPlanner, SlowlyVaryingLimit) {
   expect_time_optimal("slowly varying limit", {seg}, 0.99);
 }
 
+// Gentler still and longer: 250 down to 150 mm/s over 400 mm and back up, in 0.5 mm intervals.
+// Every anchor is at zero acceleration, so the plan follows such a slope in steps; how far that
+// is from the bound is reported. Close anchors descend more slowly than far ones, and 22 of
+// its re-plans used to be refused where a new plan came out slower than the old at the origin.
+TEST(LookaheadPlanner, LongGentleRampLimit) {
+  PathSegment seg{900.0, 250.0, {}, 0.0};
+  for (int k = 1; k <= 1800; ++k) {
+    const double s = 0.5 * k;
+    seg.limits.push_back({s, s < 50 ? 250.0 : s < 450 ? 250.0 - 0.25 * (s - 50) : 150.0 + 0.25 * (s - 450)});
+  }
+  expect_time_optimal("long gentle ramp limit", {seg}, 0.99);
+}
+
 // Found by recording the calls PathPlanner made in the 1M-line CAM benchmark up to its first
 // failed re-plan (301 s of plan time, 4.1 m along the path): a short move into an exact stop,
 // re-planned while it ramps up, is cut at its peak, and from there only the ramp down to the
