@@ -316,31 +316,42 @@ TEST(LookaheadPlanner, RandomPathsNeverBreakALimit) {
   }
 }
 
+// `count` operator actions at random times up to gap_s apart: override changes between 0 and
+// 200 % (now and then 0), and holds with their resumes up to hold_s later; then back to 100 %.
+// Each action the planner refuses counts in `refused`.
+std::vector<std::pair<double, Event>> random_actions(std::mt19937& rng, int count, double gap_s, double hold_s,
+                                                     int& refused) {
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  std::vector<std::pair<double, Event>> events;
+  double t = 0.0;
+  for (int e = 0; e < count; ++e) {
+    t += gap_s * u(rng);
+    if (u(rng) < 0.7) {
+      const double factor = u(rng) < 0.1 ? 0.0 : 2.0 * u(rng);
+      events.push_back({t, [factor, &refused](LookaheadPlanner& p, double now) { refused += !p.set_override(factor, now); }});
+    } else {
+      events.push_back({t, [&refused](LookaheadPlanner& p, double now) { refused += !p.hold(now); }});
+      t += hold_s * u(rng);
+      events.push_back({t, [&refused](LookaheadPlanner& p, double now) { refused += !p.resume(now); }});
+    }
+  }
+  events.push_back({t + 0.01, [&refused](LookaheadPlanner& p, double now) { refused += !p.set_override(1.0, now); }});
+  return events;
+}
+
 // Operator actions at random times on random paths: override changes between 0 and 200 %, and
 // holds with their resumes. The path limits that do not scale with the override hold
-// throughout, and the path is completed.
+// throughout, the path is completed, and no action is refused.
 TEST(LookaheadPlanner, RandomOperatorActionsNeverBreakALimit) {
   std::mt19937 rng(123);
-  std::uniform_real_distribution<double> u(0.0, 1.0);
   for (int trial = 0; trial < 20; ++trial) {
     const std::vector<PathSegment> segs = random_path(rng);
-    std::vector<std::pair<double, Event>> events;
-    double t = 0.0;
-    for (int e = 0; e < 6; ++e) {
-      t += 0.3 * u(rng);
-      if (u(rng) < 0.7) {
-        const double factor = u(rng) < 0.1 ? 0.0 : 2.0 * u(rng);
-        events.push_back({t, [factor](LookaheadPlanner& p, double now) { p.set_override(factor, now); }});
-      } else {
-        events.push_back({t, [](LookaheadPlanner& p, double now) { p.hold(now); }});
-        t += 0.2 * u(rng);
-        events.push_back({t, [](LookaheadPlanner& p, double now) { p.resume(now); }});
-      }
-    }
-    events.push_back({t + 0.01, [](LookaheadPlanner& p, double now) { p.set_override(1.0, now); }});
+    int refused = 0;
+    const std::vector<std::pair<double, Event>> events = random_actions(rng, 6, 0.3, 0.2, refused);
     const StreamedRun run = stream(segs, events);
     const Limits lim = read_limits(segs, 2.0, limits.v_max);
     expect_reaches_end_at_rest(run, lim);
+    EXPECT_EQ(refused, 0);
     check_motion(run, lim);
     if (HasFailure()) {
       ADD_FAILURE() << "trial " << trial;
@@ -510,24 +521,7 @@ TEST(LookaheadPlanner, LongStreamsFarAlongThePathNeverFailAReplan) {
     const LookaheadLimits lim{50.0 + 350.0 * u(rng), 500.0 + 4500.0 * u(rng), 1e4 + 2e5 * u(rng)};
     const std::vector<PathSegment> segs = random_long_path(rng, 300, lim.v_max);
     int refused_actions = 0;
-    std::vector<std::pair<double, Event>> events;
-    double t = 0.0;
-    for (int e = 0; e < 12; ++e) {
-      t += 0.5 * u(rng);
-      if (u(rng) < 0.7) {
-        const double factor = u(rng) < 0.1 ? 0.0 : 2.0 * u(rng);
-        events.push_back({t, [factor, &refused_actions](LookaheadPlanner& p, double now) {
-                            refused_actions += !p.set_override(factor, now);
-                          }});
-      } else {
-        events.push_back({t, [&refused_actions](LookaheadPlanner& p, double now) { refused_actions += !p.hold(now); }});
-        t += 0.3 * u(rng);
-        events.push_back({t, [&refused_actions](LookaheadPlanner& p, double now) { refused_actions += !p.resume(now); }});
-      }
-    }
-    events.push_back({t + 0.01, [&refused_actions](LookaheadPlanner& p, double now) {
-                        refused_actions += !p.set_override(1.0, now);
-                      }});
+    const std::vector<std::pair<double, Event>> events = random_actions(rng, 12, 0.5, 0.3, refused_actions);
     const Limits hard = read_limits(segs, 2.0, lim.v_max, s_start);
     // Every 50th plan is checked whole, from its running piece to its stop.
     const PlanCheck check_plan = [&](const LookaheadPlanner& planner, double) {
