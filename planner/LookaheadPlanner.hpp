@@ -16,11 +16,13 @@
 // does, every few milliseconds); a planner that is no longer called stops at its horizon.
 //
 // Not optimal where the limit falls or rises slowly over a long stretch: every anchor is a
-// point of zero acceleration, so such a slope is followed in steps, below the limit.
+// point of zero acceleration, so such a slope is followed in steps, below the limit (1.009 of
+// the acceleration-limited lower bound on a 0.25 (mm/s)/mm ramp over 400 mm, in the tests).
 //
 // Re-planning (new segments, override, hold, abort) starts where the piece that runs at `now`
 // next comes to zero acceleration, or, for operator actions, right away by releasing the
-// current acceleration with one jerk phase.
+// current acceleration with one jerk phase. Where the new plan cannot start there (its limit
+// at that point is below the old plan's speed), more of the old plan is kept, up to its stop.
 
 #include <cstddef>
 #include <vector>
