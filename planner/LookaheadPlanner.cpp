@@ -191,8 +191,12 @@ bool LookaheadPlanner::plan_from(const Origin& o, Goal goal, SpeedPlan& out) {
     out.push_back({o.t, o.s, stop});
     return true;
   }
-  if (plan_window(o, out).ok) return true;
+  const WindowResult first = plan_window(o, out);
+  if (first.ok) return true;
   out.clear();
+  // Above its limit by a rounding only: the old plan already slows at that limit from here,
+  // and the caller's next cut keeps it (see plan_window); no other plan would start faster.
+  if (!exceeds(o.v, first.max_start_speed)) return false;
   if (warm_start_) {
     // An anchor of the last plan can pin the plan at zero acceleration where the new one
     // must not be; refine from scratch.

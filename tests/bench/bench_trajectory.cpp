@@ -1,7 +1,8 @@
 // Planning throughput of the program path (interpreter -> curves and tables -> segment limits ->
 // lookahead -> published pieces), in blocks per second, on a 1M-line CAM file (short G1, G3 arcs,
 // some G6.2) and on a file of G06.2 curves; with the process's peak memory, which must not grow with
-// the program. Programs are made on demand by streambufs, so no file is stored.
+// the program (the process's: run one benchmark per process, --benchmark_filter, for its own).
+// Programs are made on demand by streambufs, so no file is stored. A failed re-plan is a bug.
 #include <benchmark/benchmark.h>
 #include <sys/resource.h>
 
@@ -91,6 +92,7 @@ void plan_program(benchmark::State& state, long size) {
     blocks += source.blocks();
     state.counters["motion_s"] = planner.published_until();
     state.counters["segments"] = static_cast<double>(planner.stats().segments);
+    state.counters["replans"] = static_cast<double>(planner.stats().replans);
     state.counters["failed_replans"] = static_cast<double>(planner.stats().failed_replans);
   }
   state.counters["blocks_per_s"] = benchmark::Counter(static_cast<double>(blocks), benchmark::Counter::kIsRate);
