@@ -88,6 +88,7 @@ bool LookaheadPlanner::set_override(double factor, double now) {
   if (!(factor >= 0.0 && factor <= 2.0)) throw std::invalid_argument("feed override must be within 0..2");
   // While changing, what ran under the old factor may still run until it has slowed down.
   relaxed_override_ = std::max(override_, factor);
+  previous_override_ = override_;
   override_ = factor;
   bool ok = true;
   if (!holding_) ok = replan(now, moving_goal(), right_away_, 3);
@@ -113,6 +114,19 @@ bool LookaheadPlanner::abort(double now) {
 }
 
 bool LookaheadPlanner::replan(double now, Goal goal, const Cut* cuts, int cut_count) {
+  if (try_replan(now, goal, cuts, cut_count)) return true;
+  if (goal != Goal::stop || previous_override_ <= relaxed_override_) return false;
+  // A stop only slows down from the plan it leaves, and that plan may still be slowing from
+  // the factor before the last change (to a lower one, or to 0): such a stop is held to the
+  // feed at that factor, as the motion it leaves is. Only when it does not fit the current one.
+  const double relaxed = relaxed_override_;
+  relaxed_override_ = previous_override_;
+  const bool ok = try_replan(now, goal, cuts, cut_count);
+  relaxed_override_ = relaxed;
+  return ok;
+}
+
+bool LookaheadPlanner::try_replan(double now, Goal goal, const Cut* cuts, int cut_count) {
   // The piece running at `now`; if none runs, the machine is at rest where the plan ended.
   std::size_t p = plan_.size();
   if (!plan_.empty() && now < plan_.back().t_end()) {
@@ -145,16 +159,22 @@ bool LookaheadPlanner::replan(double now, Goal goal, const Cut* cuts, int cut_co
     for (PlannedPiece& q : fresh) plan_.push_back(q);
     return true;
   }
-  // Refinement can pin the new plan at zero acceleration where the old one passed with some:
-  // keep a few more of the old pieces (which fit) and plan on from the end of one of them.
-  if (goal == Goal::follow)
-    for (std::size_t keep = p + 1; keep < plan_.size() && keep <= p + 8; ++keep) {
+  // Refinement can pin the new plan at zero acceleration where the old one passed with some
+  // (along a slowly falling limit, closer anchors descend more slowly than the old plan did,
+  // and the new plan's limit at the origin comes out below the speed there): keep more of the
+  // old pieces (which fit) and plan on from the end of one of them. One by one, then doubling,
+  // up to the last, which ends at rest, from where a plan can always be made.
+  if (goal == Goal::follow && plan_.size() > p + 1)
+    for (std::size_t step = 1;; step = step < 8 ? step + 1 : 2 * step) {
+      const std::size_t keep = std::min(p + step, plan_.size() - 1);
       const PlannedPiece& last = plan_[keep];
       fresh.clear();
-      if (!plan_from({last.t_end(), last.s_end(), last.profile.end_speed()}, goal, fresh)) continue;
-      plan_.resize(keep + 1);
-      for (PlannedPiece& q : fresh) plan_.push_back(q);
-      return true;
+      if (plan_from({last.t_end(), last.s_end(), last.profile.end_speed()}, goal, fresh)) {
+        plan_.resize(keep + 1);
+        for (PlannedPiece& q : fresh) plan_.push_back(q);
+        return true;
+      }
+      if (keep == plan_.size() - 1) break;
     }
   return false;
 }
@@ -171,8 +191,12 @@ bool LookaheadPlanner::plan_from(const Origin& o, Goal goal, SpeedPlan& out) {
     out.push_back({o.t, o.s, stop});
     return true;
   }
-  if (plan_window(o, out).ok) return true;
+  const WindowResult first = plan_window(o, out);
+  if (first.ok) return true;
   out.clear();
+  // Above its limit by a rounding only: the old plan already slows at that limit from here,
+  // and the caller's next cut keeps it (see plan_window); no other plan would start faster.
+  if (!exceeds(o.v, first.max_start_speed)) return false;
   if (warm_start_) {
     // An anchor of the last plan can pin the plan at zero acceleration where the new one
     // must not be; refine from scratch.
@@ -293,7 +317,12 @@ LookaheadPlanner::WindowResult LookaheadPlanner::plan_window(const Origin& o, Sp
       back_[q] = q == 0 ? SCurveProfile::max_ramp_speed(back_[1], d, a_max, j_max)
                         : std::min(boundary_cap_[anchors_[q]], reach(back_[q + 1], d, a_max, j_max));
     }
-    if (exceeds(o.v, back_[0])) {
+    // Strictly: the origin's speed is the old plan's, and the first piece must ramp from it to
+    // the next anchor in what is left of the path. Above back_[0] by even a rounding, that ramp
+    // does not fit, and for a stop no end speed near the asked one does either (a ramp down
+    // from v0 is longest toward v0 / 3, not at 0). Such an origin is where the old plan was
+    // already slowing at the limit; the caller keeps more of the old plan instead.
+    if (o.v > back_[0]) {
       result.max_start_speed = back_[0];
       return result;
     }

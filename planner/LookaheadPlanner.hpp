@@ -16,11 +16,13 @@
 // does, every few milliseconds); a planner that is no longer called stops at its horizon.
 //
 // Not optimal where the limit falls or rises slowly over a long stretch: every anchor is a
-// point of zero acceleration, so such a slope is followed in steps, below the limit.
+// point of zero acceleration, so such a slope is followed in steps, below the limit (1.009 of
+// the acceleration-limited lower bound on a 0.25 (mm/s)/mm ramp over 400 mm, in the tests).
 //
 // Re-planning (new segments, override, hold, abort) starts where the piece that runs at `now`
 // next comes to zero acceleration, or, for operator actions, right away by releasing the
-// current acceleration with one jerk phase.
+// current acceleration with one jerk phase. Where the new plan cannot start there (its limit
+// at that point is below the old plan's speed), more of the old plan is kept, up to its stop.
 
 #include <cstddef>
 #include <vector>
@@ -87,6 +89,7 @@ class LookaheadPlanner {
   // An override of 0 is a stop that the next override change ends.
   Goal moving_goal() const { return override_ == 0.0 ? Goal::stop : Goal::follow; }
   bool replan(double now, Goal goal, const Cut* cuts, int cut_count);
+  bool try_replan(double now, Goal goal, const Cut* cuts, int cut_count);
   bool plan_from(const Origin& o, Goal goal, SpeedPlan& out);
   WindowResult plan_window(const Origin& o, SpeedPlan& out);
   bool plan_transition(const Origin& o, SpeedPlan& out);
@@ -99,6 +102,7 @@ class LookaheadPlanner {
   double rest_s_, rest_t_ = 0.0;  // where the machine is when the plan is empty
   double override_ = 1.0;
   double relaxed_override_ = 1.0;  // the larger of the old and new factor while one changes
+  double previous_override_ = 1.0;  // the factor before the last change
   bool holding_ = false;
 
   // Workspace of plan_window, kept to avoid reallocating on every re-plan.

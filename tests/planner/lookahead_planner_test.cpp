@@ -29,9 +29,9 @@ struct Limits {
   double end = 0.0;
 };
 
-Limits read_limits(const std::vector<PathSegment>& segments, double override, double v_machine) {
+Limits read_limits(const std::vector<PathSegment>& segments, double override, double v_machine, double s_start = 0.0) {
   Limits out;
-  double s = 0.0;
+  double s = s_start;
   for (const PathSegment& seg : segments) {
     const double feed = std::min(seg.feed * override, v_machine);
     if (seg.limits.empty()) {
@@ -92,16 +92,19 @@ struct StreamedRun {
 };
 
 using Event = std::function<void(LookaheadPlanner&, double now)>;
+using PlanCheck = std::function<void(const LookaheadPlanner&, double now)>;
 
+// The path starts at s_start; after_plan, if given, sees the planner after every re-plan.
 StreamedRun stream(const std::vector<PathSegment>& segments, const std::vector<std::pair<double, Event>>& events = {},
-           double dt = 0.004, LookaheadLimits lim = limits) {
-  LookaheadPlanner planner(lim);
+           double dt = 0.004, LookaheadLimits lim = limits, double s_start = 0.0, const PlanCheck& after_plan = {}) {
+  LookaheadPlanner planner(lim, s_start);
   StreamedRun run;
   std::size_t next = 0, next_event = 0;
   double now = 0.0;
   for (int step = 0; step < 2000000; ++step) {
     while (next < segments.size() && planner.wants_segments(now)) planner.append(segments[next++]);
     if (!planner.plan(now)) ++run.failed_plans;
+    if (after_plan) after_plan(planner, now);
     while (next_event < events.size() && events[next_event].first <= now) events[next_event++].second(planner, now);
     // After every re-plan the plan ends at rest at the end of the known path (or earlier, when
     // holding or aborting).
@@ -182,7 +185,11 @@ Measured check_motion(const StreamedRun& run, const Limits& lim, double t_from =
       const double t = time_at(p, lim.points[j].first);
       if (t < t_from) continue;
       const double v = p.at(t).v;
-      EXPECT_LE(v, lim.points[j].second + eps_v + 1e-6) << "junction at s = " << lim.points[j].first;
+      // The place of the junction is known to the rounding of path lengths there (far along
+      // the path, ~1e-10 mm): allow what the speed can change over a few of those.
+      const double s_j = lim.points[j].first, d = 4.0 * (std::nextafter(s_j, inf) - s_j);
+      const double eps_place = 2.0 * std::cbrt(l.j_max * d * d) + std::sqrt(2.0 * l.a_max * d);
+      EXPECT_LE(v, lim.points[j].second + eps_v + eps_place + 1e-6) << "junction at s = " << s_j;
       if (lim.points[j].second > 0) m.worst_speed_ratio = std::max(m.worst_speed_ratio, v / lim.points[j].second);
     }
   }
@@ -309,31 +316,42 @@ TEST(LookaheadPlanner, RandomPathsNeverBreakALimit) {
   }
 }
 
+// `count` operator actions at random times up to gap_s apart: override changes between 0 and
+// 200 % (now and then 0), and holds with their resumes up to hold_s later; then back to 100 %.
+// Each action the planner refuses counts in `refused`.
+std::vector<std::pair<double, Event>> random_actions(std::mt19937& rng, int count, double gap_s, double hold_s,
+                                                     int& refused) {
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  std::vector<std::pair<double, Event>> events;
+  double t = 0.0;
+  for (int e = 0; e < count; ++e) {
+    t += gap_s * u(rng);
+    if (u(rng) < 0.7) {
+      const double factor = u(rng) < 0.1 ? 0.0 : 2.0 * u(rng);
+      events.push_back({t, [factor, &refused](LookaheadPlanner& p, double now) { refused += !p.set_override(factor, now); }});
+    } else {
+      events.push_back({t, [&refused](LookaheadPlanner& p, double now) { refused += !p.hold(now); }});
+      t += hold_s * u(rng);
+      events.push_back({t, [&refused](LookaheadPlanner& p, double now) { refused += !p.resume(now); }});
+    }
+  }
+  events.push_back({t + 0.01, [&refused](LookaheadPlanner& p, double now) { refused += !p.set_override(1.0, now); }});
+  return events;
+}
+
 // Operator actions at random times on random paths: override changes between 0 and 200 %, and
 // holds with their resumes. The path limits that do not scale with the override hold
-// throughout, and the path is completed.
+// throughout, the path is completed, and no action is refused.
 TEST(LookaheadPlanner, RandomOperatorActionsNeverBreakALimit) {
   std::mt19937 rng(123);
-  std::uniform_real_distribution<double> u(0.0, 1.0);
   for (int trial = 0; trial < 20; ++trial) {
     const std::vector<PathSegment> segs = random_path(rng);
-    std::vector<std::pair<double, Event>> events;
-    double t = 0.0;
-    for (int e = 0; e < 6; ++e) {
-      t += 0.3 * u(rng);
-      if (u(rng) < 0.7) {
-        const double factor = u(rng) < 0.1 ? 0.0 : 2.0 * u(rng);
-        events.push_back({t, [factor](LookaheadPlanner& p, double now) { p.set_override(factor, now); }});
-      } else {
-        events.push_back({t, [](LookaheadPlanner& p, double now) { p.hold(now); }});
-        t += 0.2 * u(rng);
-        events.push_back({t, [](LookaheadPlanner& p, double now) { p.resume(now); }});
-      }
-    }
-    events.push_back({t + 0.01, [](LookaheadPlanner& p, double now) { p.set_override(1.0, now); }});
+    int refused = 0;
+    const std::vector<std::pair<double, Event>> events = random_actions(rng, 6, 0.3, 0.2, refused);
     const StreamedRun run = stream(segs, events);
     const Limits lim = read_limits(segs, 2.0, limits.v_max);
     expect_reaches_end_at_rest(run, lim);
+    EXPECT_EQ(refused, 0);
     check_motion(run, lim);
     if (HasFailure()) {
       ADD_FAILURE() << "trial " << trial;
@@ -430,6 +448,98 @@ TEST(LookaheadPlanner, SlowlyVaryingLimit) {
     seg.limits.push_back({s, s < 50 ? 250.0 : s < 250 ? 250.0 - (s - 50) : s < 300 ? 50.0 : 50.0 + 0.8 * (s - 300)});
   }
   expect_time_optimal("slowly varying limit", {seg}, 0.99);
+}
+
+// Gentler still and longer: 250 down to 150 mm/s over 400 mm and back up, in 0.5 mm intervals.
+// Every anchor is at zero acceleration, so the plan follows such a slope in steps; how far that
+// is from the bound is reported. Close anchors descend more slowly than far ones, and 22 of
+// its re-plans used to be refused where a new plan came out slower than the old at the origin.
+TEST(LookaheadPlanner, LongGentleRampLimit) {
+  PathSegment seg{900.0, 250.0, {}, 0.0};
+  for (int k = 1; k <= 1800; ++k) {
+    const double s = 0.5 * k;
+    seg.limits.push_back({s, s < 50 ? 250.0 : s < 450 ? 250.0 - 0.25 * (s - 50) : 150.0 + 0.25 * (s - 450)});
+  }
+  expect_time_optimal("long gentle ramp limit", {seg}, 0.99);
+}
+
+// Found by recording the calls PathPlanner made in the 1M-line CAM benchmark up to its first
+// failed re-plan (301 s of plan time, 4.1 m along the path): a short move into an exact stop,
+// re-planned while it ramps up, is cut at its peak, and from there only the ramp down to the
+// stop fits. What is left of the path is a difference of path lengths of some metres, which
+// rounds by ~1e-12 mm, more than the profile's rounding slack over a fraction of a millimetre.
+TEST(LookaheadPlanner, ReplanAtThePeakOfAShortMoveIntoAStopFarAlongThePath) {
+  const LookaheadLimits cam{250.0, 1500.0, 50000.0};  // the CAM benchmark's machine
+  for (int i = 0; i < 100; ++i) {
+    const double s_start = 4000.0 + 37.1 * i, length = 0.3 + 0.001 * (i % 97);
+    LookaheadPlanner planner(cam, s_start);
+    planner.append({length, 20.0, {}, 0.0});  // an exact stop at its end
+    planner.append({3.0, 20.0, {}, 0.0});
+    ASSERT_TRUE(planner.plan(0.0));
+    const SCurveProfile move = planner.pieces().front().profile;
+    ASSERT_LT(move.peak_speed(), 20.0);  // up to a peak below the feed and straight down
+    bool ok = false;
+    EXPECT_NO_THROW(ok = planner.plan(0.25 * move.duration())) << "s_start " << s_start << ", length " << length;
+    EXPECT_TRUE(ok) << "s_start " << s_start << ", length " << length;
+    // Still at rest at the stop.
+    bool stops = false;
+    for (const PlannedPiece& p : planner.pieces())
+      stops |= std::abs(p.s_end() - (s_start + length)) < 1e-9 && p.profile.end_speed() == 0.0;
+    EXPECT_TRUE(stops) << "s_start " << s_start << ", length " << length;
+    if (HasFailure()) return;
+  }
+}
+
+// Segments of 0.01 to 10 mm (log-uniform), feeds up to the machine's, junctions from exact
+// stops to unlimited, limits inside segments.
+std::vector<PathSegment> random_long_path(std::mt19937& rng, int count, double v_max) {
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  std::vector<PathSegment> segs;
+  for (int i = 0; i < count; ++i) {
+    PathSegment seg{std::pow(10.0, -2.0 + 3.0 * u(rng)), v_max * (0.05 + u(rng)), {}, v_max * 1.2 * u(rng)};
+    if (u(rng) < 0.15) seg.junction_v_max = 0.0;
+    if (u(rng) < 0.1) seg.junction_v_max = inf;
+    if (u(rng) < 0.4) {
+      const int parts = 1 + static_cast<int>(5 * u(rng));
+      for (int p = 1; p <= parts; ++p) seg.limits.push_back({seg.length * p / parts, v_max * (0.02 + u(rng))});
+    }
+    segs.push_back(seg);
+  }
+  return segs;
+}
+
+// Long streams far along the path (where path lengths keep fewer digits for a short stretch),
+// with random limits, segments and operator actions, re-planned every 4 ms: no re-plan or action
+// fails, every plan can stop within the known path (stream() counts it), the plans checked
+// keep every limit, and so does the motion that ran.
+TEST(LookaheadPlanner, LongStreamsFarAlongThePathNeverFailAReplan) {
+  std::mt19937 rng(2026);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  int replans = 0;
+  for (int trial = 0; trial < 10; ++trial) {
+    const double s_start = std::pow(10.0, 3.0 + 3.0 * u(rng));
+    const LookaheadLimits lim{50.0 + 350.0 * u(rng), 500.0 + 4500.0 * u(rng), 1e4 + 2e5 * u(rng)};
+    const std::vector<PathSegment> segs = random_long_path(rng, 300, lim.v_max);
+    int refused_actions = 0;
+    const std::vector<std::pair<double, Event>> events = random_actions(rng, 12, 0.5, 0.3, refused_actions);
+    const Limits hard = read_limits(segs, 2.0, lim.v_max, s_start);
+    // Every 50th plan is checked whole, from its running piece to its stop.
+    const PlanCheck check_plan = [&](const LookaheadPlanner& planner, double) {
+      if (++replans % 50 != 0 || planner.pieces().empty()) return;
+      StreamedRun plan;
+      plan.executed.assign(planner.pieces().begin(), planner.pieces().end());
+      check_motion(plan, hard, 0.0, lim);
+    };
+    const StreamedRun run = stream(segs, events, 0.004, lim, s_start, check_plan);
+    expect_reaches_end_at_rest(run, hard);
+    EXPECT_EQ(refused_actions, 0);
+    check_motion(run, hard, 0.0, lim);
+    if (HasFailure()) {
+      ADD_FAILURE() << "trial " << trial << ", s_start " << s_start;
+      return;
+    }
+  }
+  std::printf("%d re-plans\n", replans);
 }
 
 }  // namespace
