@@ -25,6 +25,7 @@ struct JointLimit {
   double max = INFINITY;
   double max_velocity = INFINITY;
   double max_accel = INFINITY;
+  double max_jerk = INFINITY;  // optional in machine files
 
   bool contains(double q) const { return q >= min && q <= max; }
 };

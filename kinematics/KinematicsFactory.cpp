@@ -55,6 +55,7 @@ std::unique_ptr<Kinematics> make_gantry(const std::filesystem::path& file, const
     if (!(limit.min < limit.max)) r.fail("max", "expected a value above min");
     limit.max_velocity = r.positive("max_velocity", "the speed limit (mm/s)");
     limit.max_accel = r.positive("max_accel", "the acceleration limit (mm/s^2)");
+    if (r.has("max_jerk")) limit.max_jerk = r.positive("max_jerk", "the jerk limit (mm/s^3)");
     for (const JointLimit& other : limits)
       if (other.name == limit.name) r.fail("name", "\"" + limit.name + "\" is used by another joint");
     limits.push_back(std::move(limit));

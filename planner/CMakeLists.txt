@@ -16,6 +16,7 @@ add_library(nurbsd_planner
   PathSpeedLimit.cpp
   LookaheadPlanner.cpp
   # Program path: limits per curve and junction, planning side, real-time side
+  AxisJerkLimit.cpp
   CurveSpeedLimit.cpp
   JunctionSpeedLimit.cpp
   MotionLimits.cpp

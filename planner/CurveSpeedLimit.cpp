@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 
+#include "planner/AxisJerkLimit.hpp"
 #include "planner/CentripetalLimit.hpp"
 #include "planner/ChordErrorLimit.hpp"
 
@@ -66,6 +67,7 @@ std::vector<SpeedLimitInterval> curve_speed_limits(const ArcLengthTable& table, 
       }
     }
     if (in.k_max > 0.0) {
+      v = std::min(v, axis_jerk_speed_limit(table.curve(), in, limits));
       v = std::min(v, chord.max_speed(in.k_max));
       v = std::min(v, a_n > 0.0 ? CentripetalLimit(a_n).max_speed(in.k_max) : 0.0);
       v = std::min(v, std::cbrt(limits.max_jerk_mm_s3 / (in.k_max * in.k_max)));

@@ -5,6 +5,7 @@
 //  - the centripetal limit sqrt(A_n/k), A_n the normal acceleration that leaves every axis within
 //    its own limit while the path also accelerates at its full rate along the tangent;
 //  - the jerk of turning at constant speed, v^3 k^2 <= J;
+//  - each axis's jerk with the path at its full jerk and acceleration (AxisJerkLimit);
 //  - each axis's velocity limit over the largest share of the tangent along that axis.
 
 #include <vector>

@@ -16,11 +16,15 @@ std::string check_limits(const MotionLimits& l) {
   static constexpr const char* names[] = {"X", "Y", "Z"};
   for (int i = 0; i < 3; ++i) {
     const AxisLimit& a = l.axes[static_cast<std::size_t>(i)];
-    if (!(a.max_velocity > 0.0) || !(a.max_accel > 0.0))
-      return fmt::format("axis {} limits must be > 0, got {} mm/s and {} mm/s^2", names[i], a.max_velocity, a.max_accel);
+    if (!(a.max_velocity > 0.0) || !(a.max_accel > 0.0) || !(a.max_jerk > 0.0))
+      return fmt::format("axis {} limits must be > 0, got {} mm/s, {} mm/s^2 and {} mm/s^3", names[i], a.max_velocity,
+                         a.max_accel, a.max_jerk);
     if (!(l.max_accel_mm_s2 < a.max_accel))
       return fmt::format("path acceleration {} mm/s^2 must be below axis {}'s {} mm/s^2 (curves need the rest)",
                          l.max_accel_mm_s2, names[i], a.max_accel);
+    if (!(l.max_jerk_mm_s3 < a.max_jerk))
+      return fmt::format("path jerk {} mm/s^3 must be below axis {}'s {} mm/s^3 (curves need the rest)",
+                         l.max_jerk_mm_s3, names[i], a.max_jerk);
   }
   return {};
 }

@@ -1,6 +1,6 @@
 #pragma once
 // The limits one planned path must keep: the machine's cycle and chord tolerance, the path's
-// speed, acceleration and jerk, and each machine axis's speed and acceleration (X, Y, Z in
+// speed, acceleration and jerk, and each machine axis's speed, acceleration and jerk (X, Y, Z in
 // machine coordinates; infinite for a machine whose Cartesian axes are not motors).
 
 #include <array>
@@ -12,6 +12,7 @@ namespace nurbsd::planner {
 struct AxisLimit {
   double max_velocity = std::numeric_limits<double>::infinity();  // mm/s
   double max_accel = std::numeric_limits<double>::infinity();     // mm/s^2
+  double max_jerk = std::numeric_limits<double>::infinity();      // mm/s^3
 };
 
 struct MotionLimits {
@@ -24,8 +25,8 @@ struct MotionLimits {
 };
 
 // Empty when usable, else what is wrong: every value finite and > 0 (axes may be infinite), and
-// the path acceleration below every axis's, so that tangential acceleration alone never breaks
-// an axis and some is left for curves.
+// the path acceleration and jerk below every axis's: on a line along an axis all of the path's
+// goes into that axis, and on a curve the axis needs some more for the turning (AxisJerkLimit).
 std::string check_limits(const MotionLimits& limits);
 
 }  // namespace nurbsd::planner

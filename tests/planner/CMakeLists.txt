@@ -13,6 +13,7 @@ add_executable(planner_tests
   test_path_planner_actions.cpp
   scurve_profile_test.cpp
   lookahead_planner_test.cpp
+  test_axis_jerk_limit.cpp
 )
 target_link_libraries(planner_tests PRIVATE nurbsd_planner GTest::gtest_main)
 gtest_discover_tests(planner_tests PROPERTIES LABELS unit)

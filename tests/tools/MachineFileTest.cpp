@@ -23,6 +23,8 @@ TEST(MachineFile, GantryHandsOutEverySection) {
   EXPECT_DOUBLE_EQ(m.limits.axes[1].max_velocity, 300.0);
   EXPECT_DOUBLE_EQ(m.limits.axes[2].max_velocity, 150.0);
   EXPECT_DOUBLE_EQ(m.limits.axes[2].max_accel, 2000.0);
+  EXPECT_DOUBLE_EQ(m.limits.axes[0].max_jerk, 100000.0);
+  EXPECT_DOUBLE_EQ(m.limits.axes[2].max_jerk, 80000.0);
   EXPECT_EQ(m.interpreter.work_offsets.at(54), Eigen::Vector3d(300, 300, -75));
   EXPECT_DOUBLE_EQ(m.interpreter.tool_lengths_mm.at(1), 50.0);
   // The G54 box X, Y -250..250 and Z -50..50 lies inside every motor's travel.
@@ -71,6 +73,21 @@ TEST(MachineFile, ErrorsNameFileLineAndKey) {
                R"(\[work_offsets\]\.G53: expected a work offset named G54 to G59)");
   expect_error(variant("max_accel_mm_s2 = 1500", "max_accel_mm_s2 = 2500"),
                R"(\[path\]: path acceleration 2500 mm/s\^2 must be below axis Z's 2000)");
+  expect_error(variant("max_jerk = 80000.0", "max_jerk = 40000.0"),
+               R"(\[path\]: path jerk 50000 mm/s\^3 must be below axis Z's 40000)");
+  expect_error(variant("max_jerk = 80000.0", "max_jerk = -1.0"),
+               R"(variant\.toml:\d+:\d+: \[\[joints\]\]\[3\]\.max_jerk: expected the jerk limit \(mm/s\^3\) greater than 0)");
+}
+
+TEST(MachineFile, AxisJerkIsOptional) {
+  // Without max_jerk on Y's motors only the path jerk bounds Y; X and Z keep theirs.
+  std::ifstream in(NURBSD_GANTRY_TOML);
+  std::string text((std::istreambuf_iterator<char>(in)), {});
+  for (int k = 0; k < 3; ++k) text.replace(text.find("max_jerk = 100000.0"), 19, k == 0 ? "max_jerk = 90000.0" : "");
+  const tools::MachineFile m = tools::load_machine_file(write_file(temp_dir("machine") / "no-y-jerk.toml", text));
+  EXPECT_DOUBLE_EQ(m.limits.axes[0].max_jerk, 90000.0);
+  EXPECT_TRUE(std::isinf(m.limits.axes[1].max_jerk));
+  EXPECT_DOUBLE_EQ(m.limits.axes[2].max_jerk, 80000.0);
 }
 
 TEST(NurbsPlanCli, BadProgramIsRefusedWithFileLineColumnAndNoCsv) {

@@ -63,8 +63,8 @@ void read_tools(const std::filesystem::path& file, const toml::table& root, Mach
   }
 }
 
-// A gantry's axis limits are its motors' (the slower of two on one axis); a robot's Cartesian
-// axes are no motors, so only the path limits bound them.
+// A gantry's axis limits are its motors' (the slower of two on one axis; jerk infinite unless
+// given); a robot's Cartesian axes are no motors, so only the path limits bound them.
 void read_axis_limits(MachineFile& m) {
   const auto* gantry = dynamic_cast<const kin::GantryXyz*>(m.kinematics.kinematics.get());
   if (!gantry) return;
@@ -73,6 +73,7 @@ void read_axis_limits(MachineFile& m) {
     planner::AxisLimit& axis = m.limits.axes[static_cast<std::size_t>(gantry->motors()[i].axis)];
     axis.max_velocity = std::min(axis.max_velocity, joints[i].max_velocity);
     axis.max_accel = std::min(axis.max_accel, joints[i].max_accel);
+    axis.max_jerk = std::min(axis.max_jerk, joints[i].max_jerk);
   }
 }
 

@@ -1,6 +1,6 @@
 #pragma once
 // A machine file (machines/NAME.toml) read once and handed out by section: the planner's limits
-// ([cycle], [path], and each axis's speed and acceleration from [[joints]]), the interpreter's
+// ([cycle], [path], and each axis's speed, acceleration and jerk from [[joints]]), the interpreter's
 // settings ([work_offsets], [tools], [path].start_mm) and the kinematics (kinematics factory).
 // Every error names the file, the line:column and key, and what was expected.
 
