@@ -1,5 +1,6 @@
 // nurbs-plan: plans a G-code program offline with the machine's limits and writes the setpoints
 // of every interpolation cycle (CSV), a summary (JSON) or a plot; --check only validates.
+// --hold-at, --resume-at, --override-at and --abort-at replay operator actions at plan times.
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
@@ -12,6 +13,7 @@
 
 #include "ChordErrorMeter.hpp"
 #include "MachineFile.hpp"
+#include "OperatorSchedule.hpp"
 #include "ProgressBar.hpp"
 #include "SetpointCsv.hpp"
 #include "interp/GcodeInterpreter.hpp"
@@ -28,7 +30,19 @@ struct Arguments {
   std::string program, machine, csv, plot;
   std::optional<double> cycle_hz, tolerance, max_feed, max_accel, max_jerk;
   bool json = false, check = false;
+  std::vector<double> hold_at, resume_at, abort_at;
+  std::vector<std::string> override_at;
 };
+
+tools::OperatorSchedule operator_schedule(const Arguments& a) {
+  std::vector<tools::OperatorAction> actions;
+  using Kind = tools::OperatorAction::Kind;
+  for (double t : a.hold_at) actions.push_back({Kind::hold, t, 1.0});
+  for (double t : a.resume_at) actions.push_back({Kind::resume, t, 1.0});
+  for (double t : a.abort_at) actions.push_back({Kind::abort, t, 1.0});
+  for (const std::string& o : a.override_at) actions.push_back(tools::parse_override_at(o));
+  return tools::OperatorSchedule(std::move(actions));
+}
 
 struct Summary {
   std::size_t blocks = 0, moves = 0, cycles = 0;
@@ -56,7 +70,7 @@ void apply_overrides(const Arguments& a, tools::MachineFile& m) {
 }
 
 // Plans the whole program, writing rows to csv (if any). Throws interp::ProgramError.
-Summary plan(const Arguments& a, const tools::MachineFile& m, std::ostream* csv) {
+Summary plan(const Arguments& a, const tools::MachineFile& m, tools::OperatorSchedule& actions, std::ostream* csv) {
   std::ifstream in(a.program);
   interp::GcodeInterpreter interpreter(in, a.program, m.interpreter);
   const Eigen::Vector3d start = interp::start_position(m.interpreter);
@@ -64,13 +78,23 @@ Summary plan(const Arguments& a, const tools::MachineFile& m, std::ostream* csv)
   planner::PathPlannerOptions options;
   options.limits = m.limits;
   planner::Trajectory trajectory(source, options, start);
+  std::vector<std::string> refused;
   std::optional<tools::SetpointCsv> rows;
   if (csv) rows.emplace(*csv, m.kinematics), rows->write_header();
   tools::ChordErrorMeter meter;
   tools::ProgressBar progress(fs::file_size(a.program));
   Summary s;
   planner::PathSetpoint sp;
-  while (trajectory.next(sp)) {
+  while (true) {
+    actions.apply_due(trajectory, refused);
+    // Held with nothing left to let it go on: the machine stands there, and so ends the CSV.
+    if (actions.done() && trajectory.standing()) {
+      std::cerr << fmt::format("nurbs-plan: note: the machine stands held at t = {:.3f} s and no action follows: "
+                               "the setpoints end there\n", trajectory.time());
+      s.duration = trajectory.time();
+      break;
+    }
+    if (!trajectory.next(sp)) break;
     ++s.cycles;
     if (rows) {
       try {
@@ -86,6 +110,8 @@ Summary plan(const Arguments& a, const tools::MachineFile& m, std::ostream* csv)
     if (sp.last) s.duration = sp.t;
   }
   progress.finish();
+  for (const std::string& r : refused) std::cerr << "nurbs-plan: warning: " << r << '\n';
+  if (!actions.done()) std::cerr << "nurbs-plan: warning: the program ended before some operator actions were due\n";
   s.blocks = source.blocks();
   s.moves = source.moves();
   s.length = trajectory.planner().stats().path_length_mm;
@@ -100,6 +126,7 @@ Summary plan(const Arguments& a, const tools::MachineFile& m, std::ostream* csv)
 int run(const Arguments& a) {
   tools::MachineFile machine = tools::load_machine_file(a.machine);
   apply_overrides(a, machine);
+  tools::OperatorSchedule actions = operator_schedule(a);
   std::ifstream in(a.program);
   if (!in) {
     std::cerr << a.program << ": error: cannot open the program\n";
@@ -129,7 +156,7 @@ int run(const Arguments& a) {
   }
   Summary s;
   try {
-    s = plan(a, machine, csv ? &*csv : nullptr);
+    s = plan(a, machine, actions, csv ? &*csv : nullptr);
   } catch (...) {
     if (csv) csv->close(), fs::remove(partial);
     throw;
@@ -179,6 +206,10 @@ int main(int argc, char** argv) {
   app.add_flag("--json", a.json, "print a JSON summary on stdout");
   app.add_flag("--check", a.check, "only validate the program");
   app.add_option("--plot", a.plot, "draw the path and the speed over time (PNG)");
+  app.add_option("--hold-at", a.hold_at, "feed hold at plan time T s (repeatable)");
+  app.add_option("--resume-at", a.resume_at, "resume after a hold at plan time T s (repeatable)");
+  app.add_option("--override-at", a.override_at, "feed override F (0..2) from plan time T s, as T:F (repeatable)");
+  app.add_option("--abort-at", a.abort_at, "stop along the path as fast as the limits allow at T s, and end");
   CLI11_PARSE(app, argc, argv);
   try {
     return run(a);
