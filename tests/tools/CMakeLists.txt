@@ -40,6 +40,6 @@ function(nurbs_plan_test target label)
   gtest_discover_tests(${target} PROPERTIES LABELS ${label})
 endfunction()
 
-nurbs_plan_test(nurbs_plan_tests unit NurbsPlanLimitsTest.cpp MachineFileTest.cpp)
+nurbs_plan_test(nurbs_plan_tests unit NurbsPlanLimitsTest.cpp NurbsPlanActionsTest.cpp MachineFileTest.cpp)
 # The LinuxCNC example programs, read in place; geomdl (in the venv) as the independent evaluator.
 nurbs_plan_test(nurbs_plan_corpus_tests corpus NurbsPlanCorpusTest.cpp)

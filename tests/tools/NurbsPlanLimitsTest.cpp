@@ -1,14 +1,16 @@
 // nurbs-plan's setpoints measured from its CSV by finite differences, against the machine's
 // limits and the exact geometry, on the paper's circle (G06.2), a square with G64 P0.05 corners,
-// a 0.01 mm polyline circle and a G1/G2/G3/G06.2 mix. The lower bound on the time is computed
-// here: forward and backward passes on a fine grid with the same speed and acceleration limits,
-// jerk ignored.
+// a 0.01 mm polyline circle and a G1/G2/G3/G06.2 mix; each on the shipped gantry and on one whose
+// axes' jerk binds. The lower bound on the time is computed here: forward and backward passes on
+// a fine grid with the same speed and acceleration limits (ExactPathBuilder), jerk ignored.
 
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
 #include <sstream>
 
+#include "ExactPathBuilder.hpp"
 #include "MachineFile.hpp"
 #include "RunNurbsPlan.hpp"
 #include "SetpointTrace.hpp"
@@ -18,149 +20,115 @@ namespace {
 
 using Eigen::Vector3d;
 
-const tools::MachineFile machine = tools::load_machine_file(NURBSD_GANTRY_TOML);
-const planner::MotionLimits& lim = machine.limits;
-constexpr double ds = 0.002;  // mm, spacing of the exact path's samples
+// Cycles of the per-axis jerk's third differences (SetpointTrace's axis_jerk_over says why).
+constexpr int jerk_cycles = 4;
 
-// The speed limits as the issue states them, written out here again from the formulas.
-double line_cap(const Vector3d& dir, double feed) {
-  double v = std::min(feed, lim.max_feed_mm_s);
-  for (int i = 0; i < 3; ++i)
-    if (std::abs(dir[i]) > 0) v = std::min(v, lim.axes[static_cast<std::size_t>(i)].max_velocity / std::abs(dir[i]));
-  return v;
+struct Machine {
+  std::string toml;
+  tools::MachineFile file;
+  const planner::MotionLimits& lim() const { return file.limits; }
+};
+
+Machine load(const std::string& toml) { return {toml, tools::load_machine_file(toml)}; }
+
+// The gantry with every axis's jerk 10 % above the path's 50000 mm/s^3: the turning terms then
+// take the speed down on the mix's 20 mm arc and the 50 mm polyline circle at full feed.
+const Machine& jerk_bound() {
+  static const Machine m = [] {
+    std::ifstream in(NURBSD_GANTRY_TOML);
+    std::string text((std::istreambuf_iterator<char>(in)), {});
+    for (const std::string from : {"max_jerk = 100000.0", "max_jerk = 80000.0"})
+      for (std::size_t at; (at = text.find(from)) != std::string::npos;) text.replace(at, from.size(), "max_jerk = 55000.0");
+    return load(write_file(temp_dir("limits") / "gantry-axis-jerk.toml", text));
+  }();
+  return m;
 }
 
-// A plane curve in XY of curvature k with unit tangent dir.
-double curve_cap(double k, const Vector3d& dir, double feed) {
-  double v = line_cap(dir, feed);
-  if (k <= 0) return v;
-  const double d = lim.tolerance_mm, T = lim.cycle_s, a = lim.max_accel_mm_s2;
-  v = std::min(v, std::min(M_PI / k, 2 * std::sqrt(d * (2 / k - d))) / T);
-  // Normal acceleration: what X and Y leave next to full tangential acceleration.
-  const double ax = std::min(lim.axes[0].max_accel, lim.axes[1].max_accel);
-  v = std::min(v, std::sqrt(std::min(a, std::sqrt(ax * ax - a * a)) / k));
-  return std::min(v, std::cbrt(lim.max_jerk_mm_s3 / (k * k)));
-}
-
-// The corner rule of JunctionSpeedLimit (the planner's velocity limit at a kink).
-double corner_cap(const Vector3d& t_in, const Vector3d& t_out, double shorter) {
-  const Vector3d turn = t_out - t_in;
-  if (turn.norm() < 1e-7) return 1e300;
-  const double T = lim.cycle_s;
-  double v = 2 * lim.tolerance_mm / (T * 0.5 * turn.norm());
-  if (shorter >= lim.max_feed_mm_s * T) v = std::min(v, lim.max_jerk_mm_s3 * T * T / turn.norm());
-  for (std::size_t i = 0; i < 3; ++i)
-    if (std::abs(turn[i]) > 1e-15)
-      v = std::min({v, lim.axes[i].max_accel * T / std::abs(turn[i]), std::sqrt(lim.axes[i].max_accel * shorter / std::abs(turn[i]))});
-  return v < lim.max_accel_mm_s2 * T ? 0.0 : v;
-}
-
-void add_line(ExactPath& path, const Vector3d& a, const Vector3d& b, double feed) {
-  const Vector3d dir = (b - a).normalized();
-  const int n = std::max(1, static_cast<int>(std::ceil((b - a).norm() / ds)));
-  for (int i = path.points.empty() ? 0 : 1; i <= n; ++i) path.add(a + (b - a) * (double(i) / n), line_cap(dir, feed));
-}
-
-// Arc in XY about centre from angle phi0 to phi1 (signed sweep).
-void add_arc(ExactPath& path, const Vector3d& centre, double r, double phi0, double phi1, double feed) {
-  const int n = std::max(1, static_cast<int>(std::ceil(std::abs(phi1 - phi0) * r / ds)));
-  const double sense = phi1 > phi0 ? 1.0 : -1.0;
-  for (int i = path.points.empty() ? 0 : 1; i <= n; ++i) {
-    const double phi = phi0 + (phi1 - phi0) * i / n;
-    const Vector3d dir = sense * Vector3d(-std::sin(phi), std::cos(phi), 0);
-    path.add(centre + r * Vector3d(std::cos(phi), std::sin(phi), 0), curve_cap(1 / r, dir, feed));
-  }
-}
-
-// Cubic Bezier (a clamped non-rational cubic NURBS with one span), sampled by Bernstein form.
-void add_bezier(ExactPath& path, const std::array<Vector3d, 4>& P, double feed) {
-  auto at = [&](double u, int order) {
-    const double v = 1 - u;
-    if (order == 0) return Vector3d(v * v * v * P[0] + 3 * u * v * v * P[1] + 3 * u * u * v * P[2] + u * u * u * P[3]);
-    if (order == 1) return Vector3d(3 * (v * v * (P[1] - P[0]) + 2 * u * v * (P[2] - P[1]) + u * u * (P[3] - P[2])));
-    return Vector3d(6 * (v * (P[2] - 2 * P[1] + P[0]) + u * (P[3] - 2 * P[2] + P[1])));
-  };
-  const double polygon = (P[1] - P[0]).norm() + (P[2] - P[1]).norm() + (P[3] - P[2]).norm();
-  const int n = static_cast<int>(std::ceil(polygon / ds));
-  for (int i = 1; i <= n; ++i) {
-    const double u = double(i) / n;
-    const Vector3d d1 = at(u, 1), d2 = at(u, 2);
-    const double k = d1.cross(d2).norm() / std::pow(d1.norm(), 3);
-    path.add(at(u, 0), curve_cap(k, d1.normalized(), feed));
-  }
+const Machine& gantry() {
+  static const Machine m = load(NURBSD_GANTRY_TOML);
+  return m;
 }
 
 struct Outcome {
   Peaks peaks;
+  Vector3d axis_jerk = Vector3d::Zero();  // over jerk_cycles
   Projection proj;
   double duration = 0, lower_bound = 0;
 };
 
-Outcome plan_and_measure(const std::string& name, const std::string& program, const ExactPath& exact) {
+Outcome plan_and_measure(const std::string& name, const Machine& m, const std::string& program, const ExactPath& exact) {
   const auto dir = temp_dir("limits");
   const std::string ngc = write_file(dir / (name + ".ngc"), program);
   const std::string csv = (dir / (name + ".csv")).string();
-  const RunResult r = run_nurbs_plan(ngc + " --machine " + NURBSD_GANTRY_TOML + " --csv " + csv);
+  const RunResult r = run_nurbs_plan(ngc + " --machine " + m.toml + " --csv " + csv);
   EXPECT_EQ(r.status, 0) << r.out;
   const Trace tr = read_trace(csv);
   EXPECT_EQ(tr.header.rfind("t,x,y,z,feed,line", 0), 0u) << tr.header;
   Outcome o;
-  const Vector3d start = machine.interpreter.start_mm;
+  const planner::MotionLimits& lim = m.lim();
+  const Vector3d start = m.file.interpreter.start_mm;
   o.proj = project(tr, start, exact, lim.max_feed_mm_s * lim.cycle_s);
   o.peaks = measure(tr, start, o.proj.s, lim.cycle_s);
+  o.axis_jerk = axis_jerk_over(tr, start, jerk_cycles, lim.cycle_s);
   o.duration = tr.t.back();
   o.lower_bound = lower_bound_time(exact, lim.max_accel_mm_s2);
-  std::printf("[ %s ] %zu setpoints; peak speed %.6f mm/s, accel %.3f mm/s^2, jerk %.1f mm/s^3 along the path;\n"
-              "  per axis X Y Z: speed %.3f %.3f %.3f, accel %.3f %.3f %.3f, jerk %.0f %.0f %.0f;\n"
+  std::printf("[ %s on %s ] %zu setpoints; peak speed %.6f mm/s, accel %.3f mm/s^2, jerk %.1f mm/s^3 along the path;\n"
+              "  per axis X Y Z: speed %.3f %.3f %.3f, accel %.3f %.3f %.3f, jerk %.0f %.0f %.0f (over %d cycles; "
+              "one cycle %.0f %.0f %.0f);\n"
               "  chord error %.3e mm, off path %.3e mm; time %.4f s / lower bound %.4f s = %.4f\n",
-              name.c_str(), tr.t.size(), o.peaks.speed, o.peaks.accel, o.peaks.jerk, o.peaks.axis_speed.x(),
-              o.peaks.axis_speed.y(), o.peaks.axis_speed.z(), o.peaks.axis_accel.x(), o.peaks.axis_accel.y(),
-              o.peaks.axis_accel.z(), o.peaks.axis_jerk.x(), o.peaks.axis_jerk.y(), o.peaks.axis_jerk.z(),
-              o.proj.chord_error, o.proj.off_path, o.duration, o.lower_bound, o.duration / o.lower_bound);
+              name.c_str(), m.file.path.filename().c_str(), tr.t.size(), o.peaks.speed, o.peaks.accel, o.peaks.jerk,
+              o.peaks.axis_speed.x(), o.peaks.axis_speed.y(), o.peaks.axis_speed.z(), o.peaks.axis_accel.x(),
+              o.peaks.axis_accel.y(), o.peaks.axis_accel.z(), o.axis_jerk.x(), o.axis_jerk.y(), o.axis_jerk.z(),
+              jerk_cycles, o.peaks.axis_jerk.x(), o.peaks.axis_jerk.y(), o.peaks.axis_jerk.z(), o.proj.chord_error,
+              o.proj.off_path, o.duration, o.lower_bound, o.duration / o.lower_bound);
   return o;
 }
 
 // Floating-point noise of finite differences of positions printed to 1e-9 mm, and of the arc
 // length found by projecting them onto the sampled exact path.
-void expect_within_limits(const Outcome& o, double feed) {
+void expect_within_limits(const Outcome& o, const planner::MotionLimits& lim, double feed) {
   EXPECT_LT(o.proj.off_path, 1e-6);
   EXPECT_LE(o.proj.chord_error, lim.tolerance_mm * (1 + 1e-9));
   EXPECT_LE(o.peaks.speed, std::min(feed, lim.max_feed_mm_s) * (1 + 1e-6));
   EXPECT_LE(o.peaks.accel, lim.max_accel_mm_s2 * (1 + 1e-3));
   EXPECT_LE(o.peaks.jerk, lim.max_jerk_mm_s3 * (1 + 1e-3));
   for (std::size_t i = 0; i < 3; ++i) {
-    EXPECT_LE(o.peaks.axis_speed[static_cast<int>(i)], lim.axes[i].max_velocity * (1 + 1e-6)) << "axis " << i;
-    EXPECT_LE(o.peaks.axis_accel[static_cast<int>(i)], lim.axes[i].max_accel * (1 + 1e-3)) << "axis " << i;
+    const auto k = static_cast<int>(i);
+    EXPECT_LE(o.peaks.axis_speed[k], lim.axes[i].max_velocity * (1 + 1e-6)) << "axis " << i;
+    EXPECT_LE(o.peaks.axis_accel[k], lim.axes[i].max_accel * (1 + 1e-3)) << "axis " << i;
+    EXPECT_LE(o.axis_jerk[k], lim.axes[i].max_jerk * (1 + 1e-3)) << "axis " << i;
   }
   EXPECT_LT(o.duration / o.lower_bound, 1.15);
 }
 
-TEST(NurbsPlanLimits, PaperCircleAsG06_2) {
-  const std::string program =
-      "G21 G90 G17 G64 G54\nG1 X200 Y0 F2400\n"
-      "G06.2 P3 K0 X200 Y0 Z0 R1\nK0 X200 Y200 R0.5\nK0 X-200 Y200 R0.5\nK0.25 X-200 Y0 R1\n"
-      "K0.5 X-200 Y-200 R0.5\nK0.5 X200 Y-200 R0.5\nK0.75 X200 Y0 R1\nK1\nK1\nK1\nM2\n";
+struct TestProgram {
+  std::string text;
   ExactPath exact;
-  add_line(exact, {0, 0, 0}, {200, 0, 0}, 40);
-  exact.limit_last(corner_cap({1, 0, 0}, {0, 1, 0}, 200));
-  add_arc(exact, {0, 0, 0}, 200, 0, 2 * M_PI, 40);
-  expect_within_limits(plan_and_measure("paper-circle", program, exact), 40);
+  double feed = 0;
+};
+
+TestProgram paper_circle(const planner::MotionLimits& lim) {
+  ExactPathBuilder b(lim);
+  b.line({0, 0, 0}, {200, 0, 0}, 40);
+  b.limit_last(b.corner_cap({1, 0, 0}, {0, 1, 0}, 200));
+  b.arc({0, 0, 0}, 200, 0, 2 * M_PI, 40);
+  return {"G21 G90 G17 G64 G54\nG1 X200 Y0 F2400\n"
+          "G06.2 P3 K0 X200 Y0 Z0 R1\nK0 X200 Y200 R0.5\nK0 X-200 Y200 R0.5\nK0.25 X-200 Y0 R1\n"
+          "K0.5 X-200 Y-200 R0.5\nK0.5 X200 Y-200 R0.5\nK0.75 X200 Y0 R1\nK1\nK1\nK1\nM2\n",
+          b.path(), 40};
 }
 
-TEST(NurbsPlanLimits, SquareWithG64Corners) {
-  const std::string program = "G21 G90 G17 G64 P0.05 G54\nG1 X100 F6000\nY100\nX0\nY0\nM2\n";
-  ExactPath exact;
+TestProgram square(const planner::MotionLimits& lim) {
+  ExactPathBuilder b(lim);
   const Vector3d c[] = {{0, 0, 0}, {100, 0, 0}, {100, 100, 0}, {0, 100, 0}, {0, 0, 0}};
   for (int i = 0; i < 4; ++i) {
-    add_line(exact, c[i], c[i + 1], 100);
-    if (i < 3) exact.limit_last(corner_cap((c[i + 1] - c[i]).normalized(), (c[i + 2] - c[i + 1]).normalized(), 100));
+    b.line(c[i], c[i + 1], 100);
+    if (i < 3) b.limit_last(b.corner_cap((c[i + 1] - c[i]).normalized(), (c[i + 2] - c[i + 1]).normalized(), 100));
   }
-  const Outcome o = plan_and_measure("square", program, exact);
-  expect_within_limits(o, 100);
-  EXPECT_LE(o.proj.chord_error, 0.05);  // no more than G64 P from the programmed corner
+  return {"G21 G90 G17 G64 P0.05 G54\nG1 X100 F6000\nY100\nX0\nY0\nM2\n", b.path(), 100};
 }
 
-TEST(NurbsPlanLimits, DensePolylineCircle) {
+TestProgram polyline_circle(const planner::MotionLimits& lim) {
   // Radius 50 mm through the start point, in chords of 0.01 mm, at full feed.
   const double r = 50;
   const int n = static_cast<int>(std::ceil(2 * M_PI * r / 0.01));
@@ -174,30 +142,66 @@ TEST(NurbsPlanLimits, DensePolylineCircle) {
     if (i > 0) program << "X" << std::fixed << v.back().x() << " Y" << v.back().y() << "\n";
   }
   program << "M2\n";
-  ExactPath exact;
+  ExactPathBuilder b(lim);
   for (int i = 0; i < n; ++i) {
-    add_line(exact, v[i], v[i + 1], 250);
-    if (i + 1 < n) exact.limit_last(corner_cap((v[i + 1] - v[i]).normalized(), (v[i + 2] - v[i + 1]).normalized(), (v[i + 1] - v[i]).norm()));
+    b.line(v[i], v[i + 1], 250);
+    if (i + 1 < n)
+      b.limit_last(b.corner_cap((v[i + 1] - v[i]).normalized(), (v[i + 2] - v[i + 1]).normalized(), (v[i + 1] - v[i]).norm()));
   }
-  expect_within_limits(plan_and_measure("polyline-circle", program.str(), exact), 250);
+  return {program.str(), b.path(), 250};
 }
 
-TEST(NurbsPlanLimits, LinesArcsAndNurbsMixed) {
+TestProgram mix(const planner::MotionLimits& lim) {
   // Tangent joins throughout but for the last corner: line, G3, cubic G06.2, line, G3, line, corner, line.
-  const std::string program =
-      "G21 G90 G17 G64 G54\nG1 X50 F6000\nG3 X100 Y50 I0 J50\n"
-      "G06.2 P4 K0 X100 Y50 Z0\nK0 X100 Y80\nK0 X80 Y110\nK0 X50 Y110\nK1\nK1\nK1\nK1\n"
-      "G1 X0\nG3 X-20 Y90 I0 J-20\nG1 Y0\nX0\nM2\n";
-  ExactPath exact;
-  add_line(exact, {0, 0, 0}, {50, 0, 0}, 100);
-  add_arc(exact, {50, 50, 0}, 50, -M_PI / 2, 0, 100);
-  add_bezier(exact, {Vector3d(100, 50, 0), Vector3d(100, 80, 0), Vector3d(80, 110, 0), Vector3d(50, 110, 0)}, 100);
-  add_line(exact, {50, 110, 0}, {0, 110, 0}, 100);
-  add_arc(exact, {0, 90, 0}, 20, M_PI / 2, M_PI, 100);
-  add_line(exact, {-20, 90, 0}, {-20, 0, 0}, 100);
-  exact.limit_last(corner_cap({0, -1, 0}, {1, 0, 0}, 20));
-  add_line(exact, {-20, 0, 0}, {0, 0, 0}, 100);
-  expect_within_limits(plan_and_measure("mix", program, exact), 100);
+  ExactPathBuilder b(lim);
+  b.line({0, 0, 0}, {50, 0, 0}, 100);
+  b.arc({50, 50, 0}, 50, -M_PI / 2, 0, 100);
+  b.bezier({Vector3d(100, 50, 0), Vector3d(100, 80, 0), Vector3d(80, 110, 0), Vector3d(50, 110, 0)}, 100);
+  b.line({50, 110, 0}, {0, 110, 0}, 100);
+  b.arc({0, 90, 0}, 20, M_PI / 2, M_PI, 100);
+  b.line({-20, 90, 0}, {-20, 0, 0}, 100);
+  b.limit_last(b.corner_cap({0, -1, 0}, {1, 0, 0}, 20));
+  b.line({-20, 0, 0}, {0, 0, 0}, 100);
+  return {"G21 G90 G17 G64 G54\nG1 X50 F6000\nG3 X100 Y50 I0 J50\n"
+          "G06.2 P4 K0 X100 Y50 Z0\nK0 X100 Y80\nK0 X80 Y110\nK0 X50 Y110\nK1\nK1\nK1\nK1\n"
+          "G1 X0\nG3 X-20 Y90 I0 J-20\nG1 Y0\nX0\nM2\n",
+          b.path(), 100};
+}
+
+Outcome check(const std::string& name, const Machine& m, TestProgram (*make)(const planner::MotionLimits&)) {
+  const TestProgram p = make(m.lim());
+  const Outcome o = plan_and_measure(name, m, p.text, p.exact);
+  expect_within_limits(o, m.lim(), p.feed);
+  return o;
+}
+
+TEST(NurbsPlanLimits, PaperCircleAsG06_2) { check("paper-circle", gantry(), paper_circle); }
+
+TEST(NurbsPlanLimits, SquareWithG64Corners) {
+  const Outcome o = check("square", gantry(), square);
+  EXPECT_LE(o.proj.chord_error, 0.05);  // no more than G64 P from the programmed corner
+}
+
+TEST(NurbsPlanLimits, DensePolylineCircle) { check("polyline-circle", gantry(), polyline_circle); }
+
+TEST(NurbsPlanLimits, LinesArcsAndNurbsMixed) { check("mix", gantry(), mix); }
+
+// The same programs where the axes' jerk binds: still within every axis's jerk, measured.
+TEST(NurbsPlanAxisJerk, PaperCircleAsG06_2) { check("paper-circle", jerk_bound(), paper_circle); }
+
+TEST(NurbsPlanAxisJerk, SquareWithG64Corners) { check("square", jerk_bound(), square); }
+
+TEST(NurbsPlanAxisJerk, DensePolylineCircleIsSlowedByTheAxesJerk) {
+  const Outcome o = check("polyline-circle", jerk_bound(), polyline_circle);
+  const Outcome free = plan_and_measure("polyline-circle", gantry(), polyline_circle(gantry().lim()).text,
+                                        polyline_circle(gantry().lim()).exact);
+  EXPECT_GT(o.duration, free.duration * 1.01);  // the limit took the speed down
+}
+
+TEST(NurbsPlanAxisJerk, LinesArcsAndNurbsMixedIsSlowedByTheAxesJerk) {
+  const Outcome o = check("mix", jerk_bound(), mix);
+  const Outcome free = plan_and_measure("mix", gantry(), mix(gantry().lim()).text, mix(gantry().lim()).exact);
+  EXPECT_GT(o.duration, free.duration * 1.005);
 }
 
 }  // namespace

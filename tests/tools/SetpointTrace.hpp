@@ -138,6 +138,24 @@ inline Peaks measure(const Trace& tr, const Eigen::Vector3d& start, const std::v
   return k;
 }
 
+// Per-axis jerk from third differences over m cycles, (p[i+3m] - 3 p[i+2m] + 3 p[i+m] - p[i]) / (m h)^3.
+// Why that is still a valid bound: it equals a weighted mean of the one-cycle third differences it
+// spans (weights >= 0 summing to 1: three boxes of m cycles convolved), and for a smooth motion
+// the third derivative at some point of the window, so it never reads above the true peak; a limit
+// it breaks is broken. What it gives up is a spike narrower than m cycles, which the drives' own
+// filtering smooths the same way; what it gains is rounding noise (and the kinks of a polyline's
+// vertices seen one cycle at a time) divided by m^3.
+inline Eigen::Vector3d axis_jerk_over(const Trace& tr, const Eigen::Vector3d& start, int m, double h) {
+  std::vector<Eigen::Vector3d> p{start};
+  p.insert(p.end(), tr.p.begin(), tr.p.end());
+  const std::size_t w = static_cast<std::size_t>(m);
+  const double scale = 1.0 / std::pow(m * h, 3);
+  Eigen::Vector3d peak = Eigen::Vector3d::Zero();
+  for (std::size_t i = 0; i + 3 * w < p.size(); ++i)
+    peak = peak.cwiseMax(((p[i + 3 * w] - 3 * p[i + 2 * w] + 3 * p[i + w] - p[i]) * scale).cwiseAbs());
+  return peak;
+}
+
 // Time-optimal time along the exact path with its speed caps (jerk ignored): forward and
 // backward passes with acceleration a, at rest at both ends.
 inline double lower_bound_time(const ExactPath& path, double a) {
