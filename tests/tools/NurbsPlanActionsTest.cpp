@@ -10,8 +10,8 @@
 
 #include "ExactPathBuilder.hpp"
 #include "MachineFile.hpp"
+#include "MeasuredRun.hpp"
 #include "RunNurbsPlan.hpp"
-#include "SetpointTrace.hpp"
 
 namespace nurbsd::test {
 namespace {
@@ -20,7 +20,6 @@ using Eigen::Vector3d;
 
 const tools::MachineFile machine = tools::load_machine_file(NURBSD_GANTRY_TOML);
 const planner::MotionLimits& lim = machine.limits;
-constexpr int jerk_cycles = 4;  // SetpointTrace's axis_jerk_over says why
 constexpr int nurbs_line = 4;   // the G06.2 block
 
 const std::string program =
@@ -38,12 +37,7 @@ ExactPath exact_path() {
   return b.path();
 }
 
-struct PlannedRun {
-  Trace trace;
-  Projection proj;
-  Peaks peaks;
-  Vector3d axis_jerk = Vector3d::Zero();
-  std::string out;
+struct PlannedRun : MeasuredRun {
   double speed_at(double t) const {  // along the path, from the cycle that ends at t
     for (std::size_t i = 0; i < trace.t.size(); ++i)
       if (trace.t[i] >= t - 1e-12) return (proj.s[i + 1] - proj.s[i]) / lim.cycle_s;
@@ -64,32 +58,13 @@ PlannedRun plan(const std::string& name, const std::string& actions) {
   const RunResult r = run_nurbs_plan(ngc + " --machine " NURBSD_GANTRY_TOML " --csv " + csv + " " + actions);
   EXPECT_EQ(r.status, 0) << r.out;
   PlannedRun run;
-  run.out = r.out;
-  run.trace = read_trace(csv);
-  const Vector3d start = machine.interpreter.start_mm;
-  run.proj = project(run.trace, start, exact, lim.max_feed_mm_s * lim.cycle_s);
-  run.peaks = measure(run.trace, start, run.proj.s, lim.cycle_s);
-  run.axis_jerk = axis_jerk_over(run.trace, start, jerk_cycles, lim.cycle_s);
+  static_cast<MeasuredRun&>(run) = measure_run(csv, machine.interpreter.start_mm, exact, lim);
   std::printf("[ %s %s ] %zu setpoints, %.4f s; peak speed %.4f mm/s, accel %.2f, jerk %.0f along the path; per axis "
               "accel %.1f %.1f, jerk %.0f %.0f; off path %.2e mm, chord error %.2e mm\n",
               name.c_str(), actions.c_str(), run.trace.t.size(), run.trace.t.back(), run.peaks.speed, run.peaks.accel,
               run.peaks.jerk, run.peaks.axis_accel.x(), run.peaks.axis_accel.y(), run.axis_jerk.x(), run.axis_jerk.y(),
               run.proj.off_path, run.proj.chord_error);
   return run;
-}
-
-void expect_within_limits(const PlannedRun& r, double v_max) {
-  EXPECT_LT(r.proj.off_path, 1e-6);  // on the programmed geometry, the stop included
-  EXPECT_LE(r.proj.chord_error, lim.tolerance_mm * (1 + 1e-9));
-  EXPECT_LE(r.peaks.speed, v_max * (1 + 1e-6));
-  EXPECT_LE(r.peaks.accel, lim.max_accel_mm_s2 * (1 + 1e-3));
-  EXPECT_LE(r.peaks.jerk, lim.max_jerk_mm_s3 * (1 + 1e-3));
-  for (std::size_t i = 0; i < 3; ++i) {
-    const auto k = static_cast<int>(i);
-    EXPECT_LE(r.peaks.axis_speed[k], lim.axes[i].max_velocity * (1 + 1e-6)) << "axis " << i;
-    EXPECT_LE(r.peaks.axis_accel[k], lim.axes[i].max_accel * (1 + 1e-3)) << "axis " << i;
-    EXPECT_LE(r.axis_jerk[k], lim.axes[i].max_jerk * (1 + 1e-3)) << "axis " << i;
-  }
 }
 
 std::string fmt_args(const char* option, double t) { return std::string(" ") + option + " " + std::to_string(t); }
@@ -120,7 +95,7 @@ double middle_of(int line) {
 TEST(NurbsPlanActions, HoldOnTheCurveRestsUntilResumeThenRunsToTheEnd) {
   const double hold = middle_of(nurbs_line), resume = hold + 1.0;
   const PlannedRun r = plan("hold", fmt_args("--hold-at", hold) + fmt_args("--resume-at", resume));
-  expect_within_limits(r, 100);
+  expect_within_limits(r, lim, 100);
   // Where the speed first reaches 0 after the hold, and where it leaves 0 again.
   std::size_t i = r.row_at(hold);
   const double v_hold = r.speed_at(hold);
@@ -147,7 +122,7 @@ TEST(NurbsPlanActions, HoldOnTheCurveRestsUntilResumeThenRunsToTheEnd) {
 TEST(NurbsPlanActions, OverrideHalfThenOneAndAHalfWhileMoving) {
   const double slow = 0.2, fast = middle_of(nurbs_line);
   const PlannedRun r = plan("override", "--override-at " + std::to_string(slow) + ":0.5 --override-at " + std::to_string(fast) + ":1.5");
-  expect_within_limits(r, 150);
+  expect_within_limits(r, lim, 150);
   // Settled at half feed well before the second change, above the feed after it.
   double slow_peak = 0, fast_peak = 0;
   for (std::size_t i = 0; i < r.trace.t.size(); ++i) {
@@ -166,7 +141,7 @@ TEST(NurbsPlanActions, AbortStopsOnThePathAsFastAsTheLimitsAllow) {
   const double abort = middle_of(nurbs_line + 8);  // the last line, G1 X0
   const double v0 = plain().speed_at(abort);
   const PlannedRun r = plan("abort", fmt_args("--abort-at", abort));
-  expect_within_limits(r, 100);
+  expect_within_limits(r, lim, 100);
   const std::size_t at = r.row_at(abort);
   const double distance = r.proj.s.back() - r.proj.s[at + 1], time = r.trace.t.back() - r.trace.t[at];
   const Stop stop = closed_form_stop(v0);

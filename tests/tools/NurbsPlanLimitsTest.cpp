@@ -12,16 +12,13 @@
 
 #include "ExactPathBuilder.hpp"
 #include "MachineFile.hpp"
+#include "MeasuredRun.hpp"
 #include "RunNurbsPlan.hpp"
-#include "SetpointTrace.hpp"
 
 namespace nurbsd::test {
 namespace {
 
 using Eigen::Vector3d;
-
-// Cycles of the per-axis jerk's third differences (SetpointTrace's axis_jerk_over says why).
-constexpr int jerk_cycles = 4;
 
 struct Machine {
   std::string toml;
@@ -49,10 +46,7 @@ const Machine& gantry() {
   return m;
 }
 
-struct Outcome {
-  Peaks peaks;
-  Vector3d axis_jerk = Vector3d::Zero();  // over jerk_cycles
-  Projection proj;
+struct Outcome : MeasuredRun {
   double duration = 0, lower_bound = 0;
 };
 
@@ -62,14 +56,11 @@ Outcome plan_and_measure(const std::string& name, const Machine& m, const std::s
   const std::string csv = (dir / (name + ".csv")).string();
   const RunResult r = run_nurbs_plan(ngc + " --machine " + m.toml + " --csv " + csv);
   EXPECT_EQ(r.status, 0) << r.out;
-  const Trace tr = read_trace(csv);
-  EXPECT_EQ(tr.header.rfind("t,x,y,z,feed,line", 0), 0u) << tr.header;
-  Outcome o;
   const planner::MotionLimits& lim = m.lim();
-  const Vector3d start = m.file.interpreter.start_mm;
-  o.proj = project(tr, start, exact, lim.max_feed_mm_s * lim.cycle_s);
-  o.peaks = measure(tr, start, o.proj.s, lim.cycle_s);
-  o.axis_jerk = axis_jerk_over(tr, start, jerk_cycles, lim.cycle_s);
+  Outcome o;
+  static_cast<MeasuredRun&>(o) = measure_run(csv, m.file.interpreter.start_mm, exact, lim);
+  const Trace& tr = o.trace;
+  EXPECT_EQ(tr.header.rfind("t,x,y,z,feed,line", 0), 0u) << tr.header;
   o.duration = tr.t.back();
   o.lower_bound = lower_bound_time(exact, lim.max_accel_mm_s2);
   std::printf("[ %s on %s ] %zu setpoints; peak speed %.6f mm/s, accel %.3f mm/s^2, jerk %.1f mm/s^3 along the path;\n"
@@ -84,20 +75,8 @@ Outcome plan_and_measure(const std::string& name, const Machine& m, const std::s
   return o;
 }
 
-// Floating-point noise of finite differences of positions printed to 1e-9 mm, and of the arc
-// length found by projecting them onto the sampled exact path.
 void expect_within_limits(const Outcome& o, const planner::MotionLimits& lim, double feed) {
-  EXPECT_LT(o.proj.off_path, 1e-6);
-  EXPECT_LE(o.proj.chord_error, lim.tolerance_mm * (1 + 1e-9));
-  EXPECT_LE(o.peaks.speed, std::min(feed, lim.max_feed_mm_s) * (1 + 1e-6));
-  EXPECT_LE(o.peaks.accel, lim.max_accel_mm_s2 * (1 + 1e-3));
-  EXPECT_LE(o.peaks.jerk, lim.max_jerk_mm_s3 * (1 + 1e-3));
-  for (std::size_t i = 0; i < 3; ++i) {
-    const auto k = static_cast<int>(i);
-    EXPECT_LE(o.peaks.axis_speed[k], lim.axes[i].max_velocity * (1 + 1e-6)) << "axis " << i;
-    EXPECT_LE(o.peaks.axis_accel[k], lim.axes[i].max_accel * (1 + 1e-3)) << "axis " << i;
-    EXPECT_LE(o.axis_jerk[k], lim.axes[i].max_jerk * (1 + 1e-3)) << "axis " << i;
-  }
+  expect_within_limits(static_cast<const MeasuredRun&>(o), lim, feed);
   EXPECT_LT(o.duration / o.lower_bound, 1.15);
 }
 
