@@ -32,8 +32,9 @@ class Trajectory {
 
   // Time of the last setpoint given (0 before the first).
   double time() const { return interpolator_.time(); }
-  // At rest by a hold or an override of 0, with nothing planned until an action lets it go on.
-  bool standing() const { return planner_.standing(); }
+  // The machine has come to rest by a hold or an override of 0 (the last setpoint given is at the
+  // end of the stop), and nothing is planned until an action lets it go on.
+  bool standing() const { return planner_.standing() && interpolator_.time() >= planner_.published_until(); }
   const PathPlanner& planner() const { return planner_; }
 
  private:

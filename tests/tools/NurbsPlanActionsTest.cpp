@@ -38,6 +38,7 @@ ExactPath exact_path() {
 }
 
 struct PlannedRun : MeasuredRun {
+  std::string out;  // what nurbs-plan printed
   double speed_at(double t) const {  // along the path, from the cycle that ends at t
     for (std::size_t i = 0; i < trace.t.size(); ++i)
       if (trace.t[i] >= t - 1e-12) return (proj.s[i + 1] - proj.s[i]) / lim.cycle_s;
@@ -59,6 +60,7 @@ PlannedRun plan(const std::string& name, const std::string& actions) {
   EXPECT_EQ(r.status, 0) << r.out;
   PlannedRun run;
   static_cast<MeasuredRun&>(run) = measure_run(csv, machine.interpreter.start_mm, exact, lim);
+  run.out = r.out;
   std::printf("[ %s %s ] %zu setpoints, %.4f s; peak speed %.4f mm/s, accel %.2f, jerk %.0f along the path; per axis "
               "accel %.1f %.1f, jerk %.0f %.0f; off path %.2e mm, chord error %.2e mm\n",
               name.c_str(), actions.c_str(), run.trace.t.size(), run.trace.t.back(), run.peaks.speed, run.peaks.accel,
@@ -117,6 +119,18 @@ TEST(NurbsPlanActions, HoldOnTheCurveRestsUntilResumeThenRunsToTheEnd) {
               r.trace.t.back(), lower, resume - hold, r.trace.t.back() / (lower + resume - hold), plain().trace.t.back(),
               lower, plain().trace.t.back() / lower);
   EXPECT_LT(r.trace.t.back() / (lower + resume - hold), 1.15);
+}
+
+TEST(NurbsPlanActions, HoldWithoutResumeEndsTheSetpointsAtRest) {
+  const double hold = middle_of(nurbs_line);
+  const PlannedRun r = plan("hold-only", fmt_args("--hold-at", hold));
+  expect_within_limits(r, lim, 100);
+  EXPECT_NE(r.out.find("stands held"), std::string::npos) << r.out;
+  // The stop is written to its end, at rest on the curve, and nothing after it.
+  EXPECT_NEAR(r.trace.t.back() - hold, closed_form_stop(r.speed_at(hold)).time, 2 * lim.cycle_s);
+  EXPECT_EQ(r.trace.feed.back(), 0.0);
+  EXPECT_GT(r.trace.feed[r.trace.feed.size() - 2], 0.0);
+  EXPECT_EQ(r.trace.line.back(), nurbs_line);
 }
 
 TEST(NurbsPlanActions, OverrideHalfThenOneAndAHalfWhileMoving) {
