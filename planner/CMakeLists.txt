@@ -37,6 +37,9 @@ target_sources(nurbsd_planner PRIVATE
 # Tool-frame interpolation (the paper's five modes) and the interpolating spline of KRL SPLINE blocks.
 target_sources(nurbsd_planner PRIVATE
   InterpolatingSpline.cpp
+  JointMove.cpp
+  PathRelativeOrientation.cpp
+  SetpointJoints.cpp
   OrientationSpeedLimit.cpp
   PoseInterpolator.cpp
   RotationalInterpolation.cpp
@@ -44,3 +47,6 @@ target_sources(nurbsd_planner PRIVATE
   TangentOrientation.cpp
   ZAxisOrientation.cpp
 )
+
+# Joint moves (KRL PTP) and the joints a setpoint asks for: kinematics sits below the planner.
+target_link_libraries(nurbsd_planner PUBLIC nurbsd_kinematics)

@@ -38,6 +38,7 @@ bool PathInterpolator::step(const std::deque<PlannedSegment>& segments, const Sp
     out.program = last_.program;
     out.line = last_.line;
     out.curve = nullptr;
+    out.joint_move = nullptr;
   } else {
     std::size_t g = segment_;
     while (g + 1 < segments.size() && x.s >= segments[g + 1].s_begin) ++g;
@@ -48,9 +49,11 @@ bool PathInterpolator::step(const std::deque<PlannedSegment>& segments, const Sp
     out.segment = seg.index;
     out.curve = seg.curve.get();
     out.u = u;
+    const double fraction = local / seg.length();
+    out.fraction = fraction;
+    out.joint_move = seg.joint_move.get();
     if (seg.orientation) {
       const CurveDerivatives d = seg.curve->derivatives(u);
-      const double fraction = local / seg.length();
       out.machine = d.point;
       out.orientation = seg.orientation->orientation(fraction, d);
       out.angular_speed_rad_s = seg.orientation->angular_rate(fraction, d) * x.v;

@@ -22,6 +22,8 @@ struct PathSetpoint {
   // Tool orientation of a segment that carries one (machine coordinates); empty: the machine's fixed one.
   std::optional<Eigen::Quaterniond> orientation;
   double angular_speed_rad_s = 0.0;  // of that orientation, at path speed v
+  double fraction = 0.0;  // of the segment's length, s / L (a joint move's joints: joint_move->at(fraction))
+  const JointMove* joint_move = nullptr;  // a joint-space move's (PTP), valid until the next step; null: Cartesian
   int line = 0;     // source line of the segment
   std::size_t segment = 0;       // PlannedSegment::index
   const Curve* curve = nullptr;  // the segment's curve, valid until the next step

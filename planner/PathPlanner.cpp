@@ -1,10 +1,12 @@
 #include "planner/PathPlanner.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
 
 #include "planner/CurveSpeedLimit.hpp"
 #include "planner/JunctionSpeedLimit.hpp"
+#include "planner/OrientationSpeedLimit.hpp"
 
 namespace nurbsd::planner {
 
@@ -91,14 +93,20 @@ void PathPlanner::add(PathItem& item) {
   seg.curve = std::move(item.curve);
   seg.table = std::move(item.table);
   seg.orientation = std::move(item.orientation);
+  seg.joint_move = std::move(item.joint_move);
   seg.line = item.line;
   seg.offset_mm = item.offset_mm;
   const MotionLimits& l = options_.limits;
-  PathSegment limits{seg.length(), item.rapid ? l.max_feed_mm_s : item.feed_mm_s, curve_speed_limits(*seg.table, l), 0.0};
-  if (pending_) flush_pending(pending_stop_ ? 0.0 : junction_speed_limit(*pending_->table, *seg.table, l));
+  double feed = item.rapid || seg.joint_move ? l.max_feed_mm_s : item.feed_mm_s;
+  if (seg.orientation && std::isfinite(item.max_orientation_speed_rad_s))
+    feed = std::min(feed, orientation_speed_limit(*seg.orientation, *seg.table, item.max_orientation_speed_rad_s));
+  PathSegment limits{seg.length(), feed, curve_speed_limits(*seg.table, l), 0.0};
+  // A joint move starts and ends at rest: its virtual line has no direction to share with a neighbour.
+  const bool stop_between = pending_stop_ || seg.joint_move;
+  if (pending_) flush_pending(stop_between ? 0.0 : junction_speed_limit(*pending_->table, *seg.table, l));
   pending_ = std::move(seg);
   pending_limits_ = std::move(limits);
-  pending_stop_ = item.exact_stop;
+  pending_stop_ = item.exact_stop || pending_->joint_move;
 }
 
 void PathPlanner::flush_pending(double junction) {

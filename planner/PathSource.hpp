@@ -10,6 +10,7 @@
 
 #include "planner/ArcLengthTable.hpp"
 #include "planner/Curve.hpp"
+#include "planner/JointMove.hpp"
 #include "planner/RotationalInterpolation.hpp"
 
 namespace nurbsd::planner {
@@ -19,6 +20,10 @@ struct PathItem {
   std::unique_ptr<const ArcLengthTable> table;  // of curve, built where the curve's source is known
   // The tool orientation along curve (a robot move); null: the machine's fixed tool orientation.
   std::unique_ptr<const RotationalInterpolation> orientation;
+  // A joint-space move (KRL PTP): curve is then a virtual line of JointMove's length from the start
+  // point, whose path fraction is the joints' (its points mean nothing; setpoint writers take the
+  // joints and their forward kinematics). Planned rest to rest at the machine's path limits.
+  std::unique_ptr<const JointMove> joint_move;
   double feed_mm_s = 0.0;              // programmed feed (ignored for rapids)
   bool rapid = false;                  // G0: at the machine's rapid speed
   bool exact_stop = false;             // G61: come to rest at the end of this move

@@ -9,6 +9,7 @@
 
 #include "planner/ArcLengthTable.hpp"
 #include "planner/Curve.hpp"
+#include "planner/JointMove.hpp"
 #include "planner/ParameterPredictor.hpp"
 #include "planner/RotationalInterpolation.hpp"
 
@@ -19,6 +20,7 @@ struct PlannedSegment {
   std::unique_ptr<const ArcLengthTable> table;
   std::unique_ptr<ParameterPredictor> predictor;
   std::unique_ptr<const RotationalInterpolation> orientation;  // null: the machine's fixed one
+  std::unique_ptr<const JointMove> joint_move;  // set: a joint-space move (PathItem::joint_move)
   double s_begin = 0.0;  // path length at its start (the lookahead's s), mm
   std::size_t index = 0; // 0, 1, 2, ... in path order
   int line = 0;          // source line
