@@ -11,6 +11,7 @@ add_library(nurbsd_interp
   ProgramCheck.cpp
   ProgramError.cpp
   ProgramPathSource.cpp
+  ProgramSource.cpp
   UniformNurbsAssembler.cpp
 )
 target_include_directories(nurbsd_interp PUBLIC ${PROJECT_SOURCE_DIR})
@@ -25,7 +26,10 @@ endif()
 target_sources(nurbsd_interp PRIVATE
   krl/KrlInterpreter.cpp
   krl/KrlLexer.cpp
+  krl/KrlPathSource.cpp
   krl/KukaFrame.cpp
   krl/RobotPath.cpp
 )
 target_link_libraries(nurbsd_interp PUBLIC nurbsd_planner)
+# KrlPathSource: PTP targets through the robot's inverse kinematics (S/T), Cartesian motions followed by it.
+target_link_libraries(nurbsd_interp PUBLIC nurbsd_kinematics)

@@ -16,7 +16,7 @@ namespace {
 Eigen::Quaterniond rotation_of(const Eigen::Isometry3d& f) { return kuka_tool_z_frame(f.linear()); }
 
 // The circle from a through b to c, or turned by angle_deg about its axis from a.
-std::shared_ptr<const planner::Curve> circle(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c,
+std::unique_ptr<const planner::Curve> circle(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c,
                                              std::optional<double> angle_deg, const SourceLocation& at) {
   const Eigen::Vector3d ab = b - a, ac = c - a;
   const Eigen::Vector3d n = ab.cross(ac);
@@ -26,7 +26,7 @@ std::shared_ptr<const planner::Curve> circle(const Eigen::Vector3d& a, const Eig
   const Eigen::Vector3d centre =
       a + (ac.squaredNorm() * n.cross(ab) + ab.squaredNorm() * ac.cross(n)) / (2.0 * n.squaredNorm());
   Eigen::Vector3d normal = n.normalized();
-  if (!angle_deg) return std::make_shared<planner::CircularArc>(a, c, centre, normal, planner::ArcDirection::counter_clockwise);
+  if (!angle_deg) return std::make_unique<planner::CircularArc>(a, c, centre, normal, planner::ArcDirection::counter_clockwise);
   // CA: a negative angle turns against the start-aux-target sense. CircularArc counts a start equal to
   // its end as one full turn and full_turns as the turns beyond it.
   double angle = *angle_deg * std::numbers::pi / 180.0;
@@ -35,9 +35,9 @@ std::shared_ptr<const planner::Curve> circle(const Eigen::Vector3d& a, const Eig
   const int whole = static_cast<int>(std::floor(angle / turn));
   const double rest = angle - whole * turn;
   if (rest < 1e-12)
-    return std::make_shared<planner::CircularArc>(a, a, centre, normal, planner::ArcDirection::counter_clockwise, whole - 1);
+    return std::make_unique<planner::CircularArc>(a, a, centre, normal, planner::ArcDirection::counter_clockwise, whole - 1);
   const Eigen::Vector3d end = centre + Eigen::AngleAxisd(angle, normal) * (a - centre);
-  return std::make_shared<planner::CircularArc>(a, end, centre, normal, planner::ArcDirection::counter_clockwise, whole);
+  return std::make_unique<planner::CircularArc>(a, end, centre, normal, planner::ArcDirection::counter_clockwise, whole);
 }
 
 }  // namespace
@@ -51,7 +51,7 @@ std::vector<RobotSegment> robot_segments(const RobotBlock& block, const Eigen::I
   std::vector<RobotSegment> out;
   Eigen::Vector3d here = start.translation();
   Eigen::Quaterniond facing = rotation_of(start);
-  const auto add = [&](std::shared_ptr<const planner::Curve> curve, const Eigen::Quaterniond& target,
+  const auto add = [&](std::unique_ptr<const planner::Curve> curve, const Eigen::Quaterniond& target,
                        const SourceLocation& at) {
     here = curve->point(curve->u_end());
     out.push_back({std::move(curve), facing, target, at});
@@ -59,13 +59,13 @@ std::vector<RobotSegment> robot_segments(const RobotBlock& block, const Eigen::I
   };
   try {
     if (const auto* lin = std::get_if<LinMove>(&block.payload)) {
-      add(std::make_shared<planner::Line>(here, lin->target.frame.translation()), rotation_of(lin->target.frame),
+      add(std::make_unique<planner::Line>(here, lin->target.frame.translation()), rotation_of(lin->target.frame),
           block.source);
     } else if (const auto* circ = std::get_if<CircMove>(&block.payload)) {
       add(circle(here, circ->aux.frame.translation(), circ->target.frame.translation(), circ->angle_deg, block.source),
           rotation_of(circ->target.frame), block.source);
     } else if (const auto* nurbs = std::get_if<NurbsPoseMove>(&block.payload)) {
-      add(std::make_shared<planner::Nurbs>(nurbs->degree, nurbs->control_points, nurbs->weights, nurbs->knots),
+      add(std::make_unique<planner::Nurbs>(nurbs->degree, nurbs->control_points, nurbs->weights, nurbs->knots),
           nurbs->target_orientation ? kuka_tool_z_frame(nurbs->target_orientation->toRotationMatrix()) : facing, block.source);
     } else if (const auto* spline = std::get_if<SplineMove>(&block.payload)) {
       std::vector<Eigen::Vector3d> run;
@@ -74,7 +74,7 @@ std::vector<RobotSegment> robot_segments(const RobotBlock& block, const Eigen::I
         if (!run_last) return;
         run.insert(run.begin(), here);
         try {
-          add(std::make_shared<planner::Nurbs>(planner::interpolate_points(run).curve), rotation_of(run_last->target.frame),
+          add(std::make_unique<planner::Nurbs>(planner::interpolate_points(run).curve), rotation_of(run_last->target.frame),
               run_last->source);
         } catch (const std::invalid_argument& e) {
           throw ProgramError(run_last->source, std::string("SPL: ") + e.what());
@@ -90,7 +90,7 @@ std::vector<RobotSegment> robot_segments(const RobotBlock& block, const Eigen::I
         }
         flush();
         if (p.kind == SplineSegmentKind::Slin)
-          add(std::make_shared<planner::Line>(here, p.target.frame.translation()), rotation_of(p.target.frame), p.source);
+          add(std::make_unique<planner::Line>(here, p.target.frame.translation()), rotation_of(p.target.frame), p.source);
         else
           add(circle(here, p.aux->frame.translation(), p.target.frame.translation(), p.angle_deg, p.source),
               rotation_of(p.target.frame), p.source);

@@ -24,7 +24,7 @@ namespace nurbsd::interp::krl {
 Eigen::Quaterniond kuka_tool_z_frame(const Eigen::Matrix3d& kuka_rotation);
 
 struct RobotSegment {
-  std::shared_ptr<const planner::Curve> curve;
+  std::unique_ptr<const planner::Curve> curve;
   Eigen::Quaterniond start_orientation = Eigen::Quaterniond::Identity();
   Eigen::Quaterniond target_orientation = Eigen::Quaterniond::Identity();
   SourceLocation source;

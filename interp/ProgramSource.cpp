@@ -1,0 +1,89 @@
+#include "interp/ProgramSource.hpp"
+
+#include <algorithm>
+#include <cctype>
+#include <filesystem>
+#include <string>
+
+#include "interp/GcodeInterpreter.hpp"
+#include "interp/ProgramPathSource.hpp"
+#include "interp/krl/KrlPathSource.hpp"
+
+namespace nurbsd::interp {
+
+ProgramKind program_kind(std::string_view file_name) {
+  std::string ext = std::filesystem::path(file_name).extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return ext == ".src" ? ProgramKind::Krl : ProgramKind::Gcode;
+}
+
+struct ProgramSource::Gcode {
+  GcodeInterpreter interpreter;
+  ProgramPathSource source;
+  Gcode(std::istream& in, const std::string& name, const InterpreterSettings& settings, const Eigen::Vector3d& start)
+      : interpreter(in, name, settings), source(interpreter, start) {}
+};
+
+struct ProgramSource::Krl {
+  krl::KrlInterpreter interpreter;
+  krl::KrlPathSource source;
+  Krl(std::istream& in, const std::string& name, const krl::KrlRobot& robot) : interpreter(in, name), source(interpreter, robot) {}
+};
+
+namespace {
+
+SourceLocation program_start(const std::string& file_name) {
+  return {std::make_shared<const std::string>(file_name), 1, 1};
+}
+
+krl::KrlRobot krl_robot(const std::string& file_name, const ProgramMachine& machine, const Eigen::Vector3d& start) {
+  const kin::Kinematics& k = *machine.kinematics->kinematics;
+  if (k.cartesian_dof() != 6 || k.joint_count() != 6)
+    throw ProgramError(program_start(file_name), "a KRL program (.src) runs on a 6R robot; machine '" +
+                                                     machine.kinematics->name + "' is a " + machine.kinematics->kind);
+  krl::KrlRobot robot{&k, machine.limits, kin::JointVector::Zero(6)};
+  if (machine.start_joints) {
+    robot.start_joints = *machine.start_joints;
+    return robot;
+  }
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+  pose.linear() = machine.kinematics->tool_orientation.toRotationMatrix();
+  pose.translation() = start;
+  const kin::JointVector zero = robot.start_joints;
+  if (const kin::IkResult r = k.inverse(pose, zero, robot.start_joints); !r)
+    throw ProgramError(program_start(file_name), "the robot cannot reach its start: " + kin::describe(r, k));
+  return robot;
+}
+
+}  // namespace
+
+ProgramSource::ProgramSource(std::istream& program, const std::string& file_name, const ProgramMachine& machine,
+                             const Eigen::Vector3d& start_machine)
+    : kind_(program_kind(file_name)) {
+  if (kind_ == ProgramKind::Krl)
+    krl_ = std::make_unique<Krl>(program, file_name, krl_robot(file_name, machine, start_machine));
+  else
+    gcode_ = std::make_unique<Gcode>(program, file_name, *machine.interpreter, start_machine);
+}
+
+ProgramSource::~ProgramSource() = default;
+
+std::optional<planner::PathItem> ProgramSource::next() { return krl_ ? krl_->source.next() : gcode_->source.next(); }
+
+std::size_t ProgramSource::blocks() const { return krl_ ? krl_->source.blocks() : gcode_->source.blocks(); }
+std::size_t ProgramSource::moves() const { return krl_ ? krl_->source.moves() : gcode_->source.moves(); }
+
+ProgramCheck check_program_file(std::istream& program, const std::string& file_name, const InterpreterSettings& settings) {
+  if (program_kind(file_name) == ProgramKind::Gcode) return check_program(program, file_name, settings);
+  ProgramCheck check;
+  krl::KrlInterpreter krl(program, file_name);
+  try {
+    while (krl.next_block()) ++check.blocks;
+  } catch (const ProgramError& e) {
+    check.error = e;
+  }
+  check.lines = static_cast<std::size_t>(krl.lines_read());
+  return check;
+}
+
+}  // namespace nurbsd::interp

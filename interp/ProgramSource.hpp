@@ -1,0 +1,59 @@
+#pragma once
+// The PathSource of a program file by its kind, for every tool that plans one (nurbs-plan, the daemon's
+// job planner and dry run): a `.src` file (any case) is a KUKA KRL program (KrlInterpreter +
+// krl::KrlPathSource, on a 6R machine only), anything else G-code (GcodeInterpreter + ProgramPathSource).
+
+#include <cstddef>
+#include <istream>
+#include <memory>
+#include <optional>
+#include <string>
+#include <string_view>
+
+#include "interp/InterpreterSettings.hpp"
+#include "interp/ProgramCheck.hpp"
+#include "kinematics/KinematicsFactory.hpp"
+#include "planner/MotionLimits.hpp"
+#include "planner/PathSource.hpp"
+
+namespace nurbsd::interp {
+
+enum class ProgramKind { Gcode, Krl };
+
+ProgramKind program_kind(std::string_view file_name);
+
+struct ProgramMachine {
+  const InterpreterSettings* interpreter = nullptr;  // G-code's settings
+  const kin::MachineKinematics* kinematics = nullptr;
+  planner::MotionLimits limits;
+  // A robot's joints at the start (KRL); empty: the inverse of start_machine with the machine's tool orientation.
+  std::optional<kin::JointVector> start_joints;
+};
+
+class ProgramSource final : public planner::PathSource {
+ public:
+  // Keeps references to program and machine. start_machine: where the tool stands (machine
+  // coordinates; a robot with the machine's tool orientation there). Throws ProgramError at 1:1 for a
+  // KRL program on a machine that is not a 6R, or whose start the robot cannot reach.
+  ProgramSource(std::istream& program, const std::string& file_name, const ProgramMachine& machine,
+                const Eigen::Vector3d& start_machine);
+  ~ProgramSource() override;
+
+  std::optional<planner::PathItem> next() override;
+
+  ProgramKind kind() const { return kind_; }
+  std::size_t blocks() const;  // blocks read
+  std::size_t moves() const;   // moves that became curves
+
+ private:
+  struct Gcode;
+  struct Krl;
+  ProgramKind kind_;
+  std::unique_ptr<Gcode> gcode_;
+  std::unique_ptr<Krl> krl_;
+};
+
+// check_program for either kind: the interpreter over the whole program, without planning.
+ProgramCheck check_program_file(std::istream& program, const std::string& file_name, const InterpreterSettings& settings);
+
+}  // namespace nurbsd::interp
