@@ -41,5 +41,7 @@ function(nurbs_plan_test target label)
 endfunction()
 
 nurbs_plan_test(nurbs_plan_tests unit NurbsPlanLimitsTest.cpp MachineFileTest.cpp)
+# KRL programs (.src) on the KR6 through nurbs-plan.
+nurbs_plan_test(nurbs_plan_krl_tests unit NurbsPlanKrlTest.cpp)
 # The LinuxCNC example programs, read in place; geomdl (in the venv) as the independent evaluator.
 nurbs_plan_test(nurbs_plan_corpus_tests corpus NurbsPlanCorpusTest.cpp)

@@ -4,6 +4,8 @@
 
 #include <fmt/format.h>
 
+#include "planner/SetpointJoints.hpp"
+
 namespace nurbsd::tools {
 
 SetpointCsv::SetpointCsv(std::ostream& out, const kin::MachineKinematics& machine)
@@ -26,18 +28,19 @@ void SetpointCsv::write_header() {
 void SetpointCsv::write(const planner::PathSetpoint& sp) {
   row_.clear();
   auto out = std::back_inserter(row_);
-  fmt::format_to(out, "{:.6f},{:.9f},{:.9f},{:.9f},{:.9f},{},{:.9f},{:.9f},{:.9f}", sp.t, sp.program.x(), sp.program.y(),
-                 sp.program.z(), sp.path.v, sp.line, sp.machine.x(), sp.machine.y(), sp.machine.z());
   const kin::Kinematics& k = *machine_->kinematics;
-  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
-  const Eigen::Quaterniond o = sp.orientation.value_or(machine_->tool_orientation);
-  pose.linear() = o.toRotationMatrix();
-  pose.translation() = sp.machine;
   const kin::JointVector seed = q_;
-  if (const kin::IkResult r = k.inverse(pose, seed, q_); !r)
+  if (const kin::IkResult r = planner::setpoint_joints(sp, k, machine_->tool_orientation, seed, q_); !r)
     throw std::runtime_error(fmt::format("the machine cannot reach ({:.3f}, {:.3f}, {:.3f}) mm: {}", sp.machine.x(),
                                          sp.machine.y(), sp.machine.z(), kin::describe(r, k)));
+  // A joint move (PTP) has no Cartesian point of its own: the pose is its joints' forward kinematics.
+  const Eigen::Isometry3d pose = planner::setpoint_pose(sp, k, machine_->tool_orientation, q_);
+  const Eigen::Vector3d machine = pose.translation(), program = machine - (sp.machine - sp.program);
+  fmt::format_to(out, "{:.6f},{:.9f},{:.9f},{:.9f},{:.9f},{},{:.9f},{:.9f},{:.9f}", sp.t, program.x(), program.y(),
+                 program.z(), sp.path.v, sp.line, machine.x(), machine.y(), machine.z());
   if (robot_) {
+    const Eigen::Quaterniond o =
+        sp.joint_move ? Eigen::Quaterniond(pose.linear()) : sp.orientation.value_or(machine_->tool_orientation);
     fmt::format_to(out, ",{:.9f},{:.9f},{:.9f},{:.9f}", o.w(), o.x(), o.y(), o.z());
   }
   const auto joints = k.joints();

@@ -3,6 +3,8 @@
 // coordinates), feed (mm/s along the path), line (source), mx my mz (machine coordinates), then
 // per machine kind: a gantry's motor positions (motor_NAME, mm); a robot's tool orientation
 // (qw qx qy qz, fixed for G-code) and joints j1..jN in degrees, from the kinematics.
+// A joint move's rows (KRL PTP) give its joints and their forward kinematics (pose, x y z, mx my mz);
+// their feed is the speed along the move's virtual path (planner/JointMove.hpp), not the tool's.
 // Positions carry 1e-9 mm so that finite differences of them are meaningful.
 
 #include <ostream>

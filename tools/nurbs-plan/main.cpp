@@ -1,4 +1,4 @@
-// nurbs-plan: plans a G-code program offline with the machine's limits and writes the setpoints
+// nurbs-plan: plans a G-code or KRL program offline with the machine's limits and writes the setpoints
 // of every interpolation cycle (CSV), a summary (JSON) or a plot; --check only validates.
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
@@ -17,6 +17,7 @@
 #include "interp/GcodeInterpreter.hpp"
 #include "interp/ProgramCheck.hpp"
 #include "interp/ProgramPathSource.hpp"
+#include "interp/ProgramSource.hpp"
 #include "planner/Trajectory.hpp"
 
 namespace fs = std::filesystem;
@@ -58,9 +59,8 @@ void apply_overrides(const Arguments& a, tools::MachineFile& m) {
 // Plans the whole program, writing rows to csv (if any). Throws interp::ProgramError.
 Summary plan(const Arguments& a, const tools::MachineFile& m, std::ostream* csv) {
   std::ifstream in(a.program);
-  interp::GcodeInterpreter interpreter(in, a.program, m.interpreter);
   const Eigen::Vector3d start = interp::start_position(m.interpreter);
-  interp::ProgramPathSource source(interpreter, start);
+  interp::ProgramSource source(in, a.program, {&m.interpreter, &m.kinematics, m.limits, {}}, start);
   planner::PathPlannerOptions options;
   options.limits = m.limits;
   planner::Trajectory trajectory(source, options, start);
@@ -106,7 +106,7 @@ int run(const Arguments& a) {
     return 1;
   }
   // A program with an error never produces partial motion: validate all of it first.
-  const interp::ProgramCheck check = interp::check_program(in, a.program, machine.interpreter);
+  const interp::ProgramCheck check = interp::check_program_file(in, a.program, machine.interpreter);
   if (!check.ok()) {
     std::cerr << check.error->what() << '\n';
     return 1;
@@ -168,7 +168,7 @@ int run(const Arguments& a) {
 int main(int argc, char** argv) {
   CLI::App app{"nurbs-plan: plan a G-code program with a machine's limits, offline"};
   Arguments a;
-  app.add_option("PROGRAM", a.program, "G-code program (.ngc)")->required()->check(CLI::ExistingFile);
+  app.add_option("PROGRAM", a.program, "G-code program (.ngc), or KUKA KRL (.src) on a 6R machine")->required()->check(CLI::ExistingFile);
   app.add_option("--machine", a.machine, "machine file (machines/NAME.toml)")->required()->check(CLI::ExistingFile);
   app.add_option("--cycle-hz", a.cycle_hz, "interpolation rate, Hz (default: the machine's [cycle].hz)");
   app.add_option("--tolerance", a.tolerance, "chord tolerance, mm (default: [path].tolerance_mm)");
