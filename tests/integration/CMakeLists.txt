@@ -78,3 +78,11 @@ add_test(NAME run_job_simulated_drives
 set_tests_properties(run_job_simulated_drives PROPERTIES LABELS integration TIMEOUT 90
   ENVIRONMENT "NURBSD_DAEMON=$<TARGET_FILE:nurbsd>;NURBSD_CTL=$<TARGET_FILE:nurbsctl>"
   PASS_REGULAR_EXPRESSION "gantry-xyz sample-mix.ngc: done after [0-9.]+ s, 100.0 % of the path, last line 21.*nurbsd real-time loop: [0-9]+ cycles, [0-9]+ overruns, [0-9]+ starved")
+
+# A KRL job (.src: PTP, LIN, CIRC, WAIT, SPLINE) on the KR6 through the shipped nurbsd --bus sim.
+add_test(NAME run_job_krl_kr6
+  COMMAND ${PROJECT_SOURCE_DIR}/tools/run-job ${PROJECT_SOURCE_DIR}/machines/kr6r900-can.toml
+    ${PROJECT_SOURCE_DIR}/machines/samples/kr6-sample.src)
+set_tests_properties(run_job_krl_kr6 PROPERTIES LABELS integration TIMEOUT 90
+  ENVIRONMENT "NURBSD_DAEMON=$<TARGET_FILE:nurbsd>;NURBSD_CTL=$<TARGET_FILE:nurbsctl>"
+  PASS_REGULAR_EXPRESSION "kr6r900-can kr6-sample.src: done after [0-9.]+ s, 100.0 % of the path, last line 23.*nurbsd real-time loop: [0-9]+ cycles, [0-9]+ overruns, [0-9]+ starved")

@@ -25,9 +25,10 @@ planner::PathPlannerOptions planner_options(const tools::MachineFile& machine) {
 JobPlanner::JobPlanner(const ProgramText& program, const tools::MachineFile& machine,
                        const Eigen::Vector3d& start_machine, hal::SpscQueue<MotionSetpoint>& queue, Options options,
                        std::function<void()> primed)
-    : text_(program.text),
-      interpreter_(text_, program.name, machine.interpreter),
-      source_(interpreter_, start_machine),
+    : machine_(machine),
+      text_(program.text),
+      source_(text_, program.name, {&machine.interpreter, &machine.kinematics, machine.limits, options.start_joints},
+              start_machine),
       planner_(source_, planner_options(machine)),
       interpolator_(machine.limits.cycle_s, start_machine),
       queue_(queue),
@@ -97,6 +98,16 @@ bool JobPlanner::produce() {
     m.s = sp.path.s;
     m.v = sp.path.v;
     m.line = sp.line;
+    if (sp.joint_move) {
+      // A joint move runs on its joints; its pose (for status) is their forward kinematics.
+      const kin::Kinematics& k = *machine_.kinematics.kinematics;
+      kin::JointVector q;
+      sp.joint_move->at(sp.fraction, q);
+      m.joint_count = static_cast<std::int32_t>(q.size());
+      for (Eigen::Index j = 0; j < q.size(); ++j) m.joints[std::size_t(j)] = q[j];
+      const Eigen::Vector3d p = k.forward(q).translation();
+      for (int c = 0; c < 3; ++c) m.machine[std::size_t(c)] = p[c], m.program[std::size_t(c)] = p[c] - (sp.machine[c] - sp.program[c]);
+    }
     m.last = sp.last && planner_.finished();
     unsent_ = m;
   }

@@ -15,8 +15,7 @@
 #include <thread>
 
 #include "hal/SpscQueue.hpp"
-#include "interp/GcodeInterpreter.hpp"
-#include "interp/ProgramPathSource.hpp"
+#include "interp/ProgramSource.hpp"
 #include "planner/PathInterpolator.hpp"
 #include "planner/PathPlanner.hpp"
 #include "tools/machine-file/MachineFile.hpp"
@@ -32,6 +31,8 @@ class JobPlanner {
     std::uint32_t job = 1;
     std::size_t lead_cycles = 40;  // setpoints kept queued ahead of the loop
     double feed_override = 1.0;
+    // Where a robot's joints stand (KRL programs start there); empty: from start_machine.
+    std::optional<kin::JointVector> start_joints;
   };
 
   // Keeps references to machine and queue; `primed` is called once the first lead is queued (or the
@@ -61,9 +62,9 @@ class JobPlanner {
   bool produce();
   void apply(const Request& r);
 
+  const tools::MachineFile& machine_;
   std::istringstream text_;
-  interp::GcodeInterpreter interpreter_;
-  interp::ProgramPathSource source_;
+  interp::ProgramSource source_;
   planner::PathPlanner planner_;
   planner::PathInterpolator interpolator_;
   hal::SpscQueue<MotionSetpoint>& queue_;

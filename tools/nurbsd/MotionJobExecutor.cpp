@@ -91,13 +91,17 @@ bool MotionJobExecutor::wait_enabled(std::chrono::milliseconds timeout) const {
 }
 
 Eigen::Vector3d MotionJobExecutor::machine_position() const {
+  const Eigen::Vector3d p = machine_.kinematics.kinematics->forward(joint_position()).translation();
+  const Eigen::Vector3d start = interp::start_position(machine_.interpreter);
+  return (p - start).norm() < at_start_mm ? start : p;
+}
+
+kin::JointVector MotionJobExecutor::joint_position() const {
   const kin::Kinematics& k = *machine_.kinematics.kinematics;
   const SetpointFollower::Report r = follower_->report();
   kin::JointVector q(k.joint_count());
   for (int j = 0; j < k.joint_count(); ++j) q[j] = kin::from_user_units(k.joints()[std::size_t(j)], r.joints[std::size_t(j)]);
-  const Eigen::Vector3d p = k.forward(q).translation();
-  const Eigen::Vector3d start = interp::start_position(machine_.interpreter);
-  return (p - start).norm() < at_start_mm ? start : p;
+  return q;
 }
 
 bool MotionJobExecutor::moving() const {
@@ -113,7 +117,7 @@ void MotionJobExecutor::drop_job() {
 
 ExecutorResult MotionJobExecutor::load(const ProgramText& program) {
   if (!moving()) drop_job();
-  DryRun plan = dry_run(program, machine_, machine_position());
+  DryRun plan = dry_run(program, machine_, machine_position(), joint_position());
   if (!plan.ok()) return ExecutorResult::failure(plan.error);
   spdlog::info("program '{}': {} blocks, {} moves, {:.3f} mm in {:.3f} s ({} cycles), reachable", program.name,
                plan.blocks, plan.moves, plan.length_mm, plan.duration_s, plan.cycles);
@@ -132,7 +136,7 @@ ExecutorResult MotionJobExecutor::start() {
   follower_->begin(job_id_);
   SetpointFollower* follower = follower_.get();
   job_ = std::make_unique<JobPlanner>(loaded_->program, machine_, machine_position(), follower_->queue(),
-                                      JobPlanner::Options{job_id_, lead, feed_override_},
+                                      JobPlanner::Options{job_id_, lead, feed_override_, joint_position()},
                                       [follower] { follower->primed(); });
   job_length_mm_ = loaded_->plan.length_mm;
   return ExecutorResult::success();

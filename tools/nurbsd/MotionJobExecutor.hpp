@@ -65,6 +65,8 @@ class MotionJobExecutor final : public JobExecutor {
   };
   // The machine's position from the joints the loop reports (machine coordinates).
   Eigen::Vector3d machine_position() const;
+  // The joints the drives are commanded to (a KRL program starts from them).
+  kin::JointVector joint_position() const;
   // Leaves the job: its planner thread is stopped and the loop follows nothing.
   void drop_job();
   bool moving() const;

@@ -4,6 +4,8 @@
 #include <array>
 #include <cstdint>
 
+#include "kinematics/JointSpace.hpp"
+
 namespace nurbsd {
 
 struct MotionSetpoint {
@@ -12,6 +14,9 @@ struct MotionSetpoint {
   std::array<double, 3> program{};   // mm, the block's program coordinates (status)
   double s = 0.0;                    // path length from the job's start, mm
   double v = 0.0;                    // path speed, mm/s
+  // A joint move's (KRL PTP) joint targets, rad / mm, taken as they are; 0 joints: invert `machine`.
+  std::array<double, kin::kMaxJoints> joints{};
+  std::int32_t joint_count = 0;
   std::int32_t line = 0;             // source line
   bool last = false;                 // the job's end: at rest, nothing follows
 };

@@ -4,42 +4,41 @@
 
 #include <fmt/format.h>
 
-#include "interp/GcodeInterpreter.hpp"
-#include "interp/ProgramCheck.hpp"
-#include "interp/ProgramPathSource.hpp"
+#include "interp/ProgramSource.hpp"
+#include "planner/SetpointJoints.hpp"
 #include "planner/Trajectory.hpp"
 
 namespace nurbsd {
 
-DryRun dry_run(const ProgramText& program, const tools::MachineFile& machine, const Eigen::Vector3d& start_machine) {
+DryRun dry_run(const ProgramText& program, const tools::MachineFile& machine, const Eigen::Vector3d& start_machine,
+               const std::optional<kin::JointVector>& start_joints) {
   DryRun result;
   {
     // The interpreter alone first: its errors come at once, without planning up to them.
     std::istringstream text(program.text);
-    const interp::ProgramCheck check = interp::check_program(text, program.name, machine.interpreter);
+    const interp::ProgramCheck check = interp::check_program_file(text, program.name, machine.interpreter);
     if (!check.ok()) {
       result.error = check.error->what();
       return result;
     }
   }
   std::istringstream text(program.text);
-  interp::GcodeInterpreter interpreter(text, program.name, machine.interpreter);
-  interp::ProgramPathSource source(interpreter, start_machine);
   planner::PathPlannerOptions options;
   options.limits = machine.limits;
   const kin::Kinematics& k = *machine.kinematics.kinematics;
   kin::JointVector q = kin::JointVector::Zero(k.joint_count()), solved = q;
-  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
-  pose.linear() = machine.kinematics.tool_orientation.toRotationMatrix();
+  std::size_t blocks = 0, moves = 0;
   try {
+    interp::ProgramSource source(text, program.name, {&machine.interpreter, &machine.kinematics, machine.limits, start_joints},
+                                 start_machine);
     planner::Trajectory trajectory(source, options, start_machine);
     planner::PathSetpoint sp;
     bool seeded = false;
     while (trajectory.next(sp)) {
       ++result.cycles;
-      pose.translation() = sp.machine;
       // The first point is solved from the zero seed; then each from the last, as the loop does.
-      const kin::IkResult r = k.inverse(pose, seeded ? q : solved, solved);
+      const kin::IkResult r =
+          planner::setpoint_joints(sp, k, machine.kinematics.tool_orientation, seeded ? q : solved, solved);
       if (!r)
         return {fmt::format("{}:{}:1: the machine cannot reach ({:.3f}, {:.3f}, {:.3f}) mm: {}", program.name,
                             sp.line, sp.machine.x(), sp.machine.y(), sp.machine.z(), kin::describe(r, k))};
@@ -48,13 +47,15 @@ DryRun dry_run(const ProgramText& program, const tools::MachineFile& machine, co
       if (sp.last) result.duration_s = sp.t;
     }
     result.length_mm = trajectory.planner().stats().path_length_mm;
+    blocks = source.blocks();
+    moves = source.moves();
   } catch (const std::exception& e) {
     // ProgramError says file:line:col itself; a planner refusal names what it refused.
     result.error = e.what();
     return result;
   }
-  result.blocks = source.blocks();
-  result.moves = source.moves();
+  result.blocks = blocks;
+  result.moves = moves;
   return result;
 }
 

@@ -4,6 +4,7 @@
 // machine's inverse kinematics (reachability, joint travel). Nothing moves; the first problem is
 // reported at its source, file:line:col.
 #include <cstddef>
+#include <optional>
 #include <string>
 
 #include <Eigen/Core>
@@ -24,7 +25,9 @@ struct DryRun {
   bool ok() const { return error.empty(); }
 };
 
-// start_machine: where the machine will start from (machine coordinates, mm).
-DryRun dry_run(const ProgramText& program, const tools::MachineFile& machine, const Eigen::Vector3d& start_machine);
+// start_machine: where the machine will start from (machine coordinates, mm); start_joints: a robot's
+// joints there, where a KRL program starts (empty: the inverse of start_machine).
+DryRun dry_run(const ProgramText& program, const tools::MachineFile& machine, const Eigen::Vector3d& start_machine,
+               const std::optional<kin::JointVector>& start_joints = {});
 
 }  // namespace nurbsd

@@ -58,7 +58,8 @@ void SetpointFollower::update(const hal::CycleContext&, hal::JointIo& io) noexce
     return;
   }
   pose_.translation() = Eigen::Vector3d(sp.machine[0], sp.machine[1], sp.machine[2]);
-  if (const kin::IkResult r = kinematics_.inverse(pose_, q_, solved_); !r) {
+  for (int j = 0; j < sp.joint_count && j < n; ++j) solved_[j] = sp.joints[std::size_t(j)];
+  if (const kin::IkResult r = sp.joint_count == n ? kin::IkResult{} : kinematics_.inverse(pose_, q_, solved_); !r) {
     refused_ = sp;
     refusal_ = r;
     phase_.store(Phase::failed, std::memory_order_release);
