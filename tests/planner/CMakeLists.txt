@@ -49,3 +49,8 @@ add_executable(planner_robot_tests test_pose_interpolator_kr6.cpp)
 target_link_libraries(planner_robot_tests PRIVATE nurbsd_planner nurbsd_kinematics GTest::gtest_main)
 target_compile_definitions(planner_robot_tests PRIVATE NURBSD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(planner_robot_tests PROPERTIES LABELS unit)
+
+# Joint moves (KRL PTP), the orientation speed limit in PathPlanner and $CIRC_TYPE #PATH (branch krl).
+add_executable(joint_move_tests test_joint_move.cpp)
+target_link_libraries(joint_move_tests PRIVATE nurbsd_planner GTest::gtest_main)
+gtest_discover_tests(joint_move_tests PROPERTIES LABELS unit)
