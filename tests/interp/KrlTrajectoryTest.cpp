@@ -1,4 +1,4 @@
-// A KRL program with every statement, planned for the KR6 R900 through the whole planner (ProgramSource
+// A KRL program with every statement (machines/samples/kr6-every-statement.src), planned for the KR6 R900 through the whole planner (ProgramSource
 // -> KrlPathSource -> PathPlanner lookahead -> PathInterpolator), as nurbs-plan and the daemon run it.
 // Checked at every 1 ms cycle against the definitions, from the setpoints alone: each orientation
 // mode (X_TANGENT_POSE: tool X on the curve's tangent; FULL_POSE: angle from the motion's first
@@ -12,6 +12,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <fstream>
 #include <iostream>
 #include <map>
 #include <numbers>
@@ -32,79 +33,11 @@ namespace {
 constexpr double pi = std::numbers::pi;
 constexpr double deg = pi / 180;
 
-const std::string kTemplate = R"(&ACCESS RVP
-&REL 1
-DEF every_statement()
-  ; work frame in front of the robot, tool = the machine file's
-  DECL E6AXIS home = {A1 0, A2 -90, A3 90, A4 0, A5 45, A6 0, E1 0}
-  DECL AXIS side
-  DECL POS start = {X 0, Y 0, Z 0, A 175, B 60, C 170, S 'B010', T 'B001010'}
-  DECL FRAME mid
-  DECL E6POS unused = {X 1, Y 2, Z 3, A 0, B 90, C 0, E1 0}
-  side = {A1 20, A2 -80, A3 80, A4 10, A5 40, A6 -10}
-  side.A3 = 85
-  mid = {X 10, Y -50, Z 20, MID_ABC}
-  $BASE = {X 450, Y 0, Z 250, A 0, B 0, C 0}
-  $TOOL = $NULLFRAME
-  $VEL_AXIS[1] = 50
-  $ACC_AXIS[1] = 50
-  $VEL_AXIS[3] = 80
-  PTP home
-  PTP side
-  PTP start
-  $VEL.CP = 0.2
-  $ACC.CP = 2.0
-  $VEL.ORI1 = 40
-  $VEL.ORI2 = 60
-  $APO.CDIS = 1.5
-  $ORI_TYPE = #Z_POSE
-  LIN {X 40, Y -40, Z 20, A 165, B 50, C 160} C_DIS
-  $ORI_TYPE = #VAR
-  $CIRC_TYPE = #BASE
-  CIRC {X 70, Y 0, Z 20}, {X 40, Y 40, Z 20, A 180, B 60, C 180}
-  $ORI_TYPE = #CONSTANT
-  $CIRC_TYPE = #PATH
-  CIRC {X 30, Y 55, Z 20}, {X 15, Y 50, Z 20}, CA 60
-  $CIRC_TYPE = #BASE
-  SPLINE
-    SPL {X 0, Y 60, Z 10}
-    SPL {X -40, Y 30, Z 0}
-    SLIN {X -40, Y -20, Z 0}
-    SCIRC {X -20, Y -40, Z 0}, {X 0, Y -20, Z 0}
-  ENDSPLINE
-  WAIT SEC 0.25
-  $ORI_TYPE = #Z_POSE_NO_SPIN
-  NURBS DEGREE 3
-    NCP {X 0, Y -20, Z 0}
-    NCP {X 20, Y -10, Z 0} W 2
-    NCP {X 30, Y 10, Z 10}
-    NCP {X 40, Y -40, Z 20, A 180, B 45, C 180}
-    KNOTS 0, 0, 0, 0, 1, 1, 1, 1
-  ENDNURBS
-  $ORI_TYPE = #FULL_POSE
-  LIN mid
-  $ORI_TYPE = #X_TANGENT_POSE
-  LIN {X 0, Y 0, Z 0}
-  $ORI_TYPE = #FIXED_ORIENT
-  LIN {X 10}
-  PTP home
-END
-)";
-
-// `mid` turned so that the X_TANGENT_POSE line from it to the origin starts with tool X (the paper's
-// frame) on the line and Z tilted 40 degrees from straight down towards the robot.
 std::string program() {
-  const Eigen::Vector3d d = (Eigen::Vector3d(0, 0, 0) - Eigen::Vector3d(10, -50, 20)).normalized();
-  const Eigen::Vector3d normal(-std::sin(40 * deg), 0, -std::cos(40 * deg));
-  const Eigen::Vector3d z = (normal - normal.dot(d) * d).normalized();
-  Eigen::Matrix3d paper;
-  paper << d, z.cross(d), z;
-  const Eigen::Vector3d abc = abc_deg_of(paper * Eigen::AngleAxisd(-pi / 2, Eigen::Vector3d::UnitY()).toRotationMatrix());
-  std::string text = kTemplate;
-  char mid[96];
-  std::snprintf(mid, sizeof mid, "A %.12f, B %.12f, C %.12f", abc.x(), abc.y(), abc.z());
-  text.replace(text.find("MID_ABC"), 7, mid);
-  return text;
+  std::ifstream in(std::string(NURBSD_SOURCE_DIR) + "/machines/samples/kr6-every-statement.src");
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
 }
 
 struct Robot {
@@ -307,6 +240,30 @@ TEST(KrlTrajectory, EveryStatementThroughThePlannerKeepsTheModesAndLimits) {
   EXPECT_LT(worst_tilt_plane, 1e-9);
   EXPECT_LT(worst_fixed, 1e-12);
   EXPECT_LT(worst_path, 1e-9);
+}
+
+TEST(KrlTrajectory, PathItemsCarryTheProgramsSettings) {
+  const Robot r;
+  std::istringstream in(
+      "DEF t()\n$BASE = {X 500, Y 0, Z 250, A 0, B 0, C 0}\nPTP {X 0, Y 0, Z 0, A 0, B 90, C 0}\n$VEL.CP = 0.05\n"
+      "$VEL.ORI1 = 30\n$VEL.ORI2 = 20\n$APO.CDIS = 0.8\nLIN {X 20} C_DIS\nWAIT SEC 0.5\n"
+      "SPLINE\n  SPL {X 30, Y 10}\n  SPL {X 40, Y 0}\n  SLIN {X 50}\nENDSPLINE C_DIS\nLIN {X 60}\nEND\n");
+  ProgramSource source(in, "items.src", {&r.settings, &r.machine, r.limits, {}}, r.start);
+  std::vector<planner::PathItem> items;
+  while (auto item = source.next()) items.push_back(std::move(*item));
+  ASSERT_EQ(items.size(), 5u) << "the PTP to where the robot stands is no motion";
+  EXPECT_DOUBLE_EQ(items[0].feed_mm_s, 50.0);
+  EXPECT_DOUBLE_EQ(items[0].max_orientation_speed_rad_s, 20 * deg) << "the smaller of $VEL.ORI1 and 2";
+  EXPECT_DOUBLE_EQ(items[0].blend_tolerance_mm, 0.8) << "C_DIS: $APO.CDIS";
+  EXPECT_EQ(items[0].offset_mm, Eigen::Vector3d(500, 0, 250));
+  EXPECT_LT((items[0].curve->point(items[0].curve->u_end()) - Eigen::Vector3d(520, 0, 250)).norm(), 1e-9) << "in the robot's base";
+  ASSERT_NE(items[0].orientation, nullptr);
+  EXPECT_FALSE(items[1].curve);
+  EXPECT_DOUBLE_EQ(items[1].stop_s, 0.5);
+  EXPECT_DOUBLE_EQ(items[2].blend_tolerance_mm, 0.0) << "inside the spline the pieces flow on";
+  EXPECT_DOUBLE_EQ(items[3].blend_tolerance_mm, 0.8) << "ENDSPLINE C_DIS: the spline's end";
+  EXPECT_DOUBLE_EQ(items[4].blend_tolerance_mm, 0.0);
+  for (const auto& item : items) EXPECT_FALSE(item.joint_move);
 }
 
 TEST(KrlTrajectory, CartesianPtpReachesItsTargetOnTheStatusAndTurnBranch) {

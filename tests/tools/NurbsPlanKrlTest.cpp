@@ -1,6 +1,6 @@
 // nurbs-plan on KRL programs (.src) as a user runs it on the KR6: the same G06.2 curve as G-code and as
 // the KRL NURBS extension gives the same CSV rows; KRL on a gantry and bad programs are refused with
-// file:line:col; a PTP's rows are synchronised joints.
+// file:line:col; a PTP's rows are synchronised joints; the every-statement sample keeps its limits.
 
 #include <gtest/gtest.h>
 
@@ -10,6 +10,12 @@
 #include <string>
 #include <vector>
 
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <array>
+#include <iostream>
+
+#include "MachineFile.hpp"
 #include "RunNurbsPlan.hpp"
 
 namespace nurbsd::test {
@@ -95,6 +101,66 @@ TEST(NurbsPlanKrl, PtpRowsAreSynchronisedJointsWithTheirPose) {
   EXPECT_LT(worst, 1e-8);
   // The rows' pose follows the joints (forward kinematics), not a straight line: the tool point moves.
   EXPECT_GT(std::hypot(last[6] - first[6], last[7] - first[7], last[8] - first[8]), 10.0);
+}
+
+int line_of(const std::string& file, const std::string& statement, int nth = 1) {
+  std::ifstream in(file);
+  std::string line;
+  for (int n = 1; std::getline(in, line); ++n)
+    if (line.find(statement) != std::string::npos && --nth == 0) return n;
+  return -1;
+}
+
+TEST(NurbsPlanKrl, EveryStatementSampleKeepsItsLimitsRowByRow) {
+  // The in-process test (tests/interp/KrlTrajectoryTest.cpp) checks each mode to 1e-9 at full precision;
+  // here the CSV a user gets, to its 1e-9 digits.
+  const std::string file = std::string(NURBSD_SAMPLES_DIR) + "/kr6-every-statement.src";
+  const auto dir = temp_dir("krl-every");
+  const std::string csv = (dir / "every.csv").string();
+  const RunResult r = run_nurbs_plan(file + " --machine " + NURBSD_KR6_TOML + " --csv " + csv);
+  ASSERT_EQ(r.status, 0) << r.out;
+  const Rows rows = read_rows(csv);
+  ASSERT_GT(rows.size(), 5000u);
+  const tools::MachineFile m = tools::load_machine_file(NURBSD_KR6_TOML);
+  const auto joints = m.kinematics.kinematics->joints();
+  const double dt = 1e-3, w_max = 40.0 * M_PI / 180, v_cp = 200.0;
+  const std::vector<int> ptp{line_of(file, "PTP home"), line_of(file, "PTP side"), line_of(file, "PTP start"),
+                             line_of(file, "PTP home", 2)};
+  const int x_tangent = line_of(file, "LIN {X 0, Y 0, Z 0}");
+  const std::array<double, 6> vel_share{0.5, 1, 0.8, 1, 1, 1};
+  const auto is_ptp = [&](const std::vector<double>& row) { return std::find(ptp.begin(), ptp.end(), int(row[5])) != ptp.end(); };
+  const auto quaternion = [](const std::vector<double>& row) { return Eigen::Quaterniond(row[9], row[10], row[11], row[12]); };
+  double worst_joint = 0, worst_ptp = 0, worst_w = 0, worst_v = 0, worst_x = 0;
+  int x_rows = 0, ptp_rows = 0;
+  const Eigen::Vector3d line_direction = (Eigen::Vector3d(0, 0, 0) - Eigen::Vector3d(10, -50, 20)).normalized();
+  for (std::size_t i = 1; i < rows.size(); ++i) {
+    const auto &a = rows[i - 1], &b = rows[i];
+    const bool joint_move = is_ptp(b);
+    ptp_rows += joint_move;
+    for (std::size_t j = 0; j < 6; ++j) {
+      const double rate = std::abs(b[13 + j] - a[13 + j]) * M_PI / 180 / dt / joints[j].max_velocity;
+      if (joint_move) worst_ptp = std::max(worst_ptp, rate / vel_share[j]);
+      else worst_joint = std::max(worst_joint, rate);
+    }
+    if (!joint_move && !is_ptp(a)) {
+      worst_v = std::max(worst_v, b[4] / v_cp);
+      worst_w = std::max(worst_w, quaternion(b).angularDistance(quaternion(a)) / dt / w_max);
+    }
+    if (int(b[5]) == x_tangent && int(a[5]) == x_tangent) {
+      ++x_rows;
+      worst_x = std::max(worst_x, (quaternion(b).normalized() * Eigen::Vector3d::UnitX() - line_direction).norm());
+    }
+  }
+  std::cout << "kr6-every-statement.src through nurbs-plan: " << rows.size() << " rows (" << ptp_rows << " PTP); joint speed / URDF "
+            << worst_joint << ", PTP joint speed / share " << worst_ptp << ", feed / $VEL.CP " << worst_v << ", omega / $VEL.ORI "
+            << worst_w << ", X_TANGENT X off the line " << worst_x << "\n";
+  EXPECT_GT(ptp_rows, 1000);
+  EXPECT_GT(x_rows, 100);
+  EXPECT_LT(worst_joint, 1.0);
+  EXPECT_LE(worst_ptp, 1 + 1e-5);
+  EXPECT_LE(worst_v, 1 + 1e-9);
+  EXPECT_LE(worst_w, 1 + 1e-3);
+  EXPECT_LT(worst_x, 1e-8);
 }
 
 TEST(NurbsPlanKrl, KrlOnAGantryAndBadProgramsAreRefusedAtTheirSource) {
