@@ -24,10 +24,10 @@ constexpr double deg = std::numbers::pi / 180.0;
 constexpr double min_joint_step = 1e-9;
 // Cartesian moves shorter than this with no turn are skipped, like G-code's zero-length moves (mm).
 constexpr double min_length_mm = 1e-9;
-// Samples per mm of path (and at least this many per motion) at which the inverse kinematics follows a
-// Cartesian motion before it is planned.
-constexpr double samples_per_mm = 1.0;
-constexpr int min_samples = 32;
+// The inverse kinematics follows a Cartesian motion before it is planned at one sample per mm of path
+// and per degree of tool turn (at least two, at most max_samples).
+constexpr double sample_mm = 1.0;
+constexpr double sample_rad = deg;
 constexpr int max_samples = 4096;
 
 // Z-forward tool frame (the kinematics' tool) <-> KUKA's tool axes (X forward).
@@ -232,8 +232,12 @@ void KrlPathSource::cartesian(const RobotBlock& block) {
 void KrlPathSource::follow(const planner::PathItem& item, const SourceLocation& at) {
   const kin::Kinematics& k = *robot_.kinematics;
   const planner::ArcLengthTable& table = *item.table;
-  const int n = std::clamp(static_cast<int>(std::ceil(table.length() * samples_per_mm)), min_samples, max_samples);
   const planner::ExactParameterSolver u_of(table);
+  const planner::CurveDerivatives d0 = item.curve->derivatives(item.curve->u_begin(), 3);
+  const planner::CurveDerivatives d1 = item.curve->derivatives(item.curve->u_end(), 3);
+  const double turn = item.orientation->orientation(0.0, d0).angularDistance(item.orientation->orientation(1.0, d1));
+  const double wanted = std::max(table.length() / sample_mm, turn / sample_rad);
+  const int n = static_cast<int>(std::clamp(std::ceil(wanted), 2.0, double(max_samples)));
   kin::JointVector q(6);
   planner::CurveDerivatives d;
   for (int i = 1; i <= n; ++i) {
