@@ -166,7 +166,7 @@ int run(const Arguments& a) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"nurbs-plan: plan a G-code program with a machine's limits, offline"};
+  CLI::App app{"nurbs-plan: plan a G-code or KRL (.src) program with a machine's limits, offline"};
   Arguments a;
   app.add_option("PROGRAM", a.program, "G-code program (.ngc), or KUKA KRL (.src) on a 6R machine")->required()->check(CLI::ExistingFile);
   app.add_option("--machine", a.machine, "machine file (machines/NAME.toml)")->required()->check(CLI::ExistingFile);
