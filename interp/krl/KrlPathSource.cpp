@@ -87,12 +87,23 @@ KrlPathSource::KrlPathSource(KrlInterpreter& interpreter, const KrlRobot& robot)
 }
 
 std::optional<planner::PathItem> KrlPathSource::next() {
-  while (ready_.empty()) {
+  // One block ahead: whether a motion's C_DIS can blend depends on what follows it.
+  while (ready_.size() < 2 && !ended_) {
     std::optional<RobotBlock> block = interpreter_->next_block();
-    if (!block) return std::nullopt;
+    if (!block) {
+      ended_ = true;
+      if (!ready_.empty()) ready_.back().blend_tolerance_mm = 0.0;  // nothing to blend into
+      break;
+    }
     ++blocks_;
+    // A PTP or a WAIT starts from rest (KRL too stops there: no CP-PTP approximation here).
+    if (!ready_.empty() && !std::holds_alternative<LinMove>(block->payload) &&
+        !std::holds_alternative<CircMove>(block->payload) && !std::holds_alternative<SplineMove>(block->payload) &&
+        !std::holds_alternative<NurbsPoseMove>(block->payload))
+      ready_.back().blend_tolerance_mm = 0.0;
     read(*block);
   }
+  if (ready_.empty()) return std::nullopt;
   planner::PathItem item = std::move(ready_.front());
   ready_.pop_front();
   if (item.curve) ++moves_;
@@ -186,6 +197,7 @@ void KrlPathSource::cartesian(const RobotBlock& block) {
   if (m.vel_ori2_deg_s) ori_limit = std::min(ori_limit, *m.vel_ori2_deg_s * deg);
 
   std::vector<RobotSegment> segments = robot_segments(in_robot_base(block), tool_);
+  const std::size_t first = ready_.size();
   for (RobotSegment& seg : segments) {
     // Each piece starts from where the tool is: under FIXED_ORIENT or Z_POSE_NO_SPIN that is not the
     // orientation the previous piece was programmed to.
@@ -226,7 +238,7 @@ void KrlPathSource::cartesian(const RobotBlock& block) {
     ready_.push_back(std::move(item));
   }
   // Inside a SPLINE the segments flow into each other; only the block's last may be blended.
-  for (std::size_t i = 0; i + 1 < ready_.size(); ++i) ready_[i].blend_tolerance_mm = 0.0;
+  for (std::size_t i = first; i + 1 < ready_.size(); ++i) ready_[i].blend_tolerance_mm = 0.0;
 }
 
 void KrlPathSource::follow(const planner::PathItem& item, const SourceLocation& at) {

@@ -5,7 +5,8 @@
 //   LIN / CIRC / SPLINE / NURBS: the curves of robot_segments(), each with its orientation
 //     (planner::make_rotational_interpolation of the $ORI_TYPE mode; $CIRC_TYPE #PATH on a CIRC or
 //     SCIRC: planner::make_path_relative_orientation), feed $VEL.CP, orientation speed limit the
-//     smaller of $VEL.ORI1 / $VEL.ORI2, blend tolerance $APO.CDIS when approximated (C_DIS).
+//     smaller of $VEL.ORI1 / $VEL.ORI2, blend tolerance $APO.CDIS when approximated (C_DIS) and a
+//     Cartesian motion follows (before a PTP, a WAIT or END the motion ends at rest, as on a KUKA).
 //   PTP: a planner::JointMove (start joints -> target joints, target through the inverse kinematics
 //     with S/T when given) on a virtual line of planner::joint_move_length (shares $VEL_AXIS / $ACC_AXIS).
 //   WAIT SEC t: a stop of t.
@@ -54,7 +55,8 @@ class KrlPathSource final : public planner::PathSource {
   KrlRobot robot_;
   kin::JointVector joints_;          // where the last item ends
   Eigen::Isometry3d tool_;           // its tool pose in the robot's base, KUKA's tool axes (X forward)
-  std::deque<planner::PathItem> ready_;  // the items of the last block
+  std::deque<planner::PathItem> ready_;  // items read, at least the last block's until the next is read
+  bool ended_ = false;                   // the interpreter is at END
   std::size_t blocks_ = 0, moves_ = 0;
 };
 

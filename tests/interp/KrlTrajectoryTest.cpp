@@ -246,24 +246,26 @@ TEST(KrlTrajectory, PathItemsCarryTheProgramsSettings) {
   const Robot r;
   std::istringstream in(
       "DEF t()\n$BASE = {X 500, Y 0, Z 250, A 0, B 0, C 0}\nPTP {X 0, Y 0, Z 0, A 0, B 90, C 0}\n$VEL.CP = 0.05\n"
-      "$VEL.ORI1 = 30\n$VEL.ORI2 = 20\n$APO.CDIS = 0.8\nLIN {X 20} C_DIS\nWAIT SEC 0.5\n"
-      "SPLINE\n  SPL {X 30, Y 10}\n  SPL {X 40, Y 0}\n  SLIN {X 50}\nENDSPLINE C_DIS\nLIN {X 60}\nEND\n");
+      "$VEL.ORI1 = 30\n$VEL.ORI2 = 20\n$APO.CDIS = 0.8\nLIN {X 20} C_DIS\nLIN {X 25} C_DIS\nWAIT SEC 0.5\n"
+      "SPLINE\n  SPL {X 30, Y 10}\n  SPL {X 40, Y 0}\n  SLIN {X 50}\nENDSPLINE C_DIS\nLIN {X 60} C_DIS\n"
+      "LIN {X 70} C_DIS\nPTP {X 0, Y 0, Z 0, A 0, B 90, C 0}\nLIN {X 10} C_DIS\nEND\n");
   ProgramSource source(in, "items.src", {&r.settings, &r.machine, r.limits, {}}, r.start);
   std::vector<planner::PathItem> items;
   while (auto item = source.next()) items.push_back(std::move(*item));
-  ASSERT_EQ(items.size(), 5u) << "the PTP to where the robot stands is no motion";
+  ASSERT_EQ(items.size(), 9u) << "the first PTP, to where the robot stands, is no motion";
   EXPECT_DOUBLE_EQ(items[0].feed_mm_s, 50.0);
   EXPECT_DOUBLE_EQ(items[0].max_orientation_speed_rad_s, 20 * deg) << "the smaller of $VEL.ORI1 and 2";
-  EXPECT_DOUBLE_EQ(items[0].blend_tolerance_mm, 0.8) << "C_DIS: $APO.CDIS";
   EXPECT_EQ(items[0].offset_mm, Eigen::Vector3d(500, 0, 250));
   EXPECT_LT((items[0].curve->point(items[0].curve->u_end()) - Eigen::Vector3d(520, 0, 250)).norm(), 1e-9) << "in the robot's base";
   ASSERT_NE(items[0].orientation, nullptr);
-  EXPECT_FALSE(items[1].curve);
-  EXPECT_DOUBLE_EQ(items[1].stop_s, 0.5);
-  EXPECT_DOUBLE_EQ(items[2].blend_tolerance_mm, 0.0) << "inside the spline the pieces flow on";
-  EXPECT_DOUBLE_EQ(items[3].blend_tolerance_mm, 0.8) << "ENDSPLINE C_DIS: the spline's end";
-  EXPECT_DOUBLE_EQ(items[4].blend_tolerance_mm, 0.0);
-  for (const auto& item : items) EXPECT_FALSE(item.joint_move);
+  // C_DIS blends within $APO.CDIS into a Cartesian motion; before a WAIT, a PTP or END it ends at rest.
+  // LIN, LIN before WAIT, WAIT, SPL run, SLIN (ENDSPLINE C_DIS), LIN, LIN before PTP, PTP, LIN at END.
+  const std::vector<double> blend{0.8, 0.0, 0.0, 0.0, 0.8, 0.8, 0.0, 0.0, 0.0};
+  for (std::size_t i = 0; i < items.size(); ++i) EXPECT_DOUBLE_EQ(items[i].blend_tolerance_mm, blend[i]) << "item " << i;
+  EXPECT_FALSE(items[2].curve);
+  EXPECT_DOUBLE_EQ(items[2].stop_s, 0.5);
+  EXPECT_TRUE(items[7].joint_move) << "the PTP back";
+  for (std::size_t i : {0, 1, 3, 4, 5, 6, 8}) EXPECT_FALSE(items[i].joint_move) << i;
 }
 
 TEST(KrlTrajectory, CartesianPtpReachesItsTargetOnTheStatusAndTurnBranch) {
