@@ -23,4 +23,17 @@ struct ProgramCheck {
 ProgramCheck check_program(std::istream& program, const std::string& file_name,
                            const InterpreterSettings& settings = {});
 
+// The same over any interpreter with next_block() and lines_read() (G-code, KRL).
+template <class Interpreter>
+ProgramCheck check_blocks(Interpreter& interpreter) {
+  ProgramCheck check;
+  try {
+    while (interpreter.next_block()) ++check.blocks;
+  } catch (const ProgramError& e) {
+    check.error = e;
+  }
+  check.lines = static_cast<std::size_t>(interpreter.lines_read());
+  return check;
+}
+
 }  // namespace nurbsd::interp

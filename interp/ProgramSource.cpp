@@ -75,15 +75,8 @@ std::size_t ProgramSource::moves() const { return krl_ ? krl_->source.moves() : 
 
 ProgramCheck check_program_file(std::istream& program, const std::string& file_name, const InterpreterSettings& settings) {
   if (program_kind(file_name) == ProgramKind::Gcode) return check_program(program, file_name, settings);
-  ProgramCheck check;
   krl::KrlInterpreter krl(program, file_name);
-  try {
-    while (krl.next_block()) ++check.blocks;
-  } catch (const ProgramError& e) {
-    check.error = e;
-  }
-  check.lines = static_cast<std::size_t>(krl.lines_read());
-  return check;
+  return check_blocks(krl);
 }
 
 }  // namespace nurbsd::interp

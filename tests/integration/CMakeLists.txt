@@ -71,18 +71,14 @@ target_link_libraries(motion_executor_tests PRIVATE nurbsd_motion GTest::gtest_m
 target_compile_definitions(motion_executor_tests PRIVATE NURBSD_GANTRY_TOML="${PROJECT_SOURCE_DIR}/machines/gantry-xyz.toml")
 gtest_discover_tests(motion_executor_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 30)
 
-# The main job as README gives it: a sample program through the shipped nurbsd --bus sim.
-add_test(NAME run_job_simulated_drives
-  COMMAND ${PROJECT_SOURCE_DIR}/tools/run-job ${PROJECT_SOURCE_DIR}/machines/gantry-xyz.toml
-    ${PROJECT_SOURCE_DIR}/machines/samples/sample-mix.ngc)
-set_tests_properties(run_job_simulated_drives PROPERTIES LABELS integration TIMEOUT 90
-  ENVIRONMENT "NURBSD_DAEMON=$<TARGET_FILE:nurbsd>;NURBSD_CTL=$<TARGET_FILE:nurbsctl>"
-  PASS_REGULAR_EXPRESSION "gantry-xyz sample-mix.ngc: done after [0-9.]+ s, 100.0 % of the path, last line 21.*nurbsd real-time loop: [0-9]+ cycles, [0-9]+ overruns, [0-9]+ starved")
-
-# A KRL job (.src: PTP, LIN, CIRC, WAIT, SPLINE) on the KR6 through the shipped nurbsd --bus sim.
-add_test(NAME run_job_krl_kr6
-  COMMAND ${PROJECT_SOURCE_DIR}/tools/run-job ${PROJECT_SOURCE_DIR}/machines/kr6r900-can.toml
-    ${PROJECT_SOURCE_DIR}/machines/samples/kr6-sample.src)
-set_tests_properties(run_job_krl_kr6 PROPERTIES LABELS integration TIMEOUT 90
-  ENVIRONMENT "NURBSD_DAEMON=$<TARGET_FILE:nurbsd>;NURBSD_CTL=$<TARGET_FILE:nurbsctl>"
-  PASS_REGULAR_EXPRESSION "kr6r900-can kr6-sample.src: done after [0-9.]+ s, 100.0 % of the path, last line 23.*nurbsd real-time loop: [0-9]+ cycles, [0-9]+ overruns, [0-9]+ starved")
+# A sample program through the shipped nurbsd --bus sim and nurbsctl run, as README gives the main job.
+function(run_job_test name machine program expected)
+  add_test(NAME ${name} COMMAND ${PROJECT_SOURCE_DIR}/tools/run-job ${PROJECT_SOURCE_DIR}/machines/${machine}.toml
+    ${PROJECT_SOURCE_DIR}/machines/samples/${program})
+  set_tests_properties(${name} PROPERTIES LABELS integration TIMEOUT 90
+    ENVIRONMENT "NURBSD_DAEMON=$<TARGET_FILE:nurbsd>;NURBSD_CTL=$<TARGET_FILE:nurbsctl>"
+    PASS_REGULAR_EXPRESSION "${machine} ${program}: done after [0-9.]+ s, 100.0 % of the path, ${expected}.*nurbsd real-time loop: [0-9]+ cycles, [0-9]+ overruns, [0-9]+ starved")
+endfunction()
+run_job_test(run_job_simulated_drives gantry-xyz sample-mix.ngc "last line 21")
+# A KRL job (.src: PTP, LIN, CIRC, WAIT, SPLINE) on the KR6 driven over CAN.
+run_job_test(run_job_krl_kr6 kr6r900-can kr6-sample.src "last line 23")

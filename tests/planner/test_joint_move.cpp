@@ -8,6 +8,7 @@
 #include <numbers>
 #include <optional>
 
+#include "ListSource.hpp"
 #include "planner/CircularArc.hpp"
 #include "planner/JointMove.hpp"
 #include "planner/Line.hpp"
@@ -52,25 +53,6 @@ TEST(JointMove, VirtualLengthMapsThePathLimitsOntoTheSlowestJoint) {
   EXPECT_DOUBLE_EQ(joint_move_length({joints(0, 0), joints(0, -0.5)}, in), 0.5 * 250.0) << "a joint that stays needs no limit";
 }
 
-struct ListSource final : PathSource {
-  std::deque<PathItem> items;
-  std::optional<PathItem> next() override {
-    if (items.empty()) return std::nullopt;
-    PathItem it = std::move(items.front());
-    items.pop_front();
-    return it;
-  }
-  PathItem& move(std::unique_ptr<Curve> c, double feed, int line) {
-    PathItem it;
-    it.table = std::make_unique<ArcLengthTable>(*c);
-    it.curve = std::move(c);
-    it.feed_mm_s = feed;
-    it.line = line;
-    items.push_back(std::move(it));
-    return items.back();
-  }
-};
-
 // The setpoints, with a joint move's joints taken while its segment is alive.
 struct Cycle {
   PathSetpoint sp;
@@ -100,10 +82,10 @@ TEST(JointMove, RunsRestToRestWithEveryJointInsideItsShare) {
   in.path = l;
   const double length = joint_move_length(jm, in);
   ListSource source;
-  source.move(std::make_unique<Line>(Vector3d(0, 0, 0), Vector3d(20, 0, 0)), 100, 1);
-  source.move(std::make_unique<Line>(Vector3d(20, 0, 0), Vector3d(20 + length, 0, 0)), 0, 2).joint_move =
+  source.move(std::make_unique<Line>(Vector3d(0, 0, 0), Vector3d(20, 0, 0)), 100, false, 1);
+  source.move(std::make_unique<Line>(Vector3d(20, 0, 0), Vector3d(20 + length, 0, 0)), 0, false, 2).joint_move =
       std::make_unique<JointMove>(jm);
-  source.move(std::make_unique<Line>(Vector3d(20, 0, 0), Vector3d(40, 0, 0)), 100, 3);
+  source.move(std::make_unique<Line>(Vector3d(20, 0, 0), Vector3d(40, 0, 0)), 100, false, 3);
   const auto cycles = run(source, l);
   std::vector<kin::JointVector> q;
   double slowest_at_ends = 0, worst_v = 0, worst_a = 0;
@@ -135,7 +117,7 @@ TEST(JointMove, RunsRestToRestWithEveryJointInsideItsShare) {
 TEST(PathPlanner, TheProgramsOrientationSpeedLimitsTheFeed) {
   // FULL_POSE turning 1 rad over 10 mm at 0.5 rad/s: at most 5 mm/s.
   ListSource source;
-  PathItem& it = source.move(std::make_unique<Line>(Vector3d(0, 0, 0), Vector3d(10, 0, 0)), 100, 1);
+  PathItem& it = source.move(std::make_unique<Line>(Vector3d(0, 0, 0), Vector3d(10, 0, 0)), 100, false, 1);
   RotationalInterpolationInput in;
   in.mode = OrientationMode::FullPose;
   in.target = Eigen::Quaterniond(Eigen::AngleAxisd(1.0, Vector3d::UnitZ()));

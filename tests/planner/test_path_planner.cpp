@@ -7,6 +7,7 @@
 #include <cmath>
 #include <deque>
 
+#include "ListSource.hpp"
 #include "planner/CircularArc.hpp"
 #include "planner/CurveSpeedLimit.hpp"
 #include "planner/JunctionSpeedLimit.hpp"
@@ -67,31 +68,6 @@ TEST(JunctionSpeedLimit, TangentJoinsPassCornersStopKinksAreJerkBound) {
   const Line kink({0, 0, 0}, {10 * std::cos(theta), 10 * std::sin(theta), 0});
   EXPECT_NEAR(junction_speed_limit(ArcLengthTable(in), ArcLengthTable(kink), l), 50000 * 1e-6 / (2 * std::sin(theta / 2)), 1e-6);
 }
-
-class ListSource : public PathSource {
- public:
-  std::deque<PathItem> items;
-  std::optional<PathItem> next() override {
-    if (items.empty()) return std::nullopt;
-    PathItem i = std::move(items.front());
-    items.pop_front();
-    return i;
-  }
-  void move(std::unique_ptr<const Curve> c, double feed, bool exact_stop = false, int line = 0) {
-    PathItem i;
-    i.table = std::make_unique<const ArcLengthTable>(*c);
-    i.curve = std::move(c);
-    i.feed_mm_s = feed;
-    i.exact_stop = exact_stop;
-    i.line = line;
-    items.push_back(std::move(i));
-  }
-  void stop(double seconds) {
-    PathItem i;
-    i.stop_s = seconds;
-    items.push_back(std::move(i));
-  }
-};
 
 std::vector<PathSetpoint> run(ListSource& source) {
   PathPlannerOptions o;
