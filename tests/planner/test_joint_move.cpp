@@ -22,10 +22,9 @@ using Eigen::Vector3d;
 constexpr double pi = std::numbers::pi;
 
 std::vector<kin::JointLimit> two_joints() {
-  kin::JointLimit a, b;
-  a.name = "a", a.max_velocity = 2.0, a.max_accel = 10.0;
-  b.name = "b", b.max_velocity = 1.0, b.max_accel = 20.0;
-  return {a, b};
+  // name, type, travel, speed (rad/s), acceleration (rad/s^2)
+  return {{"a", kin::JointType::revolute, -INFINITY, INFINITY, 2.0, 10.0},
+          {"b", kin::JointType::revolute, -INFINITY, INFINITY, 1.0, 20.0}};
 }
 
 kin::JointVector joints(double a, double b) {
