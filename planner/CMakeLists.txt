@@ -38,6 +38,9 @@ target_sources(nurbsd_planner PRIVATE
 # Tool-frame interpolation (the paper's five modes) and the interpolating spline of KRL SPLINE blocks.
 target_sources(nurbsd_planner PRIVATE
   InterpolatingSpline.cpp
+  JointMove.cpp
+  PathRelativeOrientation.cpp
+  SetpointJoints.cpp
   OrientationSpeedLimit.cpp
   PoseInterpolator.cpp
   RotationalInterpolation.cpp

@@ -58,6 +58,11 @@ class JointSpeedLimit {
 
   // The joints at the end of the last move (the seed of the next).
   const kin::JointVector& joints() const { return q_; }
+  // The robot stands at q, where something else (a joint move, KRL PTP) took it: the next move starts there.
+  void stand_at(const kin::JointVector& q) {
+    q_ = q;
+    started_ = true;
+  }
 
  private:
   struct Sample {

@@ -57,3 +57,8 @@ target_sources(planner_tests PRIVATE
   test_spline_fit.cpp
   test_line_run_fitter.cpp
 )
+
+# Joint moves (KRL PTP), the orientation speed limit in PathPlanner and $CIRC_TYPE #PATH (branch krl).
+add_executable(joint_move_tests test_joint_move.cpp)
+target_link_libraries(joint_move_tests PRIVATE nurbsd_planner GTest::gtest_main)
+gtest_discover_tests(joint_move_tests PROPERTIES LABELS unit)

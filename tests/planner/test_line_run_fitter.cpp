@@ -7,7 +7,7 @@
 
 #include <cmath>
 
-#include "ListPathSource.hpp"
+#include "ListSource.hpp"
 #include "PolylineDistance.hpp"
 #include "planner/FixedOrientation.hpp"
 #include "planner/LineRunFitter.hpp"

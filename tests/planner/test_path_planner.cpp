@@ -7,7 +7,7 @@
 #include <cmath>
 #include <deque>
 
-#include "ListPathSource.hpp"
+#include "ListSource.hpp"
 #include "planner/CircularArc.hpp"
 #include "planner/CurveSpeedLimit.hpp"
 #include "planner/JunctionSpeedLimit.hpp"

@@ -43,6 +43,8 @@ endfunction()
 nurbs_plan_test(nurbs_plan_tests unit NurbsPlanLimitsTest.cpp NurbsPlanActionsTest.cpp MachineFileTest.cpp)
 # A robot's joints through the planner: the KR6's setpoints inside its joint limits, refusals before motion.
 nurbs_plan_test(nurbs_plan_joint_tests unit NurbsPlanJointLimitsTest.cpp)
+# KRL programs (.src) on the KR6 through nurbs-plan.
+nurbs_plan_test(nurbs_plan_krl_tests unit NurbsPlanKrlTest.cpp)
 # The LinuxCNC example programs, read in place; geomdl (in the venv) as the independent evaluator.
 nurbs_plan_test(nurbs_plan_corpus_tests corpus NurbsPlanCorpusTest.cpp)
 # Dense CAM output (rounded 0.01 mm chords) fitted into curves, measured from nurbs-plan's CSV (issue #4).

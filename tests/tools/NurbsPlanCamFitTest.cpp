@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
 #include <regex>
 #include <sstream>
 
@@ -20,7 +21,15 @@ namespace {
 
 using Eigen::Vector3d;
 
-const tools::MachineFile machine = tools::load_machine_file(NURBSD_GANTRY_TOML);
+// The shipped gantry without its axes' jerk limits: this is about what fitting gives, and the
+// circle's cap written out below has no per-axis jerk term (NurbsPlanLimitsTest has them).
+const std::string machine_toml = [] {
+  std::ifstream in(NURBSD_GANTRY_TOML);
+  std::string text((std::istreambuf_iterator<char>(in)), {});
+  text = std::regex_replace(text, std::regex("\nmax_jerk = [0-9.]+"), "");
+  return write_file(temp_dir("camfit-machine") / "gantry-xyz.toml", text);
+}();
+const tools::MachineFile machine = tools::load_machine_file(machine_toml);
 const planner::MotionLimits& lim = machine.limits;
 const double fit_tolerance = machine.fit.tolerance_mm;
 
@@ -69,7 +78,7 @@ PlannedRun plan(const std::string& name, const std::vector<Vector3d>& points, co
   const auto dir = temp_dir("camfit");
   const std::string ngc = write_file(dir / (name + ".ngc"), program_of(points));
   const std::string csv = (dir / (name + ".csv")).string();
-  const RunResult r = run_nurbs_plan(ngc + " --machine " + NURBSD_GANTRY_TOML + " --csv " + csv + extra);
+  const RunResult r = run_nurbs_plan(ngc + " --machine " + machine_toml + " --csv " + csv + extra);
   EXPECT_EQ(r.status, 0) << r.out;
   PlannedRun run;
   run.trace = read_trace(csv);

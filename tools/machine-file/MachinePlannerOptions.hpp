@@ -5,7 +5,7 @@
 // already in MotionLimits::axes).
 
 #include "MachineFile.hpp"
-#include "interp/ProgramPathSource.hpp"
+#include "interp/ProgramSource.hpp"
 #include "planner/PathPlanner.hpp"
 
 namespace nurbsd::tools {
@@ -22,9 +22,9 @@ inline planner::PathPlannerOptions planner_options(const MachineFile& machine) {
 }
 
 // A robot's G-code moves carry the tool orientation its orientation_mode gives.
-inline void set_tool_orientation(interp::ProgramPathSource& source, const MachineFile& machine) {
+inline void set_tool_orientation(interp::ProgramSource& source, const MachineFile& machine) {
   if (machine.kinematics.kinematics->cartesian_dof() == 6)
-    source.set_orientation(machine.orientation_mode, machine.kinematics.tool_orientation);
+    source.set_gcode_orientation(machine.orientation_mode, machine.kinematics.tool_orientation);
 }
 
 }  // namespace nurbsd::tools

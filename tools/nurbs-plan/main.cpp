@@ -1,4 +1,4 @@
-// nurbs-plan: plans a G-code program offline with the machine's limits and writes the setpoints
+// nurbs-plan: plans a G-code or KRL program offline with the machine's limits and writes the setpoints
 // of every interpolation cycle (CSV), a summary (JSON) or a plot; --check only validates.
 // --hold-at, --resume-at, --override-at and --abort-at replay operator actions at plan times.
 #include <CLI/CLI.hpp>
@@ -20,6 +20,7 @@
 #include "interp/GcodeInterpreter.hpp"
 #include "interp/ProgramCheck.hpp"
 #include "interp/ProgramPathSource.hpp"
+#include "interp/ProgramSource.hpp"
 #include "planner/LineRunFitter.hpp"
 #include "planner/PathError.hpp"
 #include "planner/Trajectory.hpp"
@@ -86,9 +87,8 @@ bool next_setpoint(planner::Trajectory& trajectory, const std::string& program, 
 // Plans the whole program, writing rows to csv (if any). Throws interp::ProgramError.
 Summary plan(const Arguments& a, const tools::MachineFile& m, tools::OperatorSchedule& actions, std::ostream* csv) {
   std::ifstream in(a.program);
-  interp::GcodeInterpreter interpreter(in, a.program, m.interpreter);
   const Eigen::Vector3d start = interp::start_position(m.interpreter);
-  interp::ProgramPathSource source(interpreter, start);
+  interp::ProgramSource source(in, a.program, {&m.interpreter, &m.kinematics, m.limits, {}}, start);
   tools::set_tool_orientation(source, m);
   planner::LineRunFitter fitter(source, m.fit);
   planner::PathPlannerOptions options = tools::planner_options(m);
@@ -151,7 +151,7 @@ int run(const Arguments& a) {
     return 1;
   }
   // A program with an error never produces partial motion: validate all of it first.
-  const interp::ProgramCheck check = interp::check_program(in, a.program, machine.interpreter);
+  const interp::ProgramCheck check = interp::check_program_file(in, a.program, machine.interpreter);
   if (!check.ok()) {
     std::cerr << check.error->what() << '\n';
     return 1;
@@ -211,9 +211,9 @@ int run(const Arguments& a) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"nurbs-plan: plan a G-code program with a machine's limits, offline"};
+  CLI::App app{"nurbs-plan: plan a G-code or KRL (.src) program with a machine's limits, offline"};
   Arguments a;
-  app.add_option("PROGRAM", a.program, "G-code program (.ngc)")->required()->check(CLI::ExistingFile);
+  app.add_option("PROGRAM", a.program, "G-code program (.ngc), or KUKA KRL (.src) on a 6R machine")->required()->check(CLI::ExistingFile);
   app.add_option("--machine", a.machine, "machine file (machines/NAME.toml)")->required()->check(CLI::ExistingFile);
   app.add_option("--cycle-hz", a.cycle_hz, "interpolation rate, Hz (default: the machine's [cycle].hz)");
   app.add_option("--tolerance", a.tolerance, "chord tolerance, mm (default: [path].tolerance_mm)");

@@ -4,6 +4,8 @@
 #include <array>
 #include <cstdint>
 
+#include "kinematics/JointSpace.hpp"
+
 namespace nurbsd {
 
 struct MotionSetpoint {
@@ -15,6 +17,9 @@ struct MotionSetpoint {
   // Tool orientation (w, x, y, z) of a move that carries one; has_orientation false: the machine's fixed one.
   std::array<double, 4> orientation{1.0, 0.0, 0.0, 0.0};
   bool has_orientation = false;
+  // A joint move's (KRL PTP) joint targets, rad / mm, taken as they are; 0 joints: invert `machine`.
+  std::array<double, kin::kMaxJoints> joints{};
+  std::int32_t joint_count = 0;
   std::int32_t line = 0;             // source line
   bool last = false;                 // the job's end: at rest, nothing follows
 };

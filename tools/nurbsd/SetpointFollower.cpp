@@ -61,7 +61,8 @@ void SetpointFollower::update(const hal::CycleContext&, hal::JointIo& io) noexce
   pose_.linear() = sp.has_orientation ? Eigen::Quaterniond(sp.orientation[0], sp.orientation[1], sp.orientation[2],
                                                            sp.orientation[3]).toRotationMatrix()
                                       : fixed_orientation_;
-  if (const kin::IkResult r = kinematics_.inverse(pose_, q_, solved_); !r) {
+  for (int j = 0; j < sp.joint_count && j < n; ++j) solved_[j] = sp.joints[std::size_t(j)];
+  if (const kin::IkResult r = sp.joint_count == n ? kin::IkResult{} : kinematics_.inverse(pose_, q_, solved_); !r) {
     refused_ = sp;
     refusal_ = r;
     phase_.store(Phase::failed, std::memory_order_release);

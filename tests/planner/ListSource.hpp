@@ -1,9 +1,9 @@
 #pragma once
-// A PathSource over a list of items the test fills in: moves (a curve and its table) and stops.
-// Test-only.
+// A PathSource over items written by a test: moves (curve, feed, G61, line) and stops.
 
 #include <deque>
 #include <memory>
+#include <optional>
 
 #include "planner/PathSource.hpp"
 
@@ -18,7 +18,7 @@ class ListSource : public PathSource {
     items.pop_front();
     return i;
   }
-  void move(std::unique_ptr<const Curve> c, double feed, bool exact_stop = false, int line = 0) {
+  PathItem& move(std::unique_ptr<const Curve> c, double feed, bool exact_stop = false, int line = 0) {
     PathItem i;
     i.table = std::make_unique<const ArcLengthTable>(*c);
     i.curve = std::move(c);
@@ -26,6 +26,7 @@ class ListSource : public PathSource {
     i.exact_stop = exact_stop;
     i.line = line;
     items.push_back(std::move(i));
+    return items.back();
   }
   void stop(double seconds) {
     PathItem i;
