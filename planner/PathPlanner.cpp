@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "planner/JunctionSpeedLimit.hpp"
+#include "planner/CurveSpeedLimit.hpp"
 #include "planner/MoveSpeedLimits.hpp"
 
 namespace nurbsd::planner {
