@@ -26,12 +26,14 @@ add_library(nurbsd_planner
 target_include_directories(nurbsd_planner PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(nurbsd_planner PUBLIC Eigen3::Eigen PRIVATE fmt::fmt)
 
-# G64 corner blends (branch blend): trimmed curves, the quintic blend and its measured deviation.
+# G64 corner blends: trimmed curves, the quintic blend and its measured deviation, spliced into the path.
 target_sources(nurbsd_planner PRIVATE
   TrimmedCurve.cpp
+  TrimmedOrientation.cpp
   QuinticBezier.cpp
   CurveDeviation.cpp
   CornerBlend.cpp
+  CornerSplice.cpp
 )
 
 # Tool-frame interpolation (the paper's five modes) and the interpolating spline of KRL SPLINE blocks.

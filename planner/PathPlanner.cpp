@@ -4,7 +4,6 @@
 #include <stdexcept>
 
 #include "planner/CurveSpeedLimit.hpp"
-#include "planner/JunctionSpeedLimit.hpp"
 
 namespace nurbsd::planner {
 
@@ -19,7 +18,7 @@ LookaheadLimits lookahead_limits(const PathPlannerOptions& o) {
 }  // namespace
 
 PathPlanner::PathPlanner(PathSource& source, const PathPlannerOptions& options)
-    : source_(&source), options_(options), lookahead_(lookahead_limits(options)) {}
+    : source_(&source), options_(options), lookahead_(lookahead_limits(options)), splice_(options.limits) {}
 
 void PathPlanner::plan_until(double t) {
   while (!finished_ && published_until_ < t) {
@@ -33,7 +32,7 @@ void PathPlanner::plan_until(double t) {
       dwell_s_ = -1.0;
     }
     // A stop the operator asked for is no end of the program.
-    if (source_done_ && !pending_ && at_rest && resume_at_ < 0.0 && !operator_stop()) {
+    if (source_done_ && !splice_.waiting() && at_rest && resume_at_ < 0.0 && !operator_stop()) {
       finished_ = true;
       break;
     }
@@ -71,7 +70,7 @@ void PathPlanner::pull() {
     std::optional<PathItem> item = source_->next();
     if (!item) {
       source_done_ = true;
-      flush_pending(0.0);
+      flush_pending();
       return;
     }
     add(*item);
@@ -81,37 +80,34 @@ void PathPlanner::pull() {
 void PathPlanner::add(PathItem& item) {
   ++stats_.items;
   if (!item.curve) {
-    flush_pending(0.0);
+    flush_pending();
     dwell_s_ = std::max(0.0, item.stop_s);
     return;
   }
-  if (!item.table) throw std::invalid_argument("path item without its arc-length table");
-  PlannedSegment seg;
-  seg.predictor = std::make_unique<ParameterPredictor>(*item.table);
-  seg.curve = std::move(item.curve);
-  seg.table = std::move(item.table);
-  seg.orientation = std::move(item.orientation);
-  seg.line = item.line;
-  seg.offset_mm = item.offset_mm;
-  const MotionLimits& l = options_.limits;
-  PathSegment limits{seg.length(), item.rapid ? l.max_feed_mm_s : item.feed_mm_s, curve_speed_limits(*seg.table, l), 0.0};
-  if (pending_) flush_pending(pending_stop_ ? 0.0 : junction_speed_limit(*pending_->table, *seg.table, l));
-  pending_ = std::move(seg);
-  pending_limits_ = std::move(limits);
-  pending_stop_ = item.exact_stop;
+  splice_.add(item, spliced_);
+  append_spliced();
 }
 
-void PathPlanner::flush_pending(double junction) {
-  if (!pending_) return;
-  pending_limits_.junction_v_max = junction;
-  pending_->s_begin = s_next_;
-  pending_->index = stats_.segments;
-  lookahead_.append(pending_limits_);
-  s_next_ += pending_limits_.length;
-  stats_.path_length_mm += pending_limits_.length;
-  ++stats_.segments;
-  segments_.push_back(std::move(*pending_));
-  pending_.reset();
+void PathPlanner::flush_pending() {
+  splice_.stop(spliced_);
+  append_spliced();
+}
+
+void PathPlanner::append_spliced() {
+  for (SplicedSegment& piece : spliced_) {
+    PlannedSegment& seg = piece.segment;
+    const PathSegment limits{seg.length(), piece.feed_mm_s, curve_speed_limits(*seg.table, options_.limits),
+                             piece.junction_v_max};
+    seg.s_begin = s_next_;
+    seg.index = stats_.segments;
+    lookahead_.append(limits);
+    s_next_ += limits.length;
+    stats_.path_length_mm += limits.length;
+    ++stats_.segments;
+    segments_.push_back(std::move(seg));
+  }
+  spliced_.clear();
+  stats_.blends = splice_.blends();
 }
 
 void PathPlanner::publish() {
@@ -140,7 +136,7 @@ bool PathPlanner::abort(double now) {
   const bool stopped = lookahead_.abort(now);
   if (stopped) {
     // The path beyond the stop is gone: nothing more is read or appended.
-    pending_.reset();
+    splice_.clear();
     source_done_ = true;
     dwell_s_ = resume_at_ = -1.0;
   }

@@ -1,8 +1,9 @@
 #pragma once
-// The planning side of a trajectory: pulls moves from a PathSource, gives each its speed limits
-// (CurveSpeedLimit) and the junction to the next (JunctionSpeedLimit, or a stop for G61, a
-// dwell, the end), feeds them to the LookaheadPlanner and publishes what the interpolator may
-// run: the segments, and the speed-plan pieces that no later re-plan can change.
+// The planning side of a trajectory: pulls moves from a PathSource, joins each to the next
+// (CornerSplice: a G64 P blend, the junction speed limit, or a stop for G61, a dwell, the end),
+// gives every segment its speed limits (CurveSpeedLimit), feeds them to the LookaheadPlanner and
+// publishes what the interpolator may run: the segments, and the speed-plan pieces that no later
+// re-plan can change.
 //
 // The planner runs on its own clock ahead of the interpolator: plan_until(t) re-plans in steps
 // of plan_step_s until every piece up to t is final (a piece is final once the lookahead has been
@@ -14,7 +15,9 @@
 #include <limits>
 #include <optional>
 #include <string>
+#include <vector>
 
+#include "planner/CornerSplice.hpp"
 #include "planner/LookaheadPlanner.hpp"
 #include "planner/MotionLimits.hpp"
 #include "planner/PathSource.hpp"
@@ -30,7 +33,8 @@ struct PathPlannerOptions {
 
 struct PathPlannerStats {
   std::size_t items = 0;        // items pulled from the source (moves and stops)
-  std::size_t segments = 0;     // moves planned (zero-length moves are skipped by the source)
+  std::size_t segments = 0;     // segments planned: moves, the pieces blends leave of them, blends
+  std::size_t blends = 0;       // corners replaced by a G64 P / C_DIS blend
   std::size_t replans = 0;
   std::size_t failed_replans = 0;  // re-plans the lookahead refused or failed in (its previous plan stood)
   std::string first_failure;       // what the first failed one said, if it threw
@@ -75,7 +79,9 @@ class PathPlanner {
   void replan();
   void pull();
   void add(PathItem& item);
-  void flush_pending(double junction);
+  // The last move ends at rest (a stop, a dwell, the end).
+  void flush_pending();
+  void append_spliced();
   void publish();
   bool republish(bool replanned, double now);
   // A hold or an override of 0 stops the motion until the operator lets it go on.
@@ -86,10 +92,9 @@ class PathPlanner {
   LookaheadPlanner lookahead_;
   std::deque<PlannedSegment> segments_;
   SpeedPlan pieces_;
-  // The last move, waiting for the next to know the junction at its end.
-  std::optional<PlannedSegment> pending_;
-  PathSegment pending_limits_;
-  bool pending_stop_ = false;   // its end is a stop (G61)
+  // Moves into segments, corners into blends; holds the last move until the next shows its junction.
+  CornerSplice splice_;
+  std::vector<SplicedSegment> spliced_;  // what it gave out, before the lookahead has it
   double s_next_ = 0.0;         // path length at the end of everything appended
   double clock_ = 0.0;          // planning clock
   double dwell_s_ = -1.0;       // >= 0: a stop of that long waits for the motion to end

@@ -15,10 +15,11 @@
 namespace nurbsd::planner {
 
 struct PlannedSegment {
-  std::unique_ptr<const Curve> curve;
-  std::unique_ptr<const ArcLengthTable> table;
+  // Shared: the pieces a corner blend leaves of one programmed move share its curve and orientation.
+  std::shared_ptr<const Curve> curve;
+  std::shared_ptr<const ArcLengthTable> table;
   std::unique_ptr<ParameterPredictor> predictor;
-  std::unique_ptr<const RotationalInterpolation> orientation;  // null: the machine's fixed one
+  std::shared_ptr<const RotationalInterpolation> orientation;  // null: the machine's fixed one
   double s_begin = 0.0;  // path length at its start (the lookahead's s), mm
   std::size_t index = 0; // 0, 1, 2, ... in path order
   int line = 0;          // source line

@@ -33,8 +33,9 @@ if(NURBSD_PEER_TESTS)
   gtest_discover_tests(scurve_peer_tests PROPERTIES LABELS peer)
 endif()
 
-# G64 corner blends (branch blend).
-add_executable(corner_blend_tests test_trimmed_curve.cpp test_quintic_bezier.cpp test_sampled_maximum.cpp test_corner_blend.cpp)
+# G64 corner blends, and spliced into the whole trajectory.
+add_executable(corner_blend_tests test_trimmed_curve.cpp test_quintic_bezier.cpp test_sampled_maximum.cpp test_corner_blend.cpp
+  test_path_blend.cpp)
 target_link_libraries(corner_blend_tests PRIVATE nurbsd_planner GTest::gtest_main)
 gtest_discover_tests(corner_blend_tests PROPERTIES LABELS unit)
 
