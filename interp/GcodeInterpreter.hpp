@@ -34,6 +34,7 @@ class GcodeInterpreter {
 
   const Eigen::Vector3d& position() const { return position_; }  // program coordinates, mm
   const ParameterTable& parameters() const { return parameters_; }
+  const InterpreterSettings& settings() const { return settings_; }
   int lines_read() const { return line_at_.line; }
 
  private:

@@ -13,6 +13,10 @@ struct InterpreterSettings {
   std::map<int, Eigen::Vector3d> work_offsets{{54, Eigen::Vector3d::Zero()}};
   // Tool number -> tool length (mm) for G43 H; tool 0 is "no tool" and always has length 0.
   std::map<int, double> tool_lengths_mm;
+  // G64 without P (and the start of a program, which is in G64): corners are blended within this,
+  // mm; 0 passes them unblended, at the junction's speed limit. The machine file's
+  // [path].blend_tolerance_mm, by default its chord tolerance: never an unbounded blend.
+  double blend_tolerance_mm = 0.0;
   // Position before the first move, in G54 program coordinates (mm).
   Eigen::Vector3d start_mm = Eigen::Vector3d::Zero();
   // Some post-processors write G6.2 P as the degree; with this set, P is degree and order = P + 1.

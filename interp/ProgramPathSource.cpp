@@ -25,6 +25,9 @@ std::optional<planner::PathItem> ProgramPathSource::next() {
     item.rapid = std::holds_alternative<RapidMove>(block->payload);
     item.feed_mm_s = block->modal.feed_mm_s;
     item.exact_stop = block->modal.path_mode == PathMode::ExactStop;
+    // G64 P: this block's end may be rounded; G64 alone: by the machine's blend tolerance.
+    if (!item.exact_stop)
+      item.blend_tolerance_mm = block->modal.blend_tolerance_mm.value_or(interpreter_->settings().blend_tolerance_mm);
     return item;
   }
   return std::nullopt;

@@ -30,6 +30,11 @@ void read_path(const std::filesystem::path& file, const toml::table& root, Machi
   m.limits.max_accel_mm_s2 = r.positive("max_accel_mm_s2", "the path acceleration limit (mm/s^2)");
   m.limits.max_jerk_mm_s3 = r.positive("max_jerk_mm_s3", "the path jerk limit (mm/s^3)");
   m.interpreter.start_mm = r.vector3_or("start_mm", Eigen::Vector3d::Zero());
+  // G64 without P blends within the chord tolerance unless the machine says otherwise; 0: no blend.
+  m.interpreter.blend_tolerance_mm =
+      r.number_or("blend_tolerance_mm", m.limits.tolerance_mm, "the G64 blend tolerance without P (mm, >= 0)");
+  if (m.interpreter.blend_tolerance_mm < 0.0)
+    r.fail("blend_tolerance_mm", "expected the G64 blend tolerance without P (mm) >= 0");
 }
 
 void read_work_offsets(const std::filesystem::path& file, const toml::table& root, MachineFile& m) {
