@@ -1,5 +1,6 @@
 // Cost per corner of a G64 blend (planning thread, not the real-time path): the closed-form line-line
-// case, which still measures its deviation and curvature, and the searched line-arc and NURBS cases.
+// case, which still measures its deviation and curvature, and the searched line-arc and NURBS cases;
+// and the whole splice per corner (the blend, the trimmed piece and both their arc-length tables).
 // Run: build/release/tests/bench/bench_corner_blend
 
 #include <benchmark/benchmark.h>
@@ -9,6 +10,7 @@
 
 #include "planner/CircularArc.hpp"
 #include "planner/CornerBlend.hpp"
+#include "planner/CornerSplice.hpp"
 #include "planner/Line.hpp"
 #include "planner/ReferenceCurves.hpp"
 
@@ -49,6 +51,31 @@ void BM_CornerNurbsLine(benchmark::State& state) {
   run(state, in, out, 0.05);
 }
 
+// A zigzag of lines of length `leg` turning 90 deg at every corner, G64 P0.05, through CornerSplice.
+void splice_zigzag(benchmark::State& state, double leg) {
+  CornerSplice splice(MotionLimits{});
+  std::vector<SplicedSegment> out;
+  Eigen::Vector3d at = Eigen::Vector3d::Zero();
+  int k = 0;
+  for (auto _ : state) {
+    const Eigen::Vector3d next = at + leg * (k++ % 2 == 0 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY());
+    PathItem item;
+    auto line = std::make_unique<const Line>(at, next);
+    item.table = std::make_unique<const ArcLengthTable>(*line);
+    item.curve = std::move(line);
+    item.feed_mm_s = 100.0;
+    item.blend_tolerance_mm = 0.05;
+    splice.add(item, out);
+    out.clear();
+    at = next;
+  }
+  state.SetItemsProcessed(state.iterations());  // corners per second (the line's own table included)
+}
+void BM_SpliceLineCorners(benchmark::State& state) { splice_zigzag(state, 10.0); }
+void BM_SpliceCamCorners(benchmark::State& state) { splice_zigzag(state, 0.01); }  // the pieces between vanish
+
+BENCHMARK(BM_SpliceLineCorners)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_SpliceCamCorners)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_CornerLineLine)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_CornerCamSegments)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_CornerLineArc)->Unit(benchmark::kMicrosecond);

@@ -2,11 +2,12 @@
 // limits and the exact geometry, on the paper's circle (G06.2), a square with G64 P0.05 corners,
 // a 0.01 mm polyline circle and a G1/G2/G3/G06.2 mix. The lower bound on the time is computed
 // here: forward and backward passes on a fine grid with the same speed and acceleration limits,
-// jerk ignored.
+// jerk ignored (for the square: along its corners rounded by the widest arc within P).
 
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <regex>
 #include <sstream>
 
 #include "MachineFile.hpp"
@@ -94,20 +95,38 @@ struct Outcome {
   Peaks peaks;
   Projection proj;
   double duration = 0, lower_bound = 0;
+  double meter_chord_error = 0;  // what nurbs-plan measured against the curves it followed
 };
+
+// Arc length along the setpoints themselves (the start first): G64 rounds the programmed corners,
+// so the path they follow is not the exact one there; between setpoints the chord is the path to
+// within (v T k)^2 / 24 of its length.
+std::vector<double> chord_lengths(const Trace& tr, const Vector3d& start) {
+  std::vector<double> s{0.0};
+  Vector3d at = start;
+  for (const Vector3d& p : tr.p) s.push_back(s.back() + (p - at).norm()), at = p;
+  return s;
+}
+
+double meter_chord_error(const std::string& out) {
+  std::smatch m;
+  EXPECT_TRUE(std::regex_search(out, m, std::regex(R"("max_chord_error_mm": ([0-9.e+-]+))"))) << out;
+  return m.empty() ? 1e300 : std::stod(m[1]);
+}
 
 Outcome plan_and_measure(const std::string& name, const std::string& program, const ExactPath& exact) {
   const auto dir = temp_dir("limits");
   const std::string ngc = write_file(dir / (name + ".ngc"), program);
   const std::string csv = (dir / (name + ".csv")).string();
-  const RunResult r = run_nurbs_plan(ngc + " --machine " + NURBSD_GANTRY_TOML + " --csv " + csv);
+  const RunResult r = run_nurbs_plan(ngc + " --machine " + NURBSD_GANTRY_TOML + " --csv " + csv + " --json");
   EXPECT_EQ(r.status, 0) << r.out;
   const Trace tr = read_trace(csv);
   EXPECT_EQ(tr.header.rfind("t,x,y,z,feed,line", 0), 0u) << tr.header;
   Outcome o;
   const Vector3d start = machine.interpreter.start_mm;
   o.proj = project(tr, start, exact, lim.max_feed_mm_s * lim.cycle_s);
-  o.peaks = measure(tr, start, o.proj.s, lim.cycle_s);
+  o.peaks = measure(tr, start, chord_lengths(tr, start), lim.cycle_s);
+  o.meter_chord_error = meter_chord_error(r.out);
   o.duration = tr.t.back();
   o.lower_bound = lower_bound_time(exact, lim.max_accel_mm_s2);
   std::printf("[ %s ] %zu setpoints; peak speed %.6f mm/s, accel %.3f mm/s^2, jerk %.1f mm/s^3 along the path;\n"
@@ -122,16 +141,24 @@ Outcome plan_and_measure(const std::string& name, const std::string& program, co
 
 // Floating-point noise of finite differences of positions printed to 1e-9 mm, and of the arc
 // length found by projecting them onto the sampled exact path.
-void expect_within_limits(const Outcome& o, double feed) {
-  EXPECT_LT(o.proj.off_path, 1e-6);
-  EXPECT_LE(o.proj.chord_error, lim.tolerance_mm * (1 + 1e-9));
-  EXPECT_LE(o.peaks.speed, std::min(feed, lim.max_feed_mm_s) * (1 + 1e-6));
-  EXPECT_LE(o.peaks.accel, lim.max_accel_mm_s2 * (1 + 1e-3));
-  EXPECT_LE(o.peaks.jerk, lim.max_jerk_mm_s3 * (1 + 1e-3));
+void expect_peaks_within_limits(const Peaks& peaks, double feed) {
+  EXPECT_LE(peaks.speed, std::min(feed, lim.max_feed_mm_s) * (1 + 1e-6));
+  EXPECT_LE(peaks.accel, lim.max_accel_mm_s2 * (1 + 1e-3));
+  EXPECT_LE(peaks.jerk, lim.max_jerk_mm_s3 * (1 + 1e-3));
   for (std::size_t i = 0; i < 3; ++i) {
-    EXPECT_LE(o.peaks.axis_speed[static_cast<int>(i)], lim.axes[i].max_velocity * (1 + 1e-6)) << "axis " << i;
-    EXPECT_LE(o.peaks.axis_accel[static_cast<int>(i)], lim.axes[i].max_accel * (1 + 1e-3)) << "axis " << i;
+    EXPECT_LE(peaks.axis_speed[static_cast<int>(i)], lim.axes[i].max_velocity * (1 + 1e-6)) << "axis " << i;
+    EXPECT_LE(peaks.axis_accel[static_cast<int>(i)], lim.axes[i].max_accel * (1 + 1e-3)) << "axis " << i;
   }
+}
+
+// G64 without P rounds the programmed corners within the machine's blend tolerance: only there do
+// the setpoints leave the exact path, and cut it by more than the chord tolerance.
+void expect_within_limits(const Outcome& o, double feed) {
+  const double blend = machine.interpreter.blend_tolerance_mm;
+  EXPECT_LT(o.proj.off_path, blend + 1e-6);
+  EXPECT_LE(o.proj.chord_error, lim.tolerance_mm + blend);
+  EXPECT_LE(o.meter_chord_error, lim.tolerance_mm * (1 + 1e-9));
+  expect_peaks_within_limits(o.peaks, feed);
   EXPECT_LT(o.duration / o.lower_bound, 1.15);
 }
 
@@ -147,17 +174,70 @@ TEST(NurbsPlanLimits, PaperCircleAsG06_2) {
   expect_within_limits(plan_and_measure("paper-circle", program, exact), 40);
 }
 
-TEST(NurbsPlanLimits, SquareWithG64Corners) {
-  const std::string program = "G21 G90 G17 G64 P0.05 G54\nG1 X100 F6000\nY100\nX0\nY0\nM2\n";
-  ExactPath exact;
-  const Vector3d c[] = {{0, 0, 0}, {100, 0, 0}, {100, 100, 0}, {0, 100, 0}, {0, 0, 0}};
-  for (int i = 0; i < 4; ++i) {
-    add_line(exact, c[i], c[i + 1], 100);
-    if (i < 3) exact.limit_last(corner_cap((c[i + 1] - c[i]).normalized(), (c[i + 2] - c[i + 1]).normalized(), 100));
+// The corner of legs a -> c -> b rounded by the widest circular arc within P of it: tangent to both
+// legs, its midpoint P from the corner. No path within P of the corner turns with a larger radius,
+// so its speed caps bound any blend's from above, and the time along it bounds the time from below.
+void add_rounded_corner(ExactPath& path, const Vector3d& a, const Vector3d& c, const Vector3d& b, double P, double feed) {
+  const Vector3d t_in = (c - a).normalized(), t_out = (b - c).normalized();
+  const double half = std::acos(std::clamp(-t_in.dot(t_out), -1.0, 1.0)) / 2;  // half the angle between the legs
+  const double r = P * std::sin(half) / (1 - std::sin(half));
+  const Vector3d p0 = c - r / std::tan(half) * t_in;
+  add_line(path, path.points.empty() ? a : path.points.back(), p0, feed);
+  const Vector3d n = (t_out - t_in).normalized();  // towards the centre
+  const Vector3d centre = c + r / std::sin(half) * n;
+  const double sweep = M_PI - 2 * half;
+  const Vector3d u0 = (p0 - centre) / r, w = t_in;  // at angle 0 the arc is at p0 heading along t_in
+  const int m = std::max(1, static_cast<int>(std::ceil(sweep * r / ds)));
+  for (int i = 1; i <= m; ++i) {
+    const double phi = sweep * i / m;
+    path.add(centre + r * (std::cos(phi) * u0 + std::sin(phi) * w), curve_cap(1 / r, std::cos(phi) * w - std::sin(phi) * u0, feed));
   }
-  const Outcome o = plan_and_measure("square", program, exact);
-  expect_within_limits(o, 100);
-  EXPECT_LE(o.proj.chord_error, 0.05);  // no more than G64 P from the programmed corner
+}
+
+TEST(NurbsPlanLimits, SquareWithG64Corners) {
+  const double P = 0.05;
+  const std::string program = "G21 G90 G17 G64 P0.05 G54\nG1 X100 F6000\nY100\nX0\nY0\nM2\n";
+  const std::vector<Vector3d> c{{0, 0, 0}, {100, 0, 0}, {100, 100, 0}, {0, 100, 0}, {0, 0, 0}};
+  ExactPath rounded;
+  for (std::size_t i = 1; i < 4; ++i) add_rounded_corner(rounded, c[i - 1], c[i], c[i + 1], P, 100);
+  add_line(rounded, rounded.points.back(), c[4], 100);
+
+  const auto dir = temp_dir("limits");
+  const std::string ngc = write_file(dir / "square.ngc", program);
+  const std::string csv = (dir / "square.csv").string();
+  const RunResult r = run_nurbs_plan(ngc + " --machine " + NURBSD_GANTRY_TOML + " --csv " + csv + " --json");
+  ASSERT_EQ(r.status, 0) << r.out;
+  const Trace tr = read_trace(csv);
+  const Vector3d start = machine.interpreter.start_mm;
+  std::vector<Vector3d> p{start};
+  p.insert(p.end(), tr.p.begin(), tr.p.end());
+  // The blend deviation: every setpoint within P of the programmed square, every corner within P of
+  // the setpoints' polyline (its chords lie inside the blend by up to the chord tolerance), and P
+  // used: no corner is cut by less than 0.9 P.
+  const auto to_polyline = [](const Vector3d& x, const std::vector<Vector3d>& poly) {
+    double d = 1e300;
+    for (std::size_t i = 0; i + 1 < poly.size(); ++i) d = std::min(d, distance_to_segment(x, poly[i], poly[i + 1]));
+    return d;
+  };
+  double off_square = 0.0;
+  for (const Vector3d& x : p) off_square = std::max(off_square, to_polyline(x, c));
+  EXPECT_LE(off_square, P * (1 + 1e-9));
+  for (std::size_t i = 1; i < 4; ++i) {
+    const double cut = to_polyline(c[i], p);
+    EXPECT_LE(cut, P + lim.tolerance_mm) << "corner " << i;
+    EXPECT_GE(cut, 0.9 * P) << "corner " << i;
+  }
+  // The chord error against the geometry the setpoints follow (lines and blends), as nurbs-plan
+  // measures it from the exact curves.
+  EXPECT_LE(meter_chord_error(r.out), lim.tolerance_mm * (1 + 1e-9));
+  const Peaks peaks = measure(tr, start, chord_lengths(tr, start), lim.cycle_s);
+  expect_peaks_within_limits(peaks, 100);
+  const double lower = lower_bound_time(rounded, lim.max_accel_mm_s2);
+  std::printf("[ square P0.05 ] %zu setpoints; off the square %.6f mm, corners cut by %.6f %.6f %.6f mm; peak speed %.3f, "
+              "accel %.3f, jerk %.1f; axis accel %.3f %.3f; time %.4f s / lower bound %.4f s = %.4f\n",
+              tr.t.size(), off_square, to_polyline(c[1], p), to_polyline(c[2], p), to_polyline(c[3], p), peaks.speed,
+              peaks.accel, peaks.jerk, peaks.axis_accel.x(), peaks.axis_accel.y(), tr.t.back(), lower, tr.t.back() / lower);
+  EXPECT_LT(tr.t.back() / lower, 1.15);
 }
 
 TEST(NurbsPlanLimits, DensePolylineCircle) {
