@@ -14,6 +14,7 @@
 
 #include "planner/Line.hpp"
 #include "planner/RotationalInterpolation.hpp"
+#include "GantryTrajectory.hpp"
 #include "planner/Trajectory.hpp"
 
 namespace nurbsd::planner {
@@ -22,11 +23,7 @@ namespace {
 using Eigen::Quaterniond;
 using Eigen::Vector3d;
 
-MotionLimits gantry() {
-  MotionLimits l;  // 1 kHz, 0.005 mm, 250 mm/s, 1500 mm/s^2, 50000 mm/s^3
-  l.axes = {AxisLimit{300, 3000}, AxisLimit{300, 3000}, AxisLimit{150, 2000}};
-  return l;
-}
+MotionLimits gantry() { return test::gantry_limits(); }
 
 // The corners of a polyline as G1 moves, each with G64 P tol.
 class PolylineSource : public PathSource {
@@ -65,15 +62,7 @@ double distance_to_polyline(const Vector3d& x, const std::vector<Vector3d>& p) {
   return d;
 }
 
-std::vector<PathSetpoint> run(PathSource& source) {
-  PathPlannerOptions o;
-  o.limits = gantry();
-  Trajectory trajectory(source, o, Vector3d::Zero());
-  std::vector<PathSetpoint> out;
-  PathSetpoint sp;
-  while (trajectory.next(sp)) out.push_back(sp);
-  return out;
-}
+std::vector<PathSetpoint> run(PathSource& source) { return test::run_trajectory(source); }
 
 // What the setpoints show of the corners of `corners` blended with P.
 struct Deviation {

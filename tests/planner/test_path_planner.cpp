@@ -14,6 +14,7 @@
 #include "planner/Nurbs.hpp"
 #include "planner/ParameterPredictor.hpp"
 #include "planner/RotationalInterpolation.hpp"
+#include "GantryTrajectory.hpp"
 #include "planner/Trajectory.hpp"
 
 namespace nurbsd::planner {
@@ -21,11 +22,7 @@ namespace {
 
 using Eigen::Vector3d;
 
-MotionLimits gantry() {
-  MotionLimits l;  // 1 kHz, 0.005 mm, 250 mm/s, 1500 mm/s^2, 50000 mm/s^3
-  l.axes = {AxisLimit{300, 3000}, AxisLimit{300, 3000}, AxisLimit{150, 2000}};
-  return l;
-}
+MotionLimits gantry() { return test::gantry_limits(); }
 
 TEST(CurveSpeedLimit, ArcInXyIsCentripetalWithWhatTheAxesLeave) {
   const CircularArc arc({10, 0, 0}, {-10, 0, 0}, {0, 0, 0}, Vector3d::UnitZ(), ArcDirection::counter_clockwise);
@@ -93,15 +90,7 @@ class ListSource : public PathSource {
   }
 };
 
-std::vector<PathSetpoint> run(ListSource& source) {
-  PathPlannerOptions o;
-  o.limits = gantry();
-  Trajectory trajectory(source, o, Vector3d::Zero());
-  std::vector<PathSetpoint> out;
-  PathSetpoint sp;
-  while (trajectory.next(sp)) out.push_back(sp);
-  return out;
-}
+std::vector<PathSetpoint> run(ListSource& source) { return test::run_trajectory(source); }
 
 TEST(Trajectory, G61StopsAtTheBlockEndAndG64PassesACollinearJoin) {
   for (bool exact : {true, false}) {

@@ -182,7 +182,8 @@ void add_rounded_corner(ExactPath& path, const Vector3d& a, const Vector3d& c, c
   const double half = std::acos(std::clamp(-t_in.dot(t_out), -1.0, 1.0)) / 2;  // half the angle between the legs
   const double r = P * std::sin(half) / (1 - std::sin(half));
   const Vector3d p0 = c - r / std::tan(half) * t_in;
-  add_line(path, path.points.empty() ? a : path.points.back(), p0, feed);
+  const Vector3d from = path.points.empty() ? a : path.points.back();  // a copy: add_line grows path
+  add_line(path, from, p0, feed);
   const Vector3d n = (t_out - t_in).normalized();  // towards the centre
   const Vector3d centre = c + r / std::sin(half) * n;
   const double sweep = M_PI - 2 * half;
@@ -200,7 +201,8 @@ TEST(NurbsPlanLimits, SquareWithG64Corners) {
   const std::vector<Vector3d> c{{0, 0, 0}, {100, 0, 0}, {100, 100, 0}, {0, 100, 0}, {0, 0, 0}};
   ExactPath rounded;
   for (std::size_t i = 1; i < 4; ++i) add_rounded_corner(rounded, c[i - 1], c[i], c[i + 1], P, 100);
-  add_line(rounded, rounded.points.back(), c[4], 100);
+  const Vector3d last_tangent_point = rounded.points.back();
+  add_line(rounded, last_tangent_point, c[4], 100);
 
   const auto dir = temp_dir("limits");
   const std::string ngc = write_file(dir / "square.ngc", program);
