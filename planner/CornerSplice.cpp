@@ -33,6 +33,7 @@ void CornerSplice::add(PathItem& item, std::vector<SplicedSegment>& out) {
   next.orientation = std::move(item.orientation);
   next.u_begin = next.curve->u_begin();
   next.feed_mm_s = item.rapid ? limits_.max_feed_mm_s : item.feed_mm_s;
+  next.max_orientation_speed_rad_s = item.max_orientation_speed_rad_s;
   next.exact_stop = item.exact_stop;
   next.blend_tolerance_mm = item.exact_stop ? 0.0 : item.blend_tolerance_mm;
   next.line = item.line;
@@ -96,6 +97,7 @@ std::optional<SplicedSegment> CornerSplice::piece(const Move& m, double u_end, b
   s.line = m.line;
   s.offset_mm = m.offset_mm;
   out.feed_mm_s = m.feed_mm_s;
+  out.max_orientation_speed_rad_s = m.max_orientation_speed_rad_s;
   return out;
 }
 
@@ -103,9 +105,10 @@ SplicedSegment CornerSplice::blend(const Move& from, const Move& to, CornerBlend
   SplicedSegment out;
   PlannedSegment& s = out.segment;
   auto curve = std::make_shared<const Nurbs>(std::move(*corner.blend));
-  // A short blend's length converges in one interval, but its parametric speed is far from even:
-  // nodes at 1/16 of it keep the predictor's table interpolation within ~1e-9 mm, and the curvature
-  // maxima (so the speed limit) local (the blend is no longer than the legs it replaces).
+  // A short blend's length converges in one interval, but its parametric speed is far from even: the
+  // predictor's first steps, interpolated from the table's nodes, then missed by up to 7e-4 mm on a
+  // 0.01 mm blend. Nodes every 1/16 of it (it is no longer than the legs it replaces) hold them to
+  // the table's accuracy, and keep the curvature maxima, so the speed limits, local.
   ArcLengthTable::Options fine;
   fine.max_interval_length = (corner.trim_a + corner.trim_b) / blend_intervals;
   s.table = std::make_shared<const ArcLengthTable>(*curve, fine);
@@ -125,6 +128,7 @@ SplicedSegment CornerSplice::blend(const Move& from, const Move& to, CornerBlend
   s.offset_mm = from.offset_mm;
   // Neither block's feed is exceeded in the corner that joins them.
   out.feed_mm_s = std::min(from.feed_mm_s, to.feed_mm_s);
+  out.max_orientation_speed_rad_s = std::min(from.max_orientation_speed_rad_s, to.max_orientation_speed_rad_s);
   out.junction_v_max = no_limit;
   return out;
 }

@@ -18,6 +18,7 @@
 // Arc-length tables of the pieces and blends are built here, on the planning side; an untrimmed
 // move keeps the table it came with.
 
+#include <limits>
 #include <memory>
 #include <optional>
 #include <vector>
@@ -37,6 +38,8 @@ struct SplicedSegment {
   PlannedSegment segment;
   double feed_mm_s = 0.0;       // programmed feed; the machine's rapid speed for G0
   double junction_v_max = 0.0;  // into the segment after it, mm/s (+inf: no limit of its own)
+  // The program's orientation speed limit ($VEL.ORI1) of its move; a blend keeps the smaller of two.
+  double max_orientation_speed_rad_s = std::numeric_limits<double>::infinity();
 };
 
 class CornerSplice {
@@ -66,6 +69,7 @@ class CornerSplice {
     std::shared_ptr<const RotationalInterpolation> orientation;
     double u_begin = 0.0;  // where the previous corner's blend left it
     double feed_mm_s = 0.0;
+    double max_orientation_speed_rad_s = 0.0;
     double blend_tolerance_mm = 0.0;  // 0: no blend at its end
     bool exact_stop = false;
     int line = 0;
