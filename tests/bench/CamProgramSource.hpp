@@ -8,12 +8,15 @@
 #include <cstdio>
 #include <streambuf>
 #include <string>
+#include <utility>
 
 namespace nurbsd::bench {
 
 class CamProgramSource : public std::streambuf {
  public:
-  explicit CamProgramSource(long lines) : lines_(lines) {}
+  // setup: the first line (units, plane, offsets, path mode); by default corners are blended (G64 P0.01).
+  explicit CamProgramSource(long lines, std::string setup = "G21 G17 G40 G49 G54 G80 G90 G94 G64 P0.01\n")
+      : lines_(lines), setup_(std::move(setup)) {}
   long lines_made() const { return made_; }
 
  protected:
@@ -33,7 +36,7 @@ class CamProgramSource : public std::streambuf {
   }
 
   void make_line() {
-    if (made_ == 0) return line_.assign("G21 G17 G40 G49 G54 G80 G90 G94 G64 P0.01\n"), void();
+    if (made_ == 0) return line_.assign(setup_), void();
     if (made_ == 1) return line_.assign("G0 X0 Y0 Z5 M3 S12000\n"), void();
     if (made_ == 2) return line_.assign("G1 Z-1 F1200\n"), void();
     long step = made_ % 400;
@@ -72,6 +75,7 @@ class CamProgramSource : public std::streambuf {
   }
 
   long lines_;
+  std::string setup_;
   long made_ = 0;
   double x_ = 0, y_ = 0, angle_ = 0;
   std::string line_;

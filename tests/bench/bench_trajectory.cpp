@@ -91,6 +91,7 @@ void plan_program(benchmark::State& state, long size) {
     blocks += source.blocks();
     state.counters["motion_s"] = planner.published_until();
     state.counters["segments"] = static_cast<double>(planner.stats().segments);
+    state.counters["blends"] = static_cast<double>(planner.stats().blends);
     state.counters["failed_replans"] = static_cast<double>(planner.stats().failed_replans);
   }
   state.counters["blocks_per_s"] = benchmark::Counter(static_cast<double>(blocks), benchmark::Counter::kIsRate);
@@ -99,6 +100,13 @@ void plan_program(benchmark::State& state, long size) {
 
 void BM_PlanCamProgram(benchmark::State& state) { plan_program<CamProgramSource>(state, state.range(0)); }
 BENCHMARK(BM_PlanCamProgram)->Arg(100000)->Arg(1000000)->Iterations(1)->Unit(benchmark::kSecond);
+
+// The same program with its corners kept (G64 P0: no blend), for the cost of blending them.
+struct UnblendedCamProgramSource : CamProgramSource {
+  explicit UnblendedCamProgramSource(long lines) : CamProgramSource(lines, "G21 G17 G40 G49 G54 G80 G90 G94 G64 P0\n") {}
+};
+void BM_PlanCamProgramUnblended(benchmark::State& state) { plan_program<UnblendedCamProgramSource>(state, state.range(0)); }
+BENCHMARK(BM_PlanCamProgramUnblended)->Arg(1000000)->Iterations(1)->Unit(benchmark::kSecond);
 
 void BM_PlanNurbsProgram(benchmark::State& state) { plan_program<NurbsProgramSource>(state, state.range(0)); }
 BENCHMARK(BM_PlanNurbsProgram)->Arg(10000)->Arg(100000)->Iterations(1)->Unit(benchmark::kSecond);
