@@ -1,12 +1,13 @@
 #include "planner/CornerSplice.hpp"
 
 #include <algorithm>
+#include <array>
 #include <limits>
 #include <stdexcept>
 
 #include "planner/FixedOrientation.hpp"
 #include "planner/JunctionSpeedLimit.hpp"
-#include "planner/Nurbs.hpp"
+#include "planner/QuinticBezier.hpp"
 #include "planner/ScrewOrientation.hpp"
 #include "planner/TrimmedCurve.hpp"
 #include "planner/TrimmedOrientation.hpp"
@@ -104,7 +105,10 @@ std::optional<SplicedSegment> CornerSplice::piece(const Move& m, double u_end, b
 SplicedSegment CornerSplice::blend(const Move& from, const Move& to, CornerBlendResult& corner) const {
   SplicedSegment out;
   PlannedSegment& s = out.segment;
-  auto curve = std::make_shared<const Nurbs>(std::move(*corner.blend));
+  // The same quintic in the power basis: evaluated per table node and per cycle at a fraction of
+  // the general NURBS evaluation's cost.
+  const std::vector<Eigen::Vector3d>& q = corner.blend->points();
+  auto curve = std::make_shared<const QuinticBezier>(std::array<Eigen::Vector3d, 6>{q[0], q[1], q[2], q[3], q[4], q[5]});
   // A short blend's length converges in one interval, but its parametric speed is far from even: the
   // predictor's first steps, interpolated from the table's nodes, then missed by up to 7e-4 mm on a
   // 0.01 mm blend. Nodes every 1/16 of it (it is no longer than the legs it replaces) hold them to
