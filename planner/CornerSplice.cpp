@@ -18,6 +18,7 @@ namespace {
 
 constexpr double no_limit = std::numeric_limits<double>::infinity();
 constexpr double blend_intervals = 16.0;
+constexpr double limit_intervals = 4.0;
 
 // The move's path fraction at u, on its programmed length.
 double fraction_at(const ArcLengthTable& table, double u) {
@@ -113,9 +114,11 @@ SplicedSegment CornerSplice::blend(const Move& from, const Move& to, CornerBlend
   // predictor's first steps, interpolated from the table's nodes, then missed by up to 7e-4 mm on a
   // 0.01 mm blend. Nodes every 1/16 of it (it is no longer than the legs it replaces) hold them to
   // the table's accuracy, and keep the curvature maxima, so the speed limits, local.
-  ArcLengthTable::Options fine;
+  ArcLengthTable::Options fine, coarse;
+  coarse.max_interval_length = (corner.trim_a + corner.trim_b) / limit_intervals;
   fine.max_interval_length = (corner.trim_a + corner.trim_b) / blend_intervals;
   s.table = std::make_shared<const ArcLengthTable>(*curve, fine);
+  out.limits_table = std::make_shared<const ArcLengthTable>(*curve, coarse);
   s.curve = std::move(curve);
   s.predictor = std::make_unique<ParameterPredictor>(*s.table);
   const auto orientation_at = [](const Move& m, double u) {

@@ -38,6 +38,9 @@ struct SplicedSegment {
   PlannedSegment segment;
   double feed_mm_s = 0.0;       // programmed feed; the machine's rapid speed for G0
   double junction_v_max = 0.0;  // into the segment after it, mm/s (+inf: no limit of its own)
+  // What its speed limits are taken over: a coarser table of the same curve for a blend (its own
+  // table's nodes serve the parameter predictor); null: segment.table.
+  std::shared_ptr<const ArcLengthTable> limits_table;
   // The program's orientation speed limit ($VEL.ORI1) of its move; a blend keeps the smaller of two.
   double max_orientation_speed_rad_s = std::numeric_limits<double>::infinity();
 };

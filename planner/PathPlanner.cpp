@@ -96,8 +96,10 @@ void PathPlanner::flush_pending() {
 void PathPlanner::append_spliced() {
   for (SplicedSegment& piece : spliced_) {
     PlannedSegment& seg = piece.segment;
-    const PathSegment limits{seg.length(), piece.feed_mm_s, curve_speed_limits(*seg.table, options_.limits),
-                             piece.junction_v_max};
+    const ArcLengthTable& limits_table = piece.limits_table ? *piece.limits_table : *seg.table;
+    PathSegment limits{seg.length(), piece.feed_mm_s, curve_speed_limits(limits_table, options_.limits),
+                       piece.junction_v_max};
+    limits.limits.back().s_end = limits.length;  // the coarse table's length may differ in the last digits
     seg.s_begin = s_next_;
     seg.index = stats_.segments;
     lookahead_.append(limits);
