@@ -48,6 +48,9 @@ std::optional<planner::PathItem> ProgramPathSource::next() {
         throw ProgramError(block->source, e.what());
       }
     }
+    // G64 P: this block's end may be rounded; G64 alone: by the machine's blend tolerance.
+    if (!item.exact_stop)
+      item.blend_tolerance_mm = block->modal.blend_tolerance_mm.value_or(interpreter_->settings().blend_tolerance_mm);
     return item;
   }
   return std::nullopt;

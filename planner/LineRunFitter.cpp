@@ -15,7 +15,8 @@ const Line* as_line(const PathItem& item) { return dynamic_cast<const Line*>(ite
 Eigen::Vector3d direction(const Line& line) { return (line.end() - line.start()) / line.length(); }
 
 double tolerance_of(const PathItem& item, const LineRunFitterOptions& options) {
-  return item.blend_tolerance_mm > 0.0 ? item.blend_tolerance_mm : options.tolerance_mm;
+  // The machine's fit tolerance, never more than the program allows its corners (G64 P / C_DIS).
+  return item.blend_tolerance_mm > 0.0 ? std::min(item.blend_tolerance_mm, options.tolerance_mm) : options.tolerance_mm;
 }
 
 // Two consecutive moves of one run: the same motion settings, joined end to start.

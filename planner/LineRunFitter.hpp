@@ -5,8 +5,9 @@
 // and segment, so the path is planned along the shape the points describe and not through a kink
 // at every rounded point. Everything else passes unchanged, in order.
 //
-// Tolerance: the run's G64 P / C_DIS (blend_tolerance_mm) when > 0, else options.tolerance_mm;
-// 0 for both leaves the lines as they are. A fitted curve reports the first line of its run, and
+// Tolerance: options.tolerance_mm (the machine's), or the run's G64 P / C_DIS (blend_tolerance_mm)
+// where that is smaller: a curve never strays further than the program lets its corners be cut;
+// options.tolerance_mm = 0 leaves the lines as they are. A fitted curve reports the first line of its run, and
 // along it (SourceLines) the line of the programmed segment each part was fitted to.
 // Runs are bounded in points and length, so memory and latency stay bounded on any program;
 // where a run was cut only by those bounds the next curve leaves along the last one's end
@@ -22,7 +23,7 @@
 namespace nurbsd::planner {
 
 struct LineRunFitterOptions {
-  double tolerance_mm = 0.005;   // when the moves carry no blend tolerance; 0: no fitting then
+  double tolerance_mm = 0.005;   // capped by the moves' blend tolerance; 0: no fitting
   double max_segment_mm = 1.0;   // longer moves are lines the program means as lines
   double max_turn_rad = 0.26;    // about 15 deg: a larger turn is a corner and ends a run
   std::size_t min_segments = 4;  // shorter runs pass as lines

@@ -17,12 +17,13 @@ void tighten(std::vector<SpeedLimitInterval>& limits, const std::vector<SpeedLim
 
 }  // namespace
 
-std::vector<SpeedLimitInterval> move_speed_limits(const PlannedSegment& move, const MotionLimits& limits,
+std::vector<SpeedLimitInterval> move_speed_limits(const ArcLengthTable& table, const RotationalInterpolation* orientation,
+                                                  int line, const MotionLimits& limits,
                                                   double program_max_orientation_rad_s, JointSpeedLimit* joints) {
-  std::vector<SpeedLimitInterval> out = curve_speed_limits(*move.table, limits);
+  std::vector<SpeedLimitInterval> out = curve_speed_limits(table, limits);
   const double w = std::min(limits.max_orientation_rad_s, program_max_orientation_rad_s);
-  if (move.orientation && std::isfinite(w)) tighten(out, orientation_speed_limits(*move.orientation, *move.table, w));
-  if (joints) tighten(out, joints->limits(*move.table, move.orientation.get(), move.line));
+  if (orientation && std::isfinite(w)) tighten(out, orientation_speed_limits(*orientation, table, w));
+  if (joints) tighten(out, joints->limits(table, orientation, line));
   return out;
 }
 

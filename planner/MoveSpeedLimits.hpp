@@ -9,13 +9,17 @@
 #include "planner/JointSpeedLimit.hpp"
 #include "planner/MotionLimits.hpp"
 #include "planner/PathSpeedLimit.hpp"
-#include "planner/PlannedSegment.hpp"
+#include "planner/ArcLengthTable.hpp"
+#include "planner/RotationalInterpolation.hpp"
 
 namespace nurbsd::planner {
 
 // program_max_orientation_rad_s: the move's own limit ($VEL.ORI1), +inf for none. joints: null for
 // no joint limits. Throws PathError (from joints) for a move the machine cannot follow.
-std::vector<SpeedLimitInterval> move_speed_limits(const PlannedSegment& move, const MotionLimits& limits,
+// table: the move's (or a coarser one of the same curve); orientation: its own, null for the fixed one;
+// line: its program line, for the PathError.
+std::vector<SpeedLimitInterval> move_speed_limits(const ArcLengthTable& table, const RotationalInterpolation* orientation,
+                                                  int line, const MotionLimits& limits,
                                                   double program_max_orientation_rad_s, JointSpeedLimit* joints);
 
 }  // namespace nurbsd::planner

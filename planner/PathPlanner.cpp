@@ -4,7 +4,6 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "planner/JunctionSpeedLimit.hpp"
 #include "planner/CurveSpeedLimit.hpp"
 #include "planner/MoveSpeedLimits.hpp"
 
@@ -21,7 +20,7 @@ LookaheadLimits lookahead_limits(const PathPlannerOptions& o) {
 }  // namespace
 
 PathPlanner::PathPlanner(PathSource& source, const PathPlannerOptions& options)
-    : source_(&source), options_(options), lookahead_(lookahead_limits(options)) {
+    : source_(&source), options_(options), lookahead_(lookahead_limits(options)), splice_(options.limits) {
   if (options.kinematics)
     joints_.emplace(*options.kinematics, options.tool_orientation, JointSpeedLimitOptions{options.limits.max_accel_mm_s2});
 }
@@ -38,7 +37,7 @@ void PathPlanner::plan_until(double t) {
       dwell_s_ = -1.0;
     }
     // A stop the operator asked for is no end of the program.
-    if (source_done_ && !pending_ && at_rest && resume_at_ < 0.0 && !operator_stop()) {
+    if (source_done_ && !splice_.waiting() && at_rest && resume_at_ < 0.0 && !operator_stop()) {
       finished_ = true;
       break;
     }
@@ -76,7 +75,7 @@ void PathPlanner::pull() {
     std::optional<PathItem> item = source_->next();
     if (!item) {
       source_done_ = true;
-      flush_pending(0.0);
+      flush_pending();
       return;
     }
     add(*item);
@@ -86,47 +85,42 @@ void PathPlanner::pull() {
 void PathPlanner::add(PathItem& item) {
   ++stats_.items;
   if (!item.curve) {
-    flush_pending(0.0);
+    flush_pending();
     dwell_s_ = std::max(0.0, item.stop_s);
     return;
   }
-  if (!item.table) throw std::invalid_argument("path item without its arc-length table");
-  PlannedSegment seg;
-  seg.predictor = std::make_unique<ParameterPredictor>(*item.table);
-  seg.curve = std::move(item.curve);
-  seg.table = std::move(item.table);
-  seg.orientation = std::move(item.orientation);
-  seg.joint_move = std::move(item.joint_move);
-  seg.line = item.line;
-  seg.lines = std::move(item.lines);
-  seg.offset_mm = item.offset_mm;
-  const MotionLimits& l = options_.limits;
-  const double feed = item.rapid || seg.joint_move ? l.max_feed_mm_s : item.feed_mm_s;
-  if (seg.joint_move && joints_) joints_->stand_at(seg.joint_move->target);
-  // A joint move's virtual line only carries the path limits that were mapped onto its joints.
-  PathSegment limits{seg.length(), feed,
-                     seg.joint_move ? curve_speed_limits(*seg.table, l)
-                                    : move_speed_limits(seg, l, item.max_orientation_speed_rad_s, joints_ ? &*joints_ : nullptr),
-                     0.0};
-  // A joint move starts and ends at rest: its virtual line has no direction to share with a neighbour.
-  const bool stop_between = pending_stop_ || seg.joint_move;
-  if (pending_) flush_pending(stop_between ? 0.0 : junction_speed_limit(*pending_->table, *seg.table, l));
-  pending_ = std::move(seg);
-  pending_limits_ = std::move(limits);
-  pending_stop_ = item.exact_stop || pending_->joint_move;
+  splice_.add(item, spliced_);
+  append_spliced();
 }
 
-void PathPlanner::flush_pending(double junction) {
-  if (!pending_) return;
-  pending_limits_.junction_v_max = junction;
-  pending_->s_begin = s_next_;
-  pending_->index = stats_.segments;
-  lookahead_.append(pending_limits_);
-  s_next_ += pending_limits_.length;
-  stats_.path_length_mm += pending_limits_.length;
-  ++stats_.segments;
-  segments_.push_back(std::move(*pending_));
-  pending_.reset();
+void PathPlanner::flush_pending() {
+  splice_.stop(spliced_);
+  append_spliced();
+}
+
+void PathPlanner::append_spliced() {
+  for (SplicedSegment& piece : spliced_) {
+    PlannedSegment& seg = piece.segment;
+    const ArcLengthTable& limits_table = piece.limits_table ? *piece.limits_table : *seg.table;
+    // A joint move's virtual line carries only the path limits that were mapped onto its joints; the
+    // robot then stands at its target, where the next move's joints start.
+    if (seg.joint_move && joints_) joints_->stand_at(seg.joint_move->target);
+    PathSegment limits{seg.length(), piece.feed_mm_s,
+                       seg.joint_move ? curve_speed_limits(limits_table, options_.limits)
+                                      : move_speed_limits(limits_table, seg.orientation.get(), seg.line, options_.limits,
+                                                          piece.max_orientation_speed_rad_s, joints_ ? &*joints_ : nullptr),
+                       piece.junction_v_max};
+    limits.limits.back().s_end = limits.length;  // the coarse table's length may differ in the last digits
+    seg.s_begin = s_next_;
+    seg.index = stats_.segments;
+    lookahead_.append(limits);
+    s_next_ += limits.length;
+    stats_.path_length_mm += limits.length;
+    ++stats_.segments;
+    segments_.push_back(std::move(seg));
+  }
+  spliced_.clear();
+  stats_.blends = splice_.blends();
 }
 
 void PathPlanner::publish() {
@@ -155,7 +149,7 @@ bool PathPlanner::abort(double now) {
   const bool stopped = lookahead_.abort(now);
   if (stopped) {
     // The path beyond the stop is gone: nothing more is read or appended.
-    pending_.reset();
+    splice_.clear();
     source_done_ = true;
     dwell_s_ = resume_at_ = -1.0;
   }

@@ -127,8 +127,8 @@ TEST(LineRunFitter, LongRunsAreCutIntoBoundedCurvesJoinedWithoutAKink) {
   }
 }
 
-TEST(LineRunFitter, BlendToleranceWinsAndNoToleranceFitsNothing) {
-  // Wiggles of 0.003 mm every 0.05 mm (turns of 7 deg): within a G64 P0.01, not within 0.001.
+TEST(LineRunFitter, TheSmallerOfMachineAndBlendToleranceAndZeroFitsNothing) {
+  // Wiggles of 0.003 mm every 0.05 mm (turns of 7 deg): fit within 0.01 mm, not within 0.001.
   auto wiggly = [](ListSource& src, double blend) {
     Vector3d a(0, 0, 0);
     for (int i = 1; i <= 200; ++i) {
@@ -137,15 +137,22 @@ TEST(LineRunFitter, BlendToleranceWinsAndNoToleranceFitsNothing) {
       a = b;
     }
   };
-  LineRunFitterOptions tight;
+  LineRunFitterOptions tight, loose;
   tight.tolerance_mm = 0.001;
-  {
+  loose.tolerance_mm = 0.01;
+  for (double blend : {0.0, 0.01, 0.02}) {
     ListSource src;
-    wiggly(src, 0.01);
-    LineRunFitter fitter(src, tight);
+    wiggly(src, blend);
+    LineRunFitter fitter(src, loose);
     const std::vector<PathItem> out = drain(fitter);
-    ASSERT_EQ(out.size(), 1u);
-    EXPECT_EQ(out[0].blend_tolerance_mm, 0.01);
+    ASSERT_EQ(out.size(), 1u) << blend;
+    EXPECT_EQ(out[0].blend_tolerance_mm, blend);
+  }
+  for (const auto& [blend, options] : {std::pair{0.001, loose}, std::pair{0.01, tight}}) {
+    ListSource src;
+    wiggly(src, blend);
+    LineRunFitter fitter(src, options);
+    EXPECT_EQ(drain(fitter).size(), 200u) << blend;  // no curve within 0.001: the lines stay
   }
   {
     ListSource src;

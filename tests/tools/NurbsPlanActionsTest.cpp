@@ -59,7 +59,7 @@ PlannedRun plan(const std::string& name, const std::string& actions) {
   const RunResult r = run_nurbs_plan(ngc + " --machine " NURBSD_GANTRY_TOML " --csv " + csv + " " + actions);
   EXPECT_EQ(r.status, 0) << r.out;
   PlannedRun run;
-  static_cast<MeasuredRun&>(run) = measure_run(csv, machine.interpreter.start_mm, exact, lim);
+  static_cast<MeasuredRun&>(run) = measure_run(csv, machine.interpreter.start_mm, exact, lim, machine.interpreter.blend_tolerance_mm);
   run.out = r.out;
   std::printf("[ %s %s ] %zu setpoints, %.4f s; peak speed %.4f mm/s, accel %.2f, jerk %.0f along the path; per axis "
               "accel %.1f %.1f, jerk %.0f %.0f; off path %.2e mm, chord error %.2e mm\n",

@@ -2,7 +2,10 @@
 // limits and the exact geometry, on the paper's circle (G06.2), a square with G64 P0.05 corners,
 // a 0.01 mm polyline circle and a G1/G2/G3/G06.2 mix; each on the shipped gantry and on one whose
 // axes' jerk binds. The lower bound on the time is computed here: forward and backward passes on
-// a fine grid with the same speed and acceleration limits (ExactPathBuilder), jerk ignored.
+// a fine grid with the same speed and acceleration limits (ExactPathBuilder), jerk ignored; for the
+// square along its corners rounded by the widest arc within P, which bounds any blend within P.
+// Plain G64 rounds corners within the machine's blend tolerance: only there may setpoints leave the
+// programmed geometry.
 
 #include <gtest/gtest.h>
 
@@ -51,7 +54,7 @@ struct Outcome : MeasuredRun {
 };
 
 Outcome plan_and_measure(const std::string& name, const Machine& m, const std::string& program, const ExactPath& exact,
-                         const std::string& extra_args = "") {
+                         const std::string& extra_args = "", double blend_mm = -1) {
   const auto dir = temp_dir("limits");
   const std::string ngc = write_file(dir / (name + ".ngc"), program);
   const std::string csv = (dir / (name + ".csv")).string();
@@ -59,7 +62,8 @@ Outcome plan_and_measure(const std::string& name, const Machine& m, const std::s
   EXPECT_EQ(r.status, 0) << r.out;
   const planner::MotionLimits& lim = m.lim();
   Outcome o;
-  static_cast<MeasuredRun&>(o) = measure_run(csv, m.file.interpreter.start_mm, exact, lim);
+  static_cast<MeasuredRun&>(o) = measure_run(csv, m.file.interpreter.start_mm, exact, lim,
+                                                 blend_mm >= 0 ? blend_mm : m.file.interpreter.blend_tolerance_mm);
   const Trace& tr = o.trace;
   EXPECT_EQ(tr.header.rfind("t,x,y,z,feed,line", 0), 0u) << tr.header;
   o.duration = tr.t.back();
@@ -86,6 +90,7 @@ struct TestProgram {
   ExactPath exact;
   double feed = 0;
   std::string args;  // more nurbs-plan options
+  double blend_mm = -1;  // its G64 P; < 0: the machine's blend tolerance
 };
 
 TestProgram paper_circle(const planner::MotionLimits& lim) {
@@ -99,14 +104,46 @@ TestProgram paper_circle(const planner::MotionLimits& lim) {
           b.path(), 40};
 }
 
+constexpr double square_P = 0.05;
+
+// The square's exact path for the lower bound: each 90 deg corner rounded by the widest arc within P of
+// it (tangent to both legs, its midpoint P from the corner: r = P sin 45 / (1 - sin 45)). No path within P
+// of the corner turns with a larger radius, so its caps bound any blend's from above.
 TestProgram square(const planner::MotionLimits& lim) {
+  const double r = square_P * std::sin(M_PI / 4) / (1 - std::sin(M_PI / 4));
   ExactPathBuilder b(lim);
-  const Vector3d c[] = {{0, 0, 0}, {100, 0, 0}, {100, 100, 0}, {0, 100, 0}, {0, 0, 0}};
-  for (int i = 0; i < 4; ++i) {
-    b.line(c[i], c[i + 1], 100);
-    if (i < 3) b.limit_last(b.corner_cap((c[i + 1] - c[i]).normalized(), (c[i + 2] - c[i + 1]).normalized(), 100));
+  b.line({0, 0, 0}, {100 - r, 0, 0}, 100);
+  b.arc({100 - r, r, 0}, r, -M_PI / 2, 0, 100);
+  b.line({100, r, 0}, {100, 100 - r, 0}, 100);
+  b.arc({100 - r, 100 - r, 0}, r, 0, M_PI / 2, 100);
+  b.line({100 - r, 100, 0}, {r, 100, 0}, 100);
+  b.arc({r, 100 - r, 0}, r, M_PI / 2, M_PI, 100);
+  b.line({0, 100 - r, 0}, {0, 0, 0}, 100);
+  return {"G21 G90 G17 G64 P0.05 G54\nG1 X100 F6000\nY100\nX0\nY0\nM2\n", b.path(), 100, "", square_P};
+}
+
+// The blend deviation: every setpoint within P of the programmed square, every corner within P of the
+// setpoints' polyline (its chords lie inside the blend by up to the chord tolerance), and P used: no
+// corner is cut by less than 0.9 P.
+void expect_square_blends_within_P(const Outcome& o, const Machine& m) {
+  const std::vector<Vector3d> c{{0, 0, 0}, {100, 0, 0}, {100, 100, 0}, {0, 100, 0}, {0, 0, 0}};
+  std::vector<Vector3d> p{m.file.interpreter.start_mm};
+  p.insert(p.end(), o.trace.p.begin(), o.trace.p.end());
+  const auto to_polyline = [](const Vector3d& x, const std::vector<Vector3d>& poly) {
+    double d = 1e300;
+    for (std::size_t i = 0; i + 1 < poly.size(); ++i) d = std::min(d, distance_to_segment(x, poly[i], poly[i + 1]));
+    return d;
+  };
+  double off_square = 0.0;
+  for (const Vector3d& x : p) off_square = std::max(off_square, to_polyline(x, c));
+  EXPECT_LE(off_square, square_P * (1 + 1e-9));
+  for (std::size_t i = 1; i < 4; ++i) {
+    const double cut = to_polyline(c[i], p);
+    EXPECT_LE(cut, square_P + m.lim().tolerance_mm) << "corner " << i;
+    EXPECT_GE(cut, 0.9 * square_P) << "corner " << i;
   }
-  return {"G21 G90 G17 G64 P0.05 G54\nG1 X100 F6000\nY100\nX0\nY0\nM2\n", b.path(), 100};
+  std::printf("[ square P0.05 ] off the square %.6f mm, corners cut by %.6f %.6f %.6f mm\n", off_square,
+              to_polyline(c[1], p), to_polyline(c[2], p), to_polyline(c[3], p));
 }
 
 TestProgram polyline_circle(const planner::MotionLimits& lim) {
@@ -152,7 +189,7 @@ TestProgram mix(const planner::MotionLimits& lim) {
 
 Outcome check(const std::string& name, const Machine& m, TestProgram (*make)(const planner::MotionLimits&)) {
   const TestProgram p = make(m.lim());
-  const Outcome o = plan_and_measure(name, m, p.text, p.exact, p.args);
+  const Outcome o = plan_and_measure(name, m, p.text, p.exact, p.args, p.blend_mm);
   expect_within_limits(o, m.lim(), p.feed);
   return o;
 }
@@ -160,8 +197,7 @@ Outcome check(const std::string& name, const Machine& m, TestProgram (*make)(con
 TEST(NurbsPlanLimits, PaperCircleAsG06_2) { check("paper-circle", gantry(), paper_circle); }
 
 TEST(NurbsPlanLimits, SquareWithG64Corners) {
-  const Outcome o = check("square", gantry(), square);
-  EXPECT_LE(o.proj.chord_error, 0.05);  // no more than G64 P from the programmed corner
+  expect_square_blends_within_P(check("square", gantry(), square), gantry());
 }
 
 TEST(NurbsPlanLimits, DensePolylineCircle) { check("polyline-circle", gantry(), polyline_circle); }
@@ -171,7 +207,9 @@ TEST(NurbsPlanLimits, LinesArcsAndNurbsMixed) { check("mix", gantry(), mix); }
 // The same programs where the axes' jerk binds: still within every axis's jerk, measured.
 TEST(NurbsPlanAxisJerk, PaperCircleAsG06_2) { check("paper-circle", jerk_bound(), paper_circle); }
 
-TEST(NurbsPlanAxisJerk, SquareWithG64Corners) { check("square", jerk_bound(), square); }
+TEST(NurbsPlanAxisJerk, SquareWithG64Corners) {
+  expect_square_blends_within_P(check("square", jerk_bound(), square), jerk_bound());
+}
 
 TEST(NurbsPlanAxisJerk, DensePolylineCircleIsSlowedByTheAxesJerk) {
   const Outcome o = check("polyline-circle", jerk_bound(), polyline_circle);

@@ -32,10 +32,15 @@ void read_path(const std::filesystem::path& file, const toml::table& root, Machi
   m.interpreter.start_mm = r.vector3_or("start_mm", Eigen::Vector3d::Zero());
   if (r.has("max_orientation_deg_s"))
     m.limits.max_orientation_rad_s = r.positive("max_orientation_deg_s", "the tool orientation speed limit (deg/s)") * M_PI / 180.0;
-  // Runs of short lines become one curve within this (a G64 P wins); default the chord tolerance.
-  const std::string fit = "the tolerance for fitting runs of short lines (mm; 0: only where G64 P gives one)";
+  // Runs of short lines become one curve within this (or a smaller G64 P); default the chord tolerance.
+  const std::string fit = "the tolerance for fitting runs of short lines (mm; 0: no fitting)";
   m.fit.tolerance_mm = r.number_or("fit_tolerance_mm", m.limits.tolerance_mm, fit);
   if (m.fit.tolerance_mm < 0.0) r.fail("fit_tolerance_mm", "expected " + fit + " of at least 0");
+  // G64 without P blends within the chord tolerance unless the machine says otherwise; 0: no blend.
+  m.interpreter.blend_tolerance_mm =
+      r.number_or("blend_tolerance_mm", m.limits.tolerance_mm, "the G64 blend tolerance without P (mm, >= 0)");
+  if (m.interpreter.blend_tolerance_mm < 0.0)
+    r.fail("blend_tolerance_mm", "expected the G64 blend tolerance without P (mm) >= 0");
 }
 
 void read_work_offsets(const std::filesystem::path& file, const toml::table& root, MachineFile& m) {

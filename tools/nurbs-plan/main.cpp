@@ -221,7 +221,7 @@ int main(int argc, char** argv) {
   app.add_option("--max-accel", a.max_accel, "path acceleration limit, mm/s^2 (default: [path].max_accel_mm_s2)");
   app.add_option("--max-jerk", a.max_jerk, "path jerk limit, mm/s^3 (default: [path].max_jerk_mm_s3)");
   app.add_option("--fit-tolerance", a.fit_tolerance,
-                 "fit runs of short lines with one curve within this, mm; 0: only where G64 P gives one "
+                 "fit runs of short lines with one curve within this (or a smaller G64 P), mm; 0: no fitting "
                  "(default: [path].fit_tolerance_mm)")
       ->check(CLI::NonNegativeNumber);
   app.add_option("--csv", a.csv, "write one row per cycle: t,x,y,z,feed,line,mx,my,mz,... ");
