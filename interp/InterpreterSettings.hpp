@@ -15,7 +15,8 @@ struct InterpreterSettings {
   std::map<int, double> tool_lengths_mm;
   // G64 without P (and the start of a program, which is in G64): corners are blended within this,
   // mm; 0 passes them unblended, at the junction's speed limit. The machine file's
-  // [path].blend_tolerance_mm, by default its chord tolerance: never an unbounded blend.
+  // [path].blend_tolerance_mm for G64 without P; by default 0: corners passed at the speed the
+  // junction allows (dense CAM runs are fitted instead), never an unbounded blend.
   double blend_tolerance_mm = 0.0;
   // Position before the first move, in G54 program coordinates (mm).
   Eigen::Vector3d start_mm = Eigen::Vector3d::Zero();

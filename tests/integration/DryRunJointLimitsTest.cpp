@@ -52,7 +52,7 @@ TEST(DryRunJointLimits, Kr6RefusesTheWristSingularity) {
   std::ofstream(file) << toml;
   const nurbsd::tools::MachineFile tilted = nurbsd::tools::load_machine_file(file);
   std::filesystem::remove(file);
-  const nurbsd::DryRun r = load(tilted, "wrist.ngc", "G21 G90 G54\nG0 X60 Y0 Z72.939\nG1 F3000 Y0.001\nG1 X150\nM2\n");
+  const nurbsd::DryRun r = load(tilted, "wrist.ngc", "G21 G90 G61 G54\nG0 X60 Y0 Z72.939\nG1 F3000 Y0.001\nG1 X150\nM2\n");
   ASSERT_FALSE(r.ok());
   EXPECT_EQ(r.error.rfind("wrist.ngc:4:1: ", 0), 0u) << r.error;
   EXPECT_NE(r.error.find("joint 'joint_a4'"), std::string::npos) << r.error;

@@ -24,6 +24,7 @@
 #include "kinematics/KinematicsFactory.hpp"
 #include "kinematics/KukaStatusTurn.hpp"
 #include "kinematics/OpwKinematics.hpp"
+#include "planner/QuinticBezier.hpp"
 #include "planner/SetpointJoints.hpp"
 #include "planner/Trajectory.hpp"
 
@@ -79,6 +80,7 @@ struct Row {
   Eigen::Quaterniond orientation = Eigen::Quaterniond::Identity();
   kin::JointVector q;
   bool joint = false;
+  bool blend = false;  // a C_DIS blend: it turns from one motion's orientation to the next's, no mode's rule
   kin::JointVector joint_start, joint_target;
 };
 
@@ -95,6 +97,7 @@ std::vector<Row> plan(const Robot& r, const std::string& text, const std::string
     Row row;
     row.t = sp.t, row.v = sp.path.v, row.fraction = sp.fraction, row.omega = sp.angular_speed_rad_s;
     row.segment = sp.segment, row.line = sp.line;
+    row.blend = dynamic_cast<const planner::QuinticBezier*>(sp.curve) != nullptr;
     seed = q;
     const kin::IkResult ik = planner::setpoint_joints(sp, r.k(), r.machine.tool_orientation, seed, q);
     if (!ik) throw std::runtime_error(kin::describe(ik, r.k()) + " at line " + std::to_string(sp.line));
@@ -171,7 +174,7 @@ TEST(KrlTrajectory, EveryStatementThroughThePlannerKeepsTheModesAndLimits) {
         }
       continue;
     }
-    if (end - begin < 3) continue;
+    if (end - begin < 3 || first.blend) continue;
     const LineMode m = modes.at(first.line);
     ++seen[m.mode];
     const double span = last.fraction - first.fraction;

@@ -63,9 +63,9 @@ void expect_error(const std::string& file, const std::string& pattern) {
   }
 }
 
-TEST(MachineFile, G64WithoutPBlendsWithinTheChordToleranceUnlessTheMachineSays) {
-  EXPECT_DOUBLE_EQ(tools::load_machine_file(NURBSD_GANTRY_TOML).interpreter.blend_tolerance_mm, 0.005);
-  EXPECT_DOUBLE_EQ(tools::load_machine_file(NURBSD_KR6_TOML).interpreter.blend_tolerance_mm, 0.01);
+TEST(MachineFile, G64WithoutPBlendsOnlyWhereTheMachineSaysWithinWhat) {
+  EXPECT_DOUBLE_EQ(tools::load_machine_file(NURBSD_GANTRY_TOML).interpreter.blend_tolerance_mm, 0.0);
+  EXPECT_DOUBLE_EQ(tools::load_machine_file(NURBSD_KR6_TOML).interpreter.blend_tolerance_mm, 0.0);
   const auto m = tools::load_machine_file(variant("tolerance_mm = 0.005", "tolerance_mm = 0.005\nblend_tolerance_mm = 0.02"));
   EXPECT_DOUBLE_EQ(m.interpreter.blend_tolerance_mm, 0.02);
   EXPECT_DOUBLE_EQ(m.limits.tolerance_mm, 0.005);

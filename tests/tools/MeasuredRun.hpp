@@ -41,7 +41,8 @@ inline MeasuredRun measure_run(const std::string& csv, const Eigen::Vector3d& st
   m.blend_mm = blend_mm;
   m.trace = read_trace(csv);
   m.proj = project(m.trace, start, exact, lim.max_feed_mm_s * lim.cycle_s);
-  m.peaks = measure(m.trace, start, chord_lengths(m.trace, start), lim.cycle_s);
+  // On the exact path its projection gives the arc length to the CSV's digits; in a blend only the chords do.
+  m.peaks = measure(m.trace, start, blend_mm > 0 ? chord_lengths(m.trace, start) : m.proj.s, lim.cycle_s);
   m.axis_jerk = axis_jerk_over(m.trace, start, jerk_cycles, lim.cycle_s);
   return m;
 }

@@ -133,8 +133,9 @@ constexpr const char* kHook =
     "M2\n";
 
 TEST(NurbsPlanJointLimits, Kr6SetpointsKeepEveryJointInsideItsLimits) {
+  // At 1000 mm/s^2 of path acceleration (the shipped KR6 has 450) the hook drives joint 6 past its limit.
   const std::string machine_file =
-      kr6_variant("kr6-tangent", {kTangentMode});
+      kr6_variant("kr6-tangent", {kTangentMode, {"max_accel_mm_s2 = 450", "max_accel_mm_s2 = 1000"}});
   const tools::MachineFile machine = tools::load_machine_file(machine_file);
   const auto limits = machine.kinematics.kinematics->joints();
   const auto dir = temp_dir("joints");
@@ -205,14 +206,16 @@ TEST(NurbsPlanJointLimits, Kr6RefusesThePathThroughTheWristSingularity) {
   // (With the tool straight down, the wrist passes J5 = 0 with joint 4 standing still: no refusal.)
   const std::string tilted = kr6_variant(
       "kr6-tilted", {{"tool_orientation_rpy_deg = [0.0, 180.0, 0.0]", "tool_orientation_rpy_deg = [0.0, 150.0, 0.0]"}});
-  expect_refused(tilted, {"wrist", "G21 G90 G54\nG0 X60 Y0 Z72.939\nG1 F3000 Y0.001\nG1 X150\nM2\n", ":4:1:", "joint_a4",
+  // G61: the corners are stops, so what is refused is the move past J5 = 0, not a micrometre blend beside it.
+  expect_refused(tilted, {"wrist", "G21 G90 G61 G54\nG0 X60 Y0 Z72.939\nG1 F3000 Y0.001\nG1 X150\nM2\n", ":4:1:", "joint_a4",
                           "singularity"});
 }
 
 TEST(NurbsPlanJointLimits, TangentToolRefusesCornersAndVerticalMoves) {
   const std::string tangent = kr6_variant("kr6-tangent-refusals", {kTangentMode});
   // The first move starts along -X, where the fixed tool X points; the second turns the tool at the corner.
-  expect_refused(tangent, {"corner", "G21 G90 G54\nG1 F6000 X-50\nG1 Y50\nM2\n", ":3:1:", "joint_a6",
+  // (Under G64 the corner's blend would have to turn the tool as fast: refused too, as a joint rate.)
+  expect_refused(tangent, {"corner", "G21 G90 G61 G54\nG1 F6000 X-50\nG1 Y50\nM2\n", ":3:1:", "joint_a6",
                            "the tool orientation changes there"});
   // Along the surface normal the tool X has no tangent to follow.
   expect_refused(tangent, {"vertical", "G21 G90 G54\nG1 F6000 X-50\nG1 Z50\nM2\n", ":3:1:", "",

@@ -36,9 +36,9 @@ void read_path(const std::filesystem::path& file, const toml::table& root, Machi
   const std::string fit = "the tolerance for fitting runs of short lines (mm; 0: no fitting)";
   m.fit.tolerance_mm = r.number_or("fit_tolerance_mm", m.limits.tolerance_mm, fit);
   if (m.fit.tolerance_mm < 0.0) r.fail("fit_tolerance_mm", "expected " + fit + " of at least 0");
-  // G64 without P blends within the chord tolerance unless the machine says otherwise; 0: no blend.
+  // G64 without P: no blend (the junction speed) unless the machine gives a tolerance.
   m.interpreter.blend_tolerance_mm =
-      r.number_or("blend_tolerance_mm", m.limits.tolerance_mm, "the G64 blend tolerance without P (mm, >= 0)");
+      r.number_or("blend_tolerance_mm", 0.0, "the G64 blend tolerance without P (mm, >= 0)");
   if (m.interpreter.blend_tolerance_mm < 0.0)
     r.fail("blend_tolerance_mm", "expected the G64 blend tolerance without P (mm) >= 0");
 }
