@@ -163,7 +163,10 @@ int run(const Arguments& a) {
   }
   std::string csv_path = a.csv;
   if (csv_path.empty() && !a.plot.empty()) csv_path = (fs::temp_directory_path() / fmt::format("nurbs-plan-{}.csv", getpid())).string();
-  const std::string partial = csv_path + ".part";
+  // A file is written beside its place and renamed over it when complete; a device or pipe
+  // (/dev/null, /dev/stdout) is written directly: renaming over it would replace the device.
+  const bool to_file = !csv_path.empty() && (!fs::exists(csv_path) || fs::is_regular_file(csv_path));
+  const std::string partial = to_file ? csv_path + ".part" : csv_path;
   std::optional<std::ofstream> csv;
   if (!csv_path.empty()) {
     csv.emplace(partial);
@@ -176,12 +179,12 @@ int run(const Arguments& a) {
   try {
     s = plan(a, machine, actions, csv ? &*csv : nullptr);
   } catch (...) {
-    if (csv) csv->close(), fs::remove(partial);
+    if (csv && to_file) csv->close(), fs::remove(partial);
     throw;
   }
   if (csv) {
     csv->close();
-    fs::rename(partial, csv_path);
+    if (to_file) fs::rename(partial, csv_path);
   }
   if (a.json)
     std::cout << fmt::format(
