@@ -225,6 +225,18 @@ TEST(KrlTrajectory, EveryStatementThroughThePlannerKeepsTheModesAndLimits) {
             << ", Cartesian joint step/limit " << worst_step << ", X off tangent " << worst_x << ", FULL_POSE / NO_SPIN angle "
             << worst_full << ", Z tilt " << worst_tilt << " (off plane " << worst_tilt_plane << "), FIXED " << worst_fixed
             << ", #PATH " << worst_path << "\n";
+  // C_DIS rounds the corner after its motion (a blend segment reporting that motion's line); the other
+  // motions end at rest or join tangentially.
+  std::vector<std::string> lines{""};
+  for (std::istringstream in(text); std::getline(in, lines.emplace_back());) {
+  }
+  int blend_rows = 0;
+  for (const Row& x : rows) {
+    if (!x.blend) continue;
+    ++blend_rows;
+    EXPECT_NE(lines.at(static_cast<std::size_t>(x.line)).find("C_DIS"), std::string::npos) << "line " << x.line;
+  }
+  EXPECT_GT(blend_rows, 0);
   EXPECT_EQ(ptp_moves, 4) << "home, side, start (S/T), home";
   EXPECT_EQ(path_circles, 1);
   for (auto mode : {planner::OrientationMode::XTangentPose, planner::OrientationMode::FullPose, planner::OrientationMode::ZPose,
