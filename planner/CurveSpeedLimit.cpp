@@ -12,10 +12,15 @@ namespace nurbsd::planner {
 
 namespace {
 
-constexpr int samples = 5;  // per interval, ends included
+constexpr int min_samples = 5;  // per interval, ends included
+constexpr int max_samples = 4097;
+constexpr double share_margin = 0.01;  // what the frame may turn between samples, at most
 
 // Largest |T_i| and largest sqrt(T_i^2 + N_i^2) per axis over [u0, u1], from samples widened by
-// how far the frame can turn between them (k_max times half the sample spacing).
+// how far the frame can turn between them (k_max times half the sample spacing). Samples are close
+// enough for that widening to stay about share_margin: one interval of an arc can be a whole turn,
+// and a fixed five samples then widened every axis's share to 1 (a 50 mm circle in XY held to Z's
+// speed limit).
 struct AxisShares {
   std::array<double, 3> tangent{};
   std::array<double, 3> plane{};  // of the osculating plane: what the acceleration can load
@@ -23,7 +28,9 @@ struct AxisShares {
 
 AxisShares axis_shares(const Curve& curve, const ArcLengthInterval& in) {
   AxisShares shares;
-  const double margin = 2.0 * in.k_max * (in.s1 - in.s0) / (2.0 * (samples - 1));
+  const double turn = in.k_max * (in.s1 - in.s0);
+  const int samples = static_cast<int>(std::clamp(std::ceil(turn / share_margin) + 1.0, double(min_samples), double(max_samples)));
+  const double margin = turn / (samples - 1);
   for (int j = 0; j < samples; ++j) {
     const double u = in.u0 + (in.u1 - in.u0) * j / (samples - 1);
     const CurveDerivatives d = curve.derivatives(u, 2);

@@ -46,6 +46,14 @@ TEST(CurveSpeedLimit, ArcInXzLeavesLessForZ) {
   for (const SpeedLimitInterval& in : curve_speed_limits(table, gantry())) EXPECT_NEAR(in.v_max, std::sqrt(a_n * 10.0), 1e-6);
 }
 
+TEST(CurveSpeedLimit, AWholeCircleInXyIsNotHeldToZsSpeed) {
+  // One table interval may span the whole turn; Z's share of the tangent stays 0 all along it, so
+  // Z's 150 mm/s does not bound it: the centripetal sqrt(1500 * 50) = 273.9 mm/s does.
+  const CircularArc circle({50, 0, 0}, {50, 0, 0}, {0, 0, 0}, Vector3d::UnitZ(), ArcDirection::counter_clockwise);
+  for (const SpeedLimitInterval& in : curve_speed_limits(ArcLengthTable(circle), gantry()))
+    EXPECT_NEAR(in.v_max, std::sqrt(1500.0 * 50.0), 1e-6);
+}
+
 TEST(CurveSpeedLimit, LineIsBoundByItsAxesVelocity) {
   const Line along_z({0, 0, 0}, {0, 0, 10});
   EXPECT_DOUBLE_EQ(curve_speed_limits(ArcLengthTable(along_z), gantry()).front().v_max, 150.0);
