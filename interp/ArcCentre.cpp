@@ -12,9 +12,9 @@ namespace nurbsd::interp {
 
 PlaneAxes axes_of(Plane plane) {
   switch (plane) {
-    case Plane::ZX: return {2, 0, 1};
-    case Plane::YZ: return {1, 2, 0};
-    case Plane::XY: break;
+    case Plane::zx: return {2, 0, 1};
+    case Plane::yz: return {1, 2, 0};
+    case Plane::xy: break;
   }
   return {0, 1, 2};
 }

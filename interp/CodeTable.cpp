@@ -6,23 +6,23 @@ namespace nurbsd::interp {
 
 const char* to_string(CodeGroup group) {
   switch (group) {
-    case CodeGroup::NonModal: return "non-modal";
-    case CodeGroup::Motion: return "motion";
-    case CodeGroup::Plane: return "plane";
-    case CodeGroup::Distance: return "distance mode";
-    case CodeGroup::ArcDistance: return "arc centre distance mode";
-    case CodeGroup::FeedMode: return "feed rate mode";
-    case CodeGroup::Units: return "units";
-    case CodeGroup::CutterComp: return "cutter compensation";
-    case CodeGroup::ToolLength: return "tool length offset";
-    case CodeGroup::WorkOffset: return "work offset";
-    case CodeGroup::PathControl: return "path control";
-    case CodeGroup::SpindleMode: return "spindle speed mode";
-    case CodeGroup::Stop: return "stopping";
-    case CodeGroup::ToolChange: return "tool change";
-    case CodeGroup::Spindle: return "spindle";
-    case CodeGroup::Coolant: return "coolant";
-    case CodeGroup::Count: break;
+    case CodeGroup::non_modal: return "non-modal";
+    case CodeGroup::motion: return "motion";
+    case CodeGroup::plane: return "plane";
+    case CodeGroup::distance: return "distance mode";
+    case CodeGroup::arc_distance: return "arc centre distance mode";
+    case CodeGroup::feed_mode: return "feed rate mode";
+    case CodeGroup::units: return "units";
+    case CodeGroup::cutter_comp: return "cutter compensation";
+    case CodeGroup::tool_length: return "tool length offset";
+    case CodeGroup::work_offset: return "work offset";
+    case CodeGroup::path_control: return "path control";
+    case CodeGroup::spindle_mode: return "spindle speed mode";
+    case CodeGroup::stop: return "stopping";
+    case CodeGroup::tool_change: return "tool change";
+    case CodeGroup::spindle: return "spindle";
+    case CodeGroup::coolant: return "coolant";
+    case CodeGroup::count: break;
   }
   return "?";
 }
@@ -34,18 +34,18 @@ std::string g_name(int key) {
 CodeLookup lookup_g(int key) {
   using G = CodeGroup;
   switch (key) {
-    case 0: case 10: case 20: case 30: case 52: case 62: case 800: return {G::Motion, {}};
-    case 40: case 53: return {G::NonModal, {}};
-    case 170: case 180: case 190: return {G::Plane, {}};
-    case 200: case 210: return {G::Units, {}};
-    case 400: return {G::CutterComp, {}};
-    case 430: case 490: return {G::ToolLength, {}};
-    case 540: case 550: case 560: case 570: case 580: case 590: return {G::WorkOffset, {}};
-    case 610: case 640: return {G::PathControl, {}};
-    case 900: case 910: return {G::Distance, {}};
-    case 901: case 911: return {G::ArcDistance, {}};
-    case 940: return {G::FeedMode, {}};
-    case 960: case 970: return {G::SpindleMode, {}};
+    case 0: case 10: case 20: case 30: case 52: case 62: case 800: return {G::motion, {}};
+    case 40: case 53: return {G::non_modal, {}};
+    case 170: case 180: case 190: return {G::plane, {}};
+    case 200: case 210: return {G::units, {}};
+    case 400: return {G::cutter_comp, {}};
+    case 430: case 490: return {G::tool_length, {}};
+    case 540: case 550: case 560: case 570: case 580: case 590: return {G::work_offset, {}};
+    case 610: case 640: return {G::path_control, {}};
+    case 900: case 910: return {G::distance, {}};
+    case 901: case 911: return {G::arc_distance, {}};
+    case 940: return {G::feed_mode, {}};
+    case 960: case 970: return {G::spindle_mode, {}};
 
     case 50: case 51:
       return {{}, fmt::format("{} (spline) is not supported: use G5.2/G5.3 or G6.2 NURBS", g_name(key))};
@@ -81,10 +81,10 @@ CodeLookup lookup_g(int key) {
 CodeLookup lookup_m(int number) {
   using G = CodeGroup;
   switch (number) {
-    case 0: case 1: case 2: case 30: return {G::Stop, {}};
-    case 3: case 4: case 5: return {G::Spindle, {}};
-    case 6: return {G::ToolChange, {}};
-    case 7: case 8: case 9: return {G::Coolant, {}};
+    case 0: case 1: case 2: case 30: return {G::stop, {}};
+    case 3: case 4: case 5: return {G::spindle, {}};
+    case 6: return {G::tool_change, {}};
+    case 7: case 8: case 9: return {G::coolant, {}};
     case 60: return {{}, "M60 (pallet change) is not supported"};
     case 48: case 49: case 50: case 51: case 52: case 53:
       return {{}, fmt::format("M{} (override switches) is not supported", number)};

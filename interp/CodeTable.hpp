@@ -9,23 +9,23 @@
 namespace nurbsd::interp {
 
 enum class CodeGroup {
-  NonModal,      // G4, G5.3
-  Motion,        // G0 G1 G2 G3 G5.2 G6.2 G80
-  Plane,         // G17 G18 G19
-  Distance,      // G90 G91
-  ArcDistance,   // G90.1 G91.1
-  FeedMode,      // G94
-  Units,         // G20 G21
-  CutterComp,    // G40
-  ToolLength,    // G43 G49
-  WorkOffset,    // G54..G59
-  PathControl,   // G61 G64
-  SpindleMode,   // G96 G97
-  Stop,          // M0 M1 M2 M30
-  ToolChange,    // M6
-  Spindle,       // M3 M4 M5
-  Coolant,       // M7 M8 M9 (M7 and M8 may share a line)
-  Count
+  non_modal,      // G4, G5.3
+  motion,        // G0 G1 G2 G3 G5.2 G6.2 G80
+  plane,         // G17 G18 G19
+  distance,      // G90 G91
+  arc_distance,   // G90.1 G91.1
+  feed_mode,      // G94
+  units,         // G20 G21
+  cutter_comp,    // G40
+  tool_length,    // G43 G49
+  work_offset,    // G54..G59
+  path_control,   // G61 G64
+  spindle_mode,   // G96 G97
+  stop,          // M0 M1 M2 M30
+  tool_change,    // M6
+  spindle,       // M3 M4 M5
+  coolant,       // M7 M8 M9 (M7 and M8 may share a line)
+  count
 };
 
 const char* to_string(CodeGroup group);

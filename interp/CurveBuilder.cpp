@@ -7,9 +7,9 @@
 
 #include "interp/ArcCentre.hpp"
 #include "interp/ProgramError.hpp"
-#include "planner/CircularArc.hpp"
-#include "planner/Line.hpp"
-#include "planner/Nurbs.hpp"
+#include "planner/geometry/CircularArc.hpp"
+#include "planner/geometry/Line.hpp"
+#include "planner/geometry/Nurbs.hpp"
 
 namespace nurbsd::interp {
 
@@ -26,8 +26,7 @@ std::unique_ptr<const planner::Curve> CurveBuilder::make_curve(const MotionBlock
           // Start from where the machine is: the interpreter's start equals it up to rounding.
           return std::make_unique<planner::CircularArc>(
               position_, move.end + offset, move.centre + offset, move.normal,
-              move.direction == ArcDirection::Clockwise ? planner::ArcDirection::clockwise
-                                                        : planner::ArcDirection::counter_clockwise,
+              move.direction,
               // The interpreter has checked the radii as LinuxCNC does; accept what it accepted.
               move.extra_turns, 100.0 * arc_tolerances(block.modal.program_in_inches).spiral_abs_mm);
         } else if constexpr (std::is_same_v<T, NurbsMove>) {

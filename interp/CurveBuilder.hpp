@@ -9,8 +9,8 @@
 #include <optional>
 
 #include "interp/MotionBlock.hpp"
-#include "planner/ArcLengthTable.hpp"
-#include "planner/Curve.hpp"
+#include "planner/arclength/ArcLengthTable.hpp"
+#include "planner/geometry/Curve.hpp"
 
 namespace nurbsd::interp {
 

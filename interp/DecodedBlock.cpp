@@ -58,7 +58,7 @@ void DecodedBlock::decode(const LexedLine& line, const SourceLocation& where) {
       }
       if (!found.group) throw ProgramError(at(w), found.refusal);
       CodeWord& slot = codes_[static_cast<int>(*found.group)];
-      if (slot && *found.group == CodeGroup::Coolant && !second_coolant_ &&
+      if (slot && *found.group == CodeGroup::coolant && !second_coolant_ &&
           ((slot.key == 7 && code.key == 8) || (slot.key == 8 && code.key == 7))) {
         second_coolant_ = code;
         continue;

@@ -41,7 +41,7 @@ class DecodedBlock {
 
   std::array<const Word*, 26> words_{};
   std::array<const char*, 26> users_{};
-  std::array<CodeWord, static_cast<int>(CodeGroup::Count)> codes_{};
+  std::array<CodeWord, static_cast<int>(CodeGroup::count)> codes_{};
   CodeWord second_coolant_;
   const Word* first_ = nullptr;
   SourceLocation where_;

@@ -144,52 +144,52 @@ void GcodeInterpreter::execute_ordinary() {
     if (f->value < 0) throw ProgramError(block_.at(*f), fmt::format("feed rate {} is negative", f->text));
     modal_.feed_per_min = f->value;
   }
-  if (const CodeWord& c = block_.code(G::SpindleMode))
-    emit_event(c.key == 960 ? EventKind::ConstantSurfaceSpeed : EventKind::ConstantRpm, 0, *c.word);
+  if (const CodeWord& c = block_.code(G::spindle_mode))
+    emit_event(c.key == 960 ? EventKind::constant_surface_speed : EventKind::constant_rpm, 0, *c.word);
   if (const Word* s = block_.take('S', "S")) {
     if (s->value < 0) throw ProgramError(block_.at(*s), fmt::format("spindle speed {} is negative", s->text));
-    emit_event(EventKind::SpindleSpeed, s->value, *s);
+    emit_event(EventKind::spindle_speed, s->value, *s);
   }
   if (const Word* t = block_.take('T', "T")) {
     modal_.selected_tool = integer_word(*t, 0, 99999, "tool number");
-    emit_event(EventKind::ToolSelect, modal_.selected_tool, *t);
+    emit_event(EventKind::tool_select, modal_.selected_tool, *t);
   }
-  if (const CodeWord& c = block_.code(G::ToolChange)) {
+  if (const CodeWord& c = block_.code(G::tool_change)) {
     modal_.loaded_tool = modal_.selected_tool;
-    emit_event(EventKind::ToolChange, modal_.loaded_tool, *c.word);
+    emit_event(EventKind::tool_change, modal_.loaded_tool, *c.word);
   }
-  if (const CodeWord& c = block_.code(G::Spindle)) {
-    EventKind kind = c.key == 3   ? EventKind::SpindleClockwise
-                     : c.key == 4 ? EventKind::SpindleCounterClockwise
-                                  : EventKind::SpindleStop;
+  if (const CodeWord& c = block_.code(G::spindle)) {
+    EventKind kind = c.key == 3   ? EventKind::spindle_clockwise
+                     : c.key == 4 ? EventKind::spindle_counter_clockwise
+                                  : EventKind::spindle_stop;
     emit_event(kind, 0, *c.word);
   }
-  for (const CodeWord* c : {&block_.code(G::Coolant), &block_.second_coolant()}) {
+  for (const CodeWord* c : {&block_.code(G::coolant), &block_.second_coolant()}) {
     if (!*c) continue;
-    EventKind kind = c->key == 7   ? EventKind::CoolantMist
-                     : c->key == 8 ? EventKind::CoolantFlood
-                                   : EventKind::CoolantOff;
+    EventKind kind = c->key == 7   ? EventKind::coolant_mist
+                     : c->key == 8 ? EventKind::coolant_flood
+                                   : EventKind::coolant_off;
     emit_event(kind, 0, *c->word);
   }
-  const CodeWord& non_modal = block_.code(G::NonModal);
+  const CodeWord& non_modal = block_.code(G::non_modal);
   if (non_modal && non_modal.key == 40) {
     const Word* p = block_.take('P', "G4");
     if (!p) throw ProgramError(block_.at(*non_modal.word), "G4 needs P, the dwell time in seconds");
     if (p->value < 0) throw ProgramError(block_.at(*p), fmt::format("dwell time {} is negative", p->text));
     emit(Dwell{p->value}, block_.at(*non_modal.word));
   }
-  if (const CodeWord& c = block_.code(G::Plane))
-    modal_.plane = c.key == 170 ? Plane::XY : c.key == 180 ? Plane::ZX : Plane::YZ;
-  if (const CodeWord& c = block_.code(G::Units)) modal_.inches = c.key == 200;
+  if (const CodeWord& c = block_.code(G::plane))
+    modal_.plane = c.key == 170 ? Plane::xy : c.key == 180 ? Plane::zx : Plane::yz;
+  if (const CodeWord& c = block_.code(G::units)) modal_.inches = c.key == 200;
   // G40: cutter compensation is never active, so there is nothing to cancel.
-  if (const CodeWord& c = block_.code(G::ToolLength)) set_tool_length(c);
-  if (const CodeWord& c = block_.code(G::WorkOffset)) set_work_offset(c);
-  if (const CodeWord& c = block_.code(G::PathControl)) {
+  if (const CodeWord& c = block_.code(G::tool_length)) set_tool_length(c);
+  if (const CodeWord& c = block_.code(G::work_offset)) set_work_offset(c);
+  if (const CodeWord& c = block_.code(G::path_control)) {
     modal_.blend_tolerance_mm.reset();
     if (c.key == 610) {
-      modal_.path_mode = PathMode::ExactStop;
+      modal_.path_mode = PathMode::exact_stop;
     } else {
-      modal_.path_mode = PathMode::Blend;
+      modal_.path_mode = PathMode::blend;
       if (const Word* p = block_.take('P', "G64")) {
         if (p->value < 0)
           throw ProgramError(block_.at(*p), fmt::format("blend tolerance {} is negative", p->text));
@@ -197,16 +197,16 @@ void GcodeInterpreter::execute_ordinary() {
       }
     }
   }
-  if (const CodeWord& c = block_.code(G::Distance)) modal_.absolute = c.key == 900;
-  if (const CodeWord& c = block_.code(G::ArcDistance)) modal_.arc_centre_absolute = c.key == 901;
+  if (const CodeWord& c = block_.code(G::distance)) modal_.absolute = c.key == 900;
+  if (const CodeWord& c = block_.code(G::arc_distance)) modal_.arc_centre_absolute = c.key == 901;
   if (non_modal && non_modal.key == 53)
     throw ProgramError(block_.at(*non_modal.word), "G5.3 without a G5.2 spline to end");
-  execute_motion(block_.code(G::Motion));
-  if (const CodeWord& c = block_.code(G::Stop)) {
-    EventKind kind = c.key == 0 ? EventKind::Pause : c.key == 1 ? EventKind::OptionalPause
-                                                                : EventKind::ProgramEnd;
+  execute_motion(block_.code(G::motion));
+  if (const CodeWord& c = block_.code(G::stop)) {
+    EventKind kind = c.key == 0 ? EventKind::pause : c.key == 1 ? EventKind::optional_pause
+                                                                : EventKind::program_end;
     emit_event(kind, c.key, *c.word);
-    if (kind == EventKind::ProgramEnd) finished_ = true;
+    if (kind == EventKind::program_end) finished_ = true;
   }
 }
 
@@ -241,14 +241,14 @@ void GcodeInterpreter::set_work_offset(const CodeWord& code) {
 void GcodeInterpreter::execute_motion(const CodeWord& code) {
   if (code) {
     switch (code.key) {
-      case 0: modal_.motion = MotionMode::Rapid; break;
-      case 10: modal_.motion = MotionMode::Linear; break;
-      case 20: modal_.motion = MotionMode::ArcClockwise; break;
-      case 30: modal_.motion = MotionMode::ArcCounterClockwise; break;
+      case 0: modal_.motion = MotionMode::rapid; break;
+      case 10: modal_.motion = MotionMode::linear; break;
+      case 20: modal_.motion = MotionMode::arc_clockwise; break;
+      case 30: modal_.motion = MotionMode::arc_counter_clockwise; break;
       case 52: begin_uniform_nurbs(code); return;
       case 62: begin_nurbs(code); return;
       case 800:
-        modal_.motion = MotionMode::None;
+        modal_.motion = MotionMode::none;
         if (block_.has_axis())
           throw ProgramError(block_.at(*code.word), "G80 cancels motion: axis words cannot go with it");
         return;
@@ -257,7 +257,7 @@ void GcodeInterpreter::execute_motion(const CodeWord& code) {
   SourceLocation at = code ? block_.at(*code.word) : block_.at_start();
   bool arc_words = block_.peek('I') || block_.peek('J') || block_.peek('K') || block_.peek('R');
   switch (modal_.motion) {
-    case MotionMode::None:
+    case MotionMode::none:
       if (block_.has_axis()) {
         const Word* axis = block_.first_axis();
         throw ProgramError(block_.at(*axis), fmt::format("{} with no motion mode active: program G0, "
@@ -265,10 +265,10 @@ void GcodeInterpreter::execute_motion(const CodeWord& code) {
                                                          axis->text));
       }
       return;
-    case MotionMode::Rapid:
-    case MotionMode::Linear: {
+    case MotionMode::rapid:
+    case MotionMode::linear: {
       if (!block_.has_axis()) return;
-      bool rapid = modal_.motion == MotionMode::Rapid;
+      bool rapid = modal_.motion == MotionMode::rapid;
       if (!rapid) require_feed(at, "G1");
       Eigen::Vector3d end = target_from(position_, rapid ? "G0" : "G1");
       if (rapid)
@@ -278,10 +278,10 @@ void GcodeInterpreter::execute_motion(const CodeWord& code) {
       position_ = end;
       return;
     }
-    case MotionMode::ArcClockwise:
-    case MotionMode::ArcCounterClockwise:
+    case MotionMode::arc_clockwise:
+    case MotionMode::arc_counter_clockwise:
       if (!block_.has_axis() && !arc_words) return;
-      bool clockwise = modal_.motion == MotionMode::ArcClockwise;
+      bool clockwise = modal_.motion == MotionMode::arc_clockwise;
       execute_arc(clockwise, at, clockwise ? "G2" : "G3");
       return;
   }
@@ -290,7 +290,7 @@ void GcodeInterpreter::execute_motion(const CodeWord& code) {
 void GcodeInterpreter::execute_arc(bool clockwise, const SourceLocation& at, const char* name) {
   require_feed(at, name);
   PlaneAxes axes = axes_of(modal_.plane);
-  const char* plane_name = modal_.plane == Plane::XY ? "G17" : modal_.plane == Plane::ZX ? "G18" : "G19";
+  const char* plane_name = modal_.plane == Plane::xy ? "G17" : modal_.plane == Plane::zx ? "G18" : "G19";
   if (const Word* stray = block_.peek(offset_letters[axes.normal]))
     throw ProgramError(block_.at(*stray),
                        fmt::format("{} is not a centre offset in the {} plane: use {} and {}",
@@ -328,7 +328,7 @@ void GcodeInterpreter::execute_arc(bool clockwise, const SourceLocation& at, con
   arc.centre[axes.first] = centre2.x();
   arc.centre[axes.second] = centre2.y();
   arc.normal = Eigen::Vector3d::Unit(axes.normal);
-  arc.direction = clockwise ? ArcDirection::Clockwise : ArcDirection::CounterClockwise;
+  arc.direction = clockwise ? ArcDirection::clockwise : ArcDirection::counter_clockwise;
   arc.extra_turns = turns - 1;
   emit(std::move(arc), at);
   position_ = end;
@@ -354,7 +354,7 @@ void GcodeInterpreter::begin_nurbs(const CodeWord& code) {
   if (const Word* p = block_.take('P', "G6.2"))
     order = settings_.nurbs_p_is_degree ? integer_word(*p, 1, 5, "NURBS degree (P is read as the degree)") + 1
                                         : integer_word(*p, 2, 6, "NURBS order");
-  if (const Word* q = block_.take('Q', "G6.2")) emit_event(EventKind::NurbsMethod, q->value, *q);
+  if (const Word* q = block_.take('Q', "G6.2")) emit_event(EventKind::nurbs_method, q->value, *q);
   require_feed(at, "G6.2");
   const Word* k = block_.take('K', "G6.2");
   if (!k) throw ProgramError(at, "G6.2 needs a knot K on every control point block");
@@ -374,7 +374,7 @@ void GcodeInterpreter::begin_nurbs(const CodeWord& code) {
 void GcodeInterpreter::continue_nurbs() {
   const SourceLocation& started = nurbs_.started_at();
   if (const Word* w = foreign_word("KXYZR", {62})) {
-    if (w == block_.code(CodeGroup::Motion).word)
+    if (w == block_.code(CodeGroup::motion).word)
       throw ProgramError(block_.at(*w),
                          fmt::format("{} before the end of the G6.2 curve started at {}: it needs {} "
                                      "knot-only K blocks to end, {} given",
@@ -406,7 +406,7 @@ void GcodeInterpreter::continue_nurbs() {
   if (nurbs_.add_end_knot(k->value, block_.at(*k))) {
     position_ = nurbs_.last_point();
     pending_.push_back(MotionBlock{nurbs_.take(), started, curve_modal_});
-    modal_.motion = MotionMode::None;
+    modal_.motion = MotionMode::none;
   }
 }
 
@@ -429,7 +429,7 @@ void GcodeInterpreter::begin_uniform_nurbs(const CodeWord& code) {
 
 void GcodeInterpreter::continue_uniform_nurbs() {
   const SourceLocation& started = uniform_nurbs_.started_at();
-  const CodeWord& end = block_.code(CodeGroup::NonModal);
+  const CodeWord& end = block_.code(CodeGroup::non_modal);
   if (const Word* w = foreign_word("XYZP", {52, 53}))
     throw ProgramError(block_.at(*w),
                        fmt::format("{} inside the G5.2 spline started at {}: expected control points "
@@ -442,7 +442,7 @@ void GcodeInterpreter::continue_uniform_nurbs() {
     Eigen::Vector3d last = uniform_nurbs_.last_point();
     pending_.push_back(MotionBlock{uniform_nurbs_.finish(block_.at(*end.word)), started, curve_modal_});
     position_ = last;
-    modal_.motion = MotionMode::None;  // as after G6.2 (and in LinuxCNC): the next move names its code
+    modal_.motion = MotionMode::none;  // as after G6.2 (and in LinuxCNC): the next move names its code
     return;
   }
   const Word* p = block_.take('P', "G5.2");

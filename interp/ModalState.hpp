@@ -8,16 +8,16 @@
 
 namespace nurbsd::interp {
 
-enum class MotionMode { None, Rapid, Linear, ArcClockwise, ArcCounterClockwise };
+enum class MotionMode { none, rapid, linear, arc_clockwise, arc_counter_clockwise };
 
 struct ModalState {
-  MotionMode motion = MotionMode::None;  // G80 at the start, as in LinuxCNC
+  MotionMode motion = MotionMode::none;  // G80 at the start, as in LinuxCNC
   bool absolute = true;                  // G90 / G91
   bool arc_centre_absolute = false;      // G90.1 / G91.1
   bool inches = false;                   // G20 / G21
-  Plane plane = Plane::XY;
+  Plane plane = Plane::xy;
   double feed_per_min = 0;               // F as programmed: program units per minute
-  PathMode path_mode = PathMode::Blend;
+  PathMode path_mode = PathMode::blend;
   std::optional<double> blend_tolerance_mm;
   int work_offset_code = 54;
   Eigen::Vector3d work_offset_mm = Eigen::Vector3d::Zero();

@@ -4,21 +4,21 @@ namespace nurbsd::interp {
 
 const char* to_string(EventKind kind) {
   switch (kind) {
-    case EventKind::SpindleSpeed: return "spindle speed";
-    case EventKind::SpindleClockwise: return "spindle clockwise";
-    case EventKind::SpindleCounterClockwise: return "spindle counter-clockwise";
-    case EventKind::SpindleStop: return "spindle stop";
-    case EventKind::ConstantSurfaceSpeed: return "constant surface speed";
-    case EventKind::ConstantRpm: return "constant rpm";
-    case EventKind::CoolantMist: return "coolant mist";
-    case EventKind::CoolantFlood: return "coolant flood";
-    case EventKind::CoolantOff: return "coolant off";
-    case EventKind::ToolSelect: return "tool select";
-    case EventKind::ToolChange: return "tool change";
-    case EventKind::Pause: return "pause";
-    case EventKind::OptionalPause: return "optional pause";
-    case EventKind::ProgramEnd: return "program end";
-    case EventKind::NurbsMethod: return "NURBS method";
+    case EventKind::spindle_speed: return "spindle speed";
+    case EventKind::spindle_clockwise: return "spindle clockwise";
+    case EventKind::spindle_counter_clockwise: return "spindle counter-clockwise";
+    case EventKind::spindle_stop: return "spindle stop";
+    case EventKind::constant_surface_speed: return "constant surface speed";
+    case EventKind::constant_rpm: return "constant rpm";
+    case EventKind::coolant_mist: return "coolant mist";
+    case EventKind::coolant_flood: return "coolant flood";
+    case EventKind::coolant_off: return "coolant off";
+    case EventKind::tool_select: return "tool select";
+    case EventKind::tool_change: return "tool change";
+    case EventKind::pause: return "pause";
+    case EventKind::optional_pause: return "optional pause";
+    case EventKind::program_end: return "program end";
+    case EventKind::nurbs_method: return "NURBS method";
   }
   return "?";
 }

@@ -12,19 +12,20 @@
 #include <vector>
 
 #include "interp/SourceLocation.hpp"
+#include "planner/geometry/ArcDirection.hpp"
 
 namespace nurbsd::interp {
 
-enum class Plane { XY, ZX, YZ };  // G17, G18, G19
+enum class Plane { xy, zx, yz };  // G17, G18, G19
 
-enum class PathMode { ExactStop, Blend };  // G61, G64
+enum class PathMode { exact_stop, blend };  // G61, G64
 
 // The modal state that matters to motion, as it stood when the block was read.
 struct MotionModal {
   double feed_mm_s = 0.0;                  // F (units/min) converted to mm/s
-  PathMode path_mode = PathMode::Blend;
+  PathMode path_mode = PathMode::blend;
   std::optional<double> blend_tolerance_mm;  // G64 P; empty: blend without a stated tolerance
-  Plane plane = Plane::XY;
+  Plane plane = Plane::xy;
   bool program_in_inches = false;          // G20: the program's numbers were inches (all here is mm)
   int work_offset_code = 54;               // G54..G59
   Eigen::Vector3d work_offset_mm = Eigen::Vector3d::Zero();
@@ -39,7 +40,7 @@ struct LinearMove {  // G1
   Eigen::Vector3d end = Eigen::Vector3d::Zero();
 };
 
-enum class ArcDirection { Clockwise, CounterClockwise };  // G2, G3, seen from +normal
+using planner::ArcDirection;  // G2 clockwise, G3 counter-clockwise, seen from +normal
 
 // G2/G3: a circle in the plane through start with the given centre, turning about normal;
 // end may leave the plane along normal (a helix). start == end in the plane is a full circle.
@@ -48,13 +49,13 @@ struct ArcMove {
   Eigen::Vector3d end = Eigen::Vector3d::Zero();     // includes the helical end along normal
   Eigen::Vector3d centre = Eigen::Vector3d::Zero();  // at start's height along normal
   Eigen::Vector3d normal = Eigen::Vector3d::UnitZ(); // +Z for G17, +Y for G18, +X for G19
-  ArcDirection direction = ArcDirection::CounterClockwise;
+  ArcDirection direction = ArcDirection::counter_clockwise;
   int extra_turns = 0;  // full turns beyond the first (G2/G3 P minus 1)
 };
 
 enum class NurbsDialect {
-  FanucG06_2,     // G06.2 / G6.2 P K X Y Z R
-  LinuxCncG5_2,   // G5.2 X Y P L ... G5.3: knots generated uniform and clamped
+  fanuc_g06_2,     // G06.2 / G6.2 P K X Y Z R
+  linuxcnc_g5_2,   // G5.2 X Y P L ... G5.3: knots generated uniform and clamped
 };
 
 // A rational B-spline as the program gave it: knots.size() == control_points.size() + order.
@@ -63,7 +64,7 @@ struct NurbsMove {
   std::vector<double> knots;
   std::vector<double> weights;
   std::vector<Eigen::Vector3d> control_points;
-  NurbsDialect dialect = NurbsDialect::FanucG06_2;
+  NurbsDialect dialect = NurbsDialect::fanuc_g06_2;
 };
 
 struct Dwell {  // G4 P
@@ -71,25 +72,25 @@ struct Dwell {  // G4 P
 };
 
 enum class EventKind {
-  SpindleSpeed,          // S: value = rpm (G97) or surface speed (G96), as programmed
-  SpindleClockwise,      // M3
-  SpindleCounterClockwise,  // M4
-  SpindleStop,           // M5
-  ConstantSurfaceSpeed,  // G96
-  ConstantRpm,           // G97
-  CoolantMist,           // M7
-  CoolantFlood,          // M8
-  CoolantOff,            // M9
-  ToolSelect,            // T: value = tool number
-  ToolChange,            // M6: value = tool number now loaded
-  Pause,                 // M0
-  OptionalPause,         // M1
-  ProgramEnd,            // M2, M30
-  NurbsMethod,           // LinuxCNC G6.2 Q: value = Q, reported before its curve
+  spindle_speed,          // S: value = rpm (G97) or surface speed (G96), as programmed
+  spindle_clockwise,      // M3
+  spindle_counter_clockwise,  // M4
+  spindle_stop,           // M5
+  constant_surface_speed,  // G96
+  constant_rpm,           // G97
+  coolant_mist,           // M7
+  coolant_flood,          // M8
+  coolant_off,            // M9
+  tool_select,            // T: value = tool number
+  tool_change,            // M6: value = tool number now loaded
+  pause,                 // M0
+  optional_pause,         // M1
+  program_end,            // M2, M30
+  nurbs_method,           // LinuxCNC G6.2 Q: value = Q, reported before its curve
 };
 
 struct MachineEvent {
-  EventKind kind = EventKind::ProgramEnd;
+  EventKind kind = EventKind::program_end;
   double value = 0.0;
 };
 

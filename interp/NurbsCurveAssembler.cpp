@@ -9,7 +9,7 @@ namespace nurbsd::interp {
 void NurbsCurveAssembler::begin(int order, const SourceLocation& code) {
   curve_ = NurbsMove{};
   curve_.order = order;
-  curve_.dialect = NurbsDialect::FanucG06_2;
+  curve_.dialect = NurbsDialect::fanuc_g06_2;
   active_ = true;
   end_knots_ = 0;
   run_ = 0;

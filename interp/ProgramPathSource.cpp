@@ -4,12 +4,12 @@
 #include <string>
 
 #include "interp/ProgramError.hpp"
-#include "planner/RotationalInterpolation.hpp"
+#include "planner/orientation/RotationalInterpolation.hpp"
 
 namespace nurbsd::interp {
 
 void ProgramPathSource::set_orientation(planner::OrientationMode mode, const Eigen::Quaterniond& tool) {
-  if (mode != planner::OrientationMode::FixedOrient && mode != planner::OrientationMode::XTangentPose)
+  if (mode != planner::OrientationMode::fixed_orient && mode != planner::OrientationMode::x_tangent_pose)
     throw std::invalid_argument(std::string(planner::to_string(mode)) +
                                 " needs a target orientation per move, which G-code's XYZ does not give");
   orientation_mode_ = mode;
@@ -28,7 +28,7 @@ std::optional<planner::PathItem> ProgramPathSource::next() {
     }
     if (const auto* event = std::get_if<MachineEvent>(&block->payload)) {
       // M0/M1: nobody presses resume offline; the machine comes to rest and goes on.
-      if (event->kind == EventKind::Pause || event->kind == EventKind::OptionalPause) return item;
+      if (event->kind == EventKind::pause || event->kind == EventKind::optional_pause) return item;
       continue;
     }
     std::optional<BuiltCurve> built = builder_.build(*block);
@@ -38,8 +38,8 @@ std::optional<planner::PathItem> ProgramPathSource::next() {
     item.table = std::move(built->table);
     item.rapid = std::holds_alternative<RapidMove>(block->payload);
     item.feed_mm_s = block->modal.feed_mm_s;
-    item.exact_stop = block->modal.path_mode == PathMode::ExactStop;
-    if (orientation_mode_ != planner::OrientationMode::FixedOrient) {
+    item.exact_stop = block->modal.path_mode == PathMode::exact_stop;
+    if (orientation_mode_ != planner::OrientationMode::fixed_orient) {
       try {
         item.orientation = planner::make_rotational_interpolation(
             {orientation_mode_, tool_, tool_, item.table->length(), planner::TangentReference{}}, *item.curve);

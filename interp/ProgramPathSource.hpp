@@ -7,8 +7,8 @@
 
 #include "interp/CurveBuilder.hpp"
 #include "interp/GcodeInterpreter.hpp"
-#include "planner/OrientationMode.hpp"
-#include "planner/PathSource.hpp"
+#include "planner/orientation/OrientationMode.hpp"
+#include "planner/trajectory/PathSource.hpp"
 
 namespace nurbsd::interp {
 
@@ -34,7 +34,7 @@ class ProgramPathSource final : public planner::PathSource {
   CurveBuilder builder_;
   std::size_t blocks_ = 0;
   std::size_t moves_ = 0;
-  planner::OrientationMode orientation_mode_ = planner::OrientationMode::FixedOrient;
+  planner::OrientationMode orientation_mode_ = planner::OrientationMode::fixed_orient;
   Eigen::Quaterniond tool_ = Eigen::Quaterniond::Identity();
 };
 

@@ -14,7 +14,7 @@ namespace nurbsd::interp {
 ProgramKind program_kind(std::string_view file_name) {
   std::string ext = std::filesystem::path(file_name).extension().string();
   std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  return ext == ".src" ? ProgramKind::Krl : ProgramKind::Gcode;
+  return ext == ".src" ? ProgramKind::krl : ProgramKind::gcode;
 }
 
 struct ProgramSource::Gcode {
@@ -37,11 +37,11 @@ SourceLocation program_start(const std::string& file_name) {
 }
 
 krl::KrlRobot krl_robot(const std::string& file_name, const ProgramMachine& machine, const Eigen::Vector3d& start) {
-  const kin::Kinematics& k = *machine.kinematics->kinematics;
+  const kinematics::Kinematics& k = *machine.kinematics->kinematics;
   if (k.cartesian_dof() != 6 || k.joint_count() != 6)
     throw ProgramError(program_start(file_name), "a KRL program (.src) runs on a 6R robot; machine '" +
                                                      machine.kinematics->name + "' is a " + machine.kinematics->kind);
-  krl::KrlRobot robot{&k, machine.limits, kin::JointVector::Zero(6)};
+  krl::KrlRobot robot{&k, machine.limits, kinematics::JointVector::Zero(6)};
   if (machine.start_joints) {
     robot.start_joints = *machine.start_joints;
     return robot;
@@ -49,9 +49,9 @@ krl::KrlRobot krl_robot(const std::string& file_name, const ProgramMachine& mach
   Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
   pose.linear() = machine.kinematics->tool_orientation.toRotationMatrix();
   pose.translation() = start;
-  const kin::JointVector zero = robot.start_joints;
-  if (const kin::IkResult r = k.inverse(pose, zero, robot.start_joints); !r)
-    throw ProgramError(program_start(file_name), "the robot cannot reach its start: " + kin::describe(r, k));
+  const kinematics::JointVector zero = robot.start_joints;
+  if (const kinematics::IkResult r = k.inverse(pose, zero, robot.start_joints); !r)
+    throw ProgramError(program_start(file_name), "the robot cannot reach its start: " + kinematics::describe(r, k));
   return robot;
 }
 
@@ -60,7 +60,7 @@ krl::KrlRobot krl_robot(const std::string& file_name, const ProgramMachine& mach
 ProgramSource::ProgramSource(std::istream& program, const std::string& file_name, const ProgramMachine& machine,
                              const Eigen::Vector3d& start_machine)
     : kind_(program_kind(file_name)) {
-  if (kind_ == ProgramKind::Krl)
+  if (kind_ == ProgramKind::krl)
     krl_ = std::make_unique<Krl>(program, file_name, krl_robot(file_name, machine, start_machine));
   else
     gcode_ = std::make_unique<Gcode>(program, file_name, *machine.interpreter, start_machine);
@@ -78,7 +78,7 @@ std::size_t ProgramSource::blocks() const { return krl_ ? krl_->source.blocks() 
 std::size_t ProgramSource::moves() const { return krl_ ? krl_->source.moves() : gcode_->source.moves(); }
 
 ProgramCheck check_program_file(std::istream& program, const std::string& file_name, const InterpreterSettings& settings) {
-  if (program_kind(file_name) == ProgramKind::Gcode) return check_program(program, file_name, settings);
+  if (program_kind(file_name) == ProgramKind::gcode) return check_program(program, file_name, settings);
   krl::KrlInterpreter krl(program, file_name);
   return check_blocks(krl);
 }

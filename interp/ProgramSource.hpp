@@ -13,22 +13,22 @@
 #include "interp/InterpreterSettings.hpp"
 #include "interp/ProgramCheck.hpp"
 #include "kinematics/KinematicsFactory.hpp"
-#include "planner/MotionLimits.hpp"
-#include "planner/OrientationMode.hpp"
-#include "planner/PathSource.hpp"
+#include "planner/limits/MotionLimits.hpp"
+#include "planner/orientation/OrientationMode.hpp"
+#include "planner/trajectory/PathSource.hpp"
 
 namespace nurbsd::interp {
 
-enum class ProgramKind { Gcode, Krl };
+enum class ProgramKind { gcode, krl };
 
 ProgramKind program_kind(std::string_view file_name);
 
 struct ProgramMachine {
   const InterpreterSettings* interpreter = nullptr;  // G-code's settings
-  const kin::MachineKinematics* kinematics = nullptr;
+  const kinematics::MachineKinematics* kinematics = nullptr;
   planner::MotionLimits limits;
   // A robot's joints at the start (KRL); empty: the inverse of start_machine with the machine's tool orientation.
-  std::optional<kin::JointVector> start_joints;
+  std::optional<kinematics::JointVector> start_joints;
 };
 
 class ProgramSource final : public planner::PathSource {

@@ -10,7 +10,7 @@ void UniformNurbsAssembler::begin(int order, const Eigen::Vector3d& current, dou
                                   const SourceLocation& code) {
   curve_ = NurbsMove{};
   curve_.order = order;
-  curve_.dialect = NurbsDialect::LinuxCncG5_2;
+  curve_.dialect = NurbsDialect::linuxcnc_g5_2;
   active_ = true;
   started_at_ = code;
   add_control_point(current, weight, code);

@@ -3,7 +3,7 @@
 #include <Eigen/Cholesky>
 #include <stdexcept>
 
-namespace nurbsd::kin {
+namespace nurbsd::kinematics {
 
 DampedLeastSquaresIk::DampedLeastSquaresIk(SerialChain chain, DampedLeastSquaresOptions options)
     : SerialRobot(std::move(chain)), options_(options) {
@@ -44,4 +44,4 @@ IkResult DampedLeastSquaresIk::inverse(const Eigen::Isometry3d& pose, const Join
   return {IkStatus::not_converged, -1, residual};
 }
 
-}  // namespace nurbsd::kin
+}  // namespace nurbsd::kinematics

@@ -4,7 +4,7 @@
 // follows the seed's branch. Bounded iterations; a pose it cannot reach in them is an error.
 #include "kinematics/SerialRobot.hpp"
 
-namespace nurbsd::kin {
+namespace nurbsd::kinematics {
 
 struct DampedLeastSquaresOptions {
   int max_iterations = 100;
@@ -25,4 +25,4 @@ class DampedLeastSquaresIk final : public SerialRobot {
   DampedLeastSquaresOptions options_;
 };
 
-}  // namespace nurbsd::kin
+}  // namespace nurbsd::kinematics

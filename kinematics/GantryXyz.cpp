@@ -3,7 +3,7 @@
 #include <stdexcept>
 #include <string>
 
-namespace nurbsd::kin {
+namespace nurbsd::kinematics {
 
 GantryXyz::GantryXyz(std::vector<JointLimit> joints, std::vector<GantryMotor> motors)
     : joints_(std::move(joints)), motors_(std::move(motors)) {
@@ -51,4 +51,4 @@ void GantryXyz::jacobian(const JointVector& /*q*/, Jacobian& j) const {
   }
 }
 
-}  // namespace nurbsd::kin
+}  // namespace nurbsd::kinematics

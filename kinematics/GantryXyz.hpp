@@ -6,7 +6,7 @@
 
 #include "kinematics/Kinematics.hpp"
 
-namespace nurbsd::kin {
+namespace nurbsd::kinematics {
 
 struct GantryMotor {
   int axis = 0;          // 0 = X, 1 = Y, 2 = Z
@@ -35,4 +35,4 @@ class GantryXyz final : public Kinematics {
   int motors_on_axis_[3] = {0, 0, 0};
 };
 
-}  // namespace nurbsd::kin
+}  // namespace nurbsd::kinematics

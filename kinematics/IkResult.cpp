@@ -4,7 +4,7 @@
 
 #include "kinematics/Kinematics.hpp"
 
-namespace nurbsd::kin {
+namespace nurbsd::kinematics {
 
 std::string describe(const IkResult& result, const Kinematics& kinematics) {
   std::ostringstream out;
@@ -29,4 +29,4 @@ std::string describe(const IkResult& result, const Kinematics& kinematics) {
   return out.str();
 }
 
-}  // namespace nurbsd::kin
+}  // namespace nurbsd::kinematics

@@ -3,7 +3,7 @@
 // return it; describe() makes the human-readable message off the real-time path.
 #include <string>
 
-namespace nurbsd::kin {
+namespace nurbsd::kinematics {
 
 class Kinematics;
 
@@ -24,4 +24,4 @@ struct IkResult {
 // "joint 'joint_a5' would be at 131.2 deg, outside [-120, 120] deg", naming the joint.
 std::string describe(const IkResult& result, const Kinematics& kinematics);
 
-}  // namespace nurbsd::kin
+}  // namespace nurbsd::kinematics

@@ -3,7 +3,7 @@
 #include <cmath>
 #include <sstream>
 
-namespace nurbsd::kin {
+namespace nurbsd::kinematics {
 
 JointLoad joint_load(std::span<const JointLimit> limits, const JointMotion& motion) {
   JointLoad load;
@@ -30,4 +30,4 @@ std::string describe(const JointLoad& load, std::span<const JointLimit> limits, 
   return out.str();
 }
 
-}  // namespace nurbsd::kin
+}  // namespace nurbsd::kinematics

@@ -6,7 +6,7 @@
 
 #include "kinematics/JointMotionEstimator.hpp"
 
-namespace nurbsd::kin {
+namespace nurbsd::kinematics {
 
 struct JointLoad {
   // How much slower the motion must run here to keep every joint inside its speed and
@@ -23,4 +23,4 @@ JointLoad joint_load(std::span<const JointLimit> limits, const JointMotion& moti
 // "joint 'joint_a4' needs 512.3 deg/s, limit 381 deg/s" for a load over 1.
 std::string describe(const JointLoad& load, std::span<const JointLimit> limits, const JointMotion& motion);
 
-}  // namespace nurbsd::kin
+}  // namespace nurbsd::kinematics

@@ -2,7 +2,7 @@
 
 #include <stdexcept>
 
-namespace nurbsd::kin {
+namespace nurbsd::kinematics {
 
 JointMotionEstimator::JointMotionEstimator(int joints) : joints_(joints) {
   if (joints < 1 || joints > kMaxJoints) throw std::invalid_argument("joint motion estimator: bad joint count");
@@ -37,4 +37,4 @@ void JointMotionEstimator::finite_difference(JointMotion& out) const {
   out.acceleration = (out.velocity - (sample(1) - sample(0)) / h1) / (0.5 * (h1 + h2));
 }
 
-}  // namespace nurbsd::kin
+}  // namespace nurbsd::kinematics

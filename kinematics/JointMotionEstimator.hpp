@@ -5,7 +5,7 @@
 // half a cycle. Fixed storage: pushing a setpoint never allocates.
 #include "kinematics/JointSpace.hpp"
 
-namespace nurbsd::kin {
+namespace nurbsd::kinematics {
 
 struct JointMotion {
   JointVector velocity;      // per s
@@ -40,4 +40,4 @@ class JointMotionEstimator {
   double t_[3] = {0, 0, 0};
 };
 
-}  // namespace nurbsd::kin
+}  // namespace nurbsd::kinematics

@@ -2,7 +2,7 @@
 
 #include <Eigen/SVD>
 
-namespace nurbsd::kin {
+namespace nurbsd::kinematics {
 
 JointRatesResult joint_rates(const Kinematics& kinematics, const JointVector& q, const Twist& twist,
                              JointVector& rates, double min_singular) {
@@ -19,4 +19,4 @@ JointRatesResult joint_rates(const Kinematics& kinematics, const JointVector& q,
   return result;
 }
 
-}  // namespace nurbsd::kin
+}  // namespace nurbsd::kinematics

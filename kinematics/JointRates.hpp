@@ -5,7 +5,7 @@
 // becomes unbounded (a singularity on the path). Allocation-free.
 #include "kinematics/Kinematics.hpp"
 
-namespace nurbsd::kin {
+namespace nurbsd::kinematics {
 
 using Twist = Eigen::Matrix<double, 6, 1>;  // linear (mm/s) then angular (rad/s), base frame
 
@@ -19,4 +19,4 @@ struct JointRatesResult {
 JointRatesResult joint_rates(const Kinematics& kinematics, const JointVector& q, const Twist& twist,
                              JointVector& rates, double min_singular = 1e-9);
 
-}  // namespace nurbsd::kin
+}  // namespace nurbsd::kinematics

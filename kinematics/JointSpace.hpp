@@ -5,7 +5,7 @@
 #include <cmath>
 #include <string>
 
-namespace nurbsd::kin {
+namespace nurbsd::kinematics {
 
 inline constexpr int kMaxJoints = 8;
 
@@ -39,4 +39,4 @@ inline double from_user_units(const JointLimit& j, double value) {
 }
 inline const char* user_unit(const JointLimit& j) { return j.type == JointType::revolute ? "deg" : "mm"; }
 
-}  // namespace nurbsd::kin
+}  // namespace nurbsd::kinematics

@@ -8,7 +8,7 @@
 #include "kinematics/IkResult.hpp"
 #include "kinematics/JointSpace.hpp"
 
-namespace nurbsd::kin {
+namespace nurbsd::kinematics {
 
 class Kinematics {
  public:
@@ -40,4 +40,4 @@ class Kinematics {
   }
 };
 
-}  // namespace nurbsd::kin
+}  // namespace nurbsd::kinematics

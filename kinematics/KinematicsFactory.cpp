@@ -8,7 +8,7 @@
 #include "kinematics/MachineTableReader.hpp"
 #include "kinematics/OpwKinematics.hpp"
 
-namespace nurbsd::kin {
+namespace nurbsd::kinematics {
 namespace {
 
 constexpr double kRadPerDeg = M_PI / 180.0;
@@ -168,4 +168,4 @@ MachineKinematics load_kinematics(const std::filesystem::path& machine_file) {
   return parse_kinematics(text.str(), machine_file);
 }
 
-}  // namespace nurbsd::kin
+}  // namespace nurbsd::kinematics

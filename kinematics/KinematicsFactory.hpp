@@ -11,7 +11,7 @@
 
 #include "kinematics/Kinematics.hpp"
 
-namespace nurbsd::kin {
+namespace nurbsd::kinematics {
 
 class MachineFileError : public std::runtime_error {
  public:
@@ -31,4 +31,4 @@ MachineKinematics load_kinematics(const std::filesystem::path& machine_file);
 // The same from text; `source` names it in errors and anchors relative paths (the URDF).
 MachineKinematics parse_kinematics(std::string_view toml_text, const std::filesystem::path& source);
 
-}  // namespace nurbsd::kin
+}  // namespace nurbsd::kinematics

@@ -3,7 +3,7 @@
 #include <cmath>
 #include <numbers>
 
-namespace nurbsd::kin {
+namespace nurbsd::kinematics {
 
 namespace {
 constexpr double two_pi = 2.0 * std::numbers::pi;
@@ -64,4 +64,4 @@ IkResult KukaStatusTurn::inverse(const Eigen::Isometry3d& pose, int s, std::opti
   return {IkStatus::unreachable};
 }
 
-}  // namespace nurbsd::kin
+}  // namespace nurbsd::kinematics

@@ -11,7 +11,7 @@
 
 #include "kinematics/OpwKinematics.hpp"
 
-namespace nurbsd::kin {
+namespace nurbsd::kinematics {
 
 class KukaStatusTurn {
  public:
@@ -32,4 +32,4 @@ class KukaStatusTurn {
   double stretched_a3_;
 };
 
-}  // namespace nurbsd::kin
+}  // namespace nurbsd::kinematics

@@ -11,7 +11,7 @@
 
 #include "kinematics/KinematicsFactory.hpp"
 
-namespace nurbsd::kin {
+namespace nurbsd::kinematics {
 
 class MachineTableReader {
  public:
@@ -71,4 +71,4 @@ class MachineTableReader {
   std::string where_;
 };
 
-}  // namespace nurbsd::kin
+}  // namespace nurbsd::kinematics

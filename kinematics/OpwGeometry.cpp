@@ -4,7 +4,7 @@
 #include <stdexcept>
 #include <string>
 
-namespace nurbsd::kin {
+namespace nurbsd::kinematics {
 namespace {
 
 constexpr double kAngleTol = 1e-9;  // rad: parallel / perpendicular
@@ -96,4 +96,4 @@ OpwGeometry derive_opw_geometry(const SerialChain& chain) {
   return g;
 }
 
-}  // namespace nurbsd::kin
+}  // namespace nurbsd::kinematics

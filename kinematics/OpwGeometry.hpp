@@ -8,7 +8,7 @@
 
 #include "kinematics/SerialChain.hpp"
 
-namespace nurbsd::kin {
+namespace nurbsd::kinematics {
 
 // The paper's parameters (mm, rad). Its joint angle is theta_i = sign_i * q_i + offset_i.
 struct OpwParameters {
@@ -32,4 +32,4 @@ struct OpwGeometry {
 // Throws std::invalid_argument naming the joint that breaks the form.
 OpwGeometry derive_opw_geometry(const SerialChain& chain);
 
-}  // namespace nurbsd::kin
+}  // namespace nurbsd::kinematics

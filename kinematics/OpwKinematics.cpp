@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-namespace nurbsd::kin {
+namespace nurbsd::kinematics {
 namespace {
 
 constexpr double kTwoPi = 2.0 * M_PI;
@@ -129,4 +129,4 @@ IkResult OpwKinematics::inverse(const Eigen::Isometry3d& pose, const JointVector
   return {};
 }
 
-}  // namespace nurbsd::kin
+}  // namespace nurbsd::kinematics

@@ -8,7 +8,7 @@
 #include "kinematics/OpwGeometry.hpp"
 #include "kinematics/SerialRobot.hpp"
 
-namespace nurbsd::kin {
+namespace nurbsd::kinematics {
 
 struct OpwSolutions {
   // Branch index: 4 * shoulder + 2 * elbow + wrist. Angles are any 2*pi representative (inverse()
@@ -38,4 +38,4 @@ class OpwKinematics final : public SerialRobot {
   OpwGeometry geometry_;
 };
 
-}  // namespace nurbsd::kin
+}  // namespace nurbsd::kinematics

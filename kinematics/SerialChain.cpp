@@ -7,7 +7,7 @@
 #include <sstream>
 #include <stdexcept>
 
-namespace nurbsd::kin {
+namespace nurbsd::kinematics {
 namespace {
 
 constexpr double kMmPerM = 1000.0;
@@ -119,4 +119,4 @@ void SerialChain::jacobian(const JointVector& q, Jacobian& j) const {
   }
 }
 
-}  // namespace nurbsd::kin
+}  // namespace nurbsd::kinematics

@@ -9,7 +9,7 @@
 
 #include "kinematics/JointSpace.hpp"
 
-namespace nurbsd::kin {
+namespace nurbsd::kinematics {
 
 struct ChainJoint {
   Eigen::Isometry3d origin;  // joint frame in the previous joint's frame (mm), fixed joints folded in
@@ -44,4 +44,4 @@ class SerialChain {
   Eigen::Isometry3d tip_ = Eigen::Isometry3d::Identity();  // tool frame in the last joint's frame
 };
 
-}  // namespace nurbsd::kin
+}  // namespace nurbsd::kinematics

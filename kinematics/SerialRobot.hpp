@@ -6,7 +6,7 @@
 #include "kinematics/Kinematics.hpp"
 #include "kinematics/SerialChain.hpp"
 
-namespace nurbsd::kin {
+namespace nurbsd::kinematics {
 
 class SerialRobot : public Kinematics {
  public:
@@ -25,4 +25,4 @@ class SerialRobot : public Kinematics {
   std::vector<JointLimit> limits_;
 };
 
-}  // namespace nurbsd::kin
+}  // namespace nurbsd::kinematics

@@ -1,65 +1,56 @@
-# nurbsd_planner: geometry, arc length, feed limits, velocity profiles, lookahead and the per-cycle interpolator.
+# nurbsd_planner: one library, its sources grouped by the subfolders planner/README.md describes.
 add_library(nurbsd_planner
-  ArcLengthTable.cpp
-  BlockInterpolator.cpp
-  CentripetalLimit.cpp
-  ChordErrorLimit.cpp
-  CircularArc.cpp
-  CurveFrame.cpp
-  ExactParameterSolver.cpp
-  Line.cpp
-  Nurbs.cpp
-  ParameterPredictor.cpp
-  ReferenceCurves.cpp
-  TrapezoidalProfile.cpp
-  SCurveProfile.cpp
-  PathSpeedLimit.cpp
-  LookaheadPlanner.cpp
-  # Program path: limits per curve and junction, planning side, real-time side
-  AxisJerkLimit.cpp
-  CurveSpeedLimit.cpp
-  JunctionSpeedLimit.cpp
-  MotionLimits.cpp
-  PathInterpolator.cpp
-  PathPlanner.cpp
-  Trajectory.cpp
+  # Curves: lines, arcs and helices, NURBS, the blend quintic, trimmed pieces, curvature and frames.
+  geometry/CircularArc.cpp
+  geometry/CurveFrame.cpp
+  geometry/InterpolatingSpline.cpp
+  geometry/Line.cpp
+  geometry/Nurbs.cpp
+  geometry/QuinticBezier.cpp
+  geometry/ReferenceCurves.cpp
+  geometry/TrimmedCurve.cpp
+  # Arc length s(u) and the time-bounded map back from s to u.
+  arclength/ArcLengthTable.cpp
+  arclength/ExactParameterSolver.cpp
+  arclength/ParameterPredictor.cpp
+  # What bounds the path speed: chord error, centripetal, axis jerk, orientation, junctions.
+  limits/AxisJerkLimit.cpp
+  limits/CentripetalLimit.cpp
+  limits/ChordErrorLimit.cpp
+  limits/CurveSpeedLimit.cpp
+  limits/JunctionSpeedLimit.cpp
+  limits/MotionLimits.cpp
+  limits/MoveSpeedLimits.cpp
+  limits/OrientationSpeedLimit.cpp
+  limits/PathSpeedLimit.cpp
+  # Velocity profiles and the jerk-limited lookahead over the known path.
+  lookahead/LookaheadPlanner.cpp
+  lookahead/SCurveProfile.cpp
+  lookahead/TrapezoidalProfile.cpp
+  # G64 P / C_DIS corner blends and the fitting of dense CAM line runs.
+  blending/CornerBlend.cpp
+  blending/CornerSplice.cpp
+  blending/CurveDeviation.cpp
+  blending/LineRunFitter.cpp
+  blending/PolylineDeviation.cpp
+  blending/SplineFit.cpp
+  # Tool-frame interpolation: the paper's five modes.
+  orientation/PathRelativeOrientation.cpp
+  orientation/RotationalInterpolation.cpp
+  orientation/ScrewOrientation.cpp
+  orientation/TangentOrientation.cpp
+  orientation/TrimmedOrientation.cpp
+  orientation/ZAxisOrientation.cpp
+  # Joint-space moves (PTP) and the speed the joints allow along a path.
+  joints/JointMove.cpp
+  joints/JointSpeedLimit.cpp
+  joints/SetpointJoints.cpp
+  # From a path source to setpoints: the planning side and the real-time side.
+  trajectory/BlockInterpolator.cpp
+  trajectory/PathInterpolator.cpp
+  trajectory/PathPlanner.cpp
+  trajectory/PoseInterpolator.cpp
+  trajectory/Trajectory.cpp
 )
 target_include_directories(nurbsd_planner PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(nurbsd_planner PUBLIC Eigen3::Eigen nurbsd_kinematics PRIVATE fmt::fmt)
-
-# G64 corner blends: trimmed curves, the quintic blend and its measured deviation, spliced into the path.
-target_sources(nurbsd_planner PRIVATE
-  TrimmedCurve.cpp
-  TrimmedOrientation.cpp
-  QuinticBezier.cpp
-  CurveDeviation.cpp
-  CornerBlend.cpp
-  CornerSplice.cpp
-)
-
-# Tool-frame interpolation (the paper's five modes) and the interpolating spline of KRL SPLINE blocks.
-target_sources(nurbsd_planner PRIVATE
-  InterpolatingSpline.cpp
-  JointMove.cpp
-  PathRelativeOrientation.cpp
-  SetpointJoints.cpp
-  OrientationSpeedLimit.cpp
-  PoseInterpolator.cpp
-  RotationalInterpolation.cpp
-  ScrewOrientation.cpp
-  TangentOrientation.cpp
-  ZAxisOrientation.cpp
-)
-
-# The joints' limits through the planner: speed limits from q'(s) and q''(s), refusals before motion.
-target_sources(nurbsd_planner PRIVATE
-  JointSpeedLimit.cpp
-  MoveSpeedLimits.cpp
-)
-
-# Dense CAM output: runs of short lines fitted with one cubic within a tolerance (issue #4).
-target_sources(nurbsd_planner PRIVATE
-  LineRunFitter.cpp
-  PolylineDeviation.cpp
-  SplineFit.cpp
-)

@@ -9,7 +9,7 @@
 #include <stdexcept>
 
 #include "interp/krl/KukaFrame.hpp"
-#include "planner/Nurbs.hpp"
+#include "planner/geometry/Nurbs.hpp"
 
 namespace nurbsd::interp::krl {
 
@@ -26,25 +26,25 @@ constexpr const char* external_keys[] = {"E1", "E2", "E3", "E4", "E5", "E6"};
 
 const char* type_name(Type t) {
   switch (t) {
-    case Type::Pos: return "POS";
-    case Type::E6Pos: return "E6POS";
-    case Type::Frame: return "FRAME";
-    case Type::Axis: return "AXIS";
-    case Type::E6Axis: return "E6AXIS";
+    case Type::pos: return "POS";
+    case Type::e6pos: return "E6POS";
+    case Type::frame: return "FRAME";
+    case Type::axis: return "AXIS";
+    case Type::e6axis: return "E6AXIS";
   }
   return "?";
 }
 
 std::optional<Type> type_of(const std::string& name) {
-  if (name == "POS") return Type::Pos;
-  if (name == "E6POS") return Type::E6Pos;
-  if (name == "FRAME") return Type::Frame;
-  if (name == "AXIS") return Type::Axis;
-  if (name == "E6AXIS") return Type::E6Axis;
+  if (name == "POS") return Type::pos;
+  if (name == "E6POS") return Type::e6pos;
+  if (name == "FRAME") return Type::frame;
+  if (name == "AXIS") return Type::axis;
+  if (name == "E6AXIS") return Type::e6axis;
   return std::nullopt;
 }
 
-bool is_axis(Type t) { return t == Type::Axis || t == Type::E6Axis; }
+bool is_axis(Type t) { return t == Type::axis || t == Type::e6axis; }
 
 // One family can take the other's value: POS <-> E6POS <-> FRAME, AXIS <-> E6AXIS.
 bool compatible(Type to, Type from) { return is_axis(to) == is_axis(from); }
@@ -59,11 +59,11 @@ const std::set<std::string>& control_flow() {
 
 std::optional<planner::OrientationMode> orientation_of(const std::string& e) {
   using M = planner::OrientationMode;
-  if (e == "CONSTANT" || e == "FIXED_ORIENT") return M::FixedOrient;
-  if (e == "VAR" || e == "FULL_POSE") return M::FullPose;
-  if (e == "Z_POSE") return M::ZPose;
-  if (e == "Z_POSE_NO_SPIN") return M::ZPoseNoSpin;
-  if (e == "X_TANGENT_POSE") return M::XTangentPose;
+  if (e == "CONSTANT" || e == "FIXED_ORIENT") return M::fixed_orient;
+  if (e == "VAR" || e == "FULL_POSE") return M::full_pose;
+  if (e == "Z_POSE") return M::z_pose;
+  if (e == "Z_POSE_NO_SPIN") return M::z_pose_no_spin;
+  if (e == "X_TANGENT_POSE") return M::x_tangent_pose;
   return std::nullopt;
 }
 
@@ -80,11 +80,11 @@ KrlInterpreter::KrlInterpreter(std::istream& program, std::string file_name) : i
 std::optional<RobotBlock> KrlInterpreter::next_block() {
   if (failure_) throw *failure_;
   try {
-    while (!pending_ && state_ != State::Finished) {
+    while (!pending_ && state_ != State::finished) {
       if (!read_statement()) {
-        if (state_ == State::BeforeDef) fail(1, "the program is empty: it must be DEF name() ... END");
-        const char* open = state_ == State::Spline ? "SPLINE without ENDSPLINE"
-                           : state_ == State::Nurbs ? "NURBS without ENDNURBS"
+        if (state_ == State::before_def) fail(1, "the program is empty: it must be DEF name() ... END");
+        const char* open = state_ == State::spline ? "SPLINE without ENDSPLINE"
+                           : state_ == State::nurbs ? "NURBS without ENDNURBS"
                                                     : nullptr;
         if (open) throw ProgramError(block_at_, open);
         fail(1, fmt::format("missing END of DEF {}()", program_name_));
@@ -105,7 +105,7 @@ bool KrlInterpreter::read_statement() {
     ++at_.line;
     const std::size_t first = line_.find_first_not_of(" \t\r");
     if (first != std::string::npos && line_[first] == '&') {
-      if (state_ != State::BeforeDef) fail(static_cast<int>(first) + 1, "& header lines must come before DEF");
+      if (state_ != State::before_def) fail(static_cast<int>(first) + 1, "& header lines must come before DEF");
       continue;  // &ACCESS, &REL, &PARAM: editor metadata
     }
     int bad = 0;
@@ -132,12 +132,12 @@ const KrlToken* KrlInterpreter::peek() const { return pos_ < tokens_.size() ? &t
 int KrlInterpreter::end_column() const {
   if (tokens_.empty()) return 1;
   const KrlToken& last = tokens_.back();  // an #enum's text leaves out its '#'
-  return last.column + static_cast<int>(last.text.size()) + (last.kind == Kind::Enum ? 1 : 0);
+  return last.column + static_cast<int>(last.text.size()) + (last.kind == Kind::enum_literal ? 1 : 0);
 }
 
 const KrlToken& KrlInterpreter::upcoming() {
   if (pos_ < tokens_.size()) return tokens_[pos_];
-  end_token_ = {Kind::Punct, "", 0, end_column()};
+  end_token_ = {Kind::punct, "", 0, end_column()};
   return end_token_;
 }
 
@@ -148,7 +148,7 @@ const KrlToken& KrlInterpreter::take(const char* expected) {
 
 bool KrlInterpreter::take_punct(char c) {
   const KrlToken* t = peek();
-  if (t && t->kind == Kind::Punct && t->text[0] == c) {
+  if (t && t->kind == Kind::punct && t->text[0] == c) {
     ++pos_;
     return true;
   }
@@ -157,7 +157,7 @@ bool KrlInterpreter::take_punct(char c) {
 
 void KrlInterpreter::expect_punct(char c, const char* what) {
   const KrlToken& t = take(what);
-  if (t.kind != Kind::Punct || t.text[0] != c) fail(t, fmt::format("expected {}, found '{}'", what, t.text));
+  if (t.kind != Kind::punct || t.text[0] != c) fail(t, fmt::format("expected {}, found '{}'", what, t.text));
 }
 
 void KrlInterpreter::expect_end(const char* after) {
@@ -168,13 +168,13 @@ double KrlInterpreter::number(const char* what) {
   const KrlToken& first = take(what);
   double sign = 1;
   const KrlToken* t = &first;
-  if (first.kind == Kind::Punct && (first.text == "-" || first.text == "+")) {
+  if (first.kind == Kind::punct && (first.text == "-" || first.text == "+")) {
     sign = first.text == "-" ? -1 : 1;
     t = &take(what);
   }
-  if (t->kind == Kind::Name)
+  if (t->kind == Kind::name)
     fail(*t, fmt::format("expected {} as a number: expressions and variables are not supported here", what));
-  if (t->kind != Kind::Number) fail(*t, fmt::format("expected {}, found '{}'", what, t->text));
+  if (t->kind != Kind::number) fail(*t, fmt::format("expected {}, found '{}'", what, t->text));
   return sign * t->value;
 }
 
@@ -191,39 +191,39 @@ void KrlInterpreter::emit(RobotPayload payload, const SourceLocation& at, bool a
 void KrlInterpreter::execute() {
   const KrlToken& head = tokens_[0];
   switch (state_) {
-    case State::BeforeDef:
-      if (head.kind != Kind::Name || head.text != "DEF")
+    case State::before_def:
+      if (head.kind != Kind::name || head.text != "DEF")
         fail(head, fmt::format("the program must begin with DEF name(), found '{}'", head.text));
       ++pos_;
       {
         const KrlToken& name = take("the program name");
-        if (name.kind != Kind::Name) fail(name, "expected the program name after DEF");
+        if (name.kind != Kind::name) fail(name, "expected the program name after DEF");
         program_name_ = name.text;
       }
       expect_punct('(', "'(' after the program name");
-      if (const KrlToken* t = peek(); t && !(t->kind == Kind::Punct && t->text == ")"))
+      if (const KrlToken* t = peek(); t && !(t->kind == Kind::punct && t->text == ")"))
         fail(*t, "program parameters are not supported: DEF name()");
       expect_punct(')', "')'");
       expect_end("DEF name()");
-      state_ = State::Body;
+      state_ = State::body;
       return;
-    case State::Body: execute_body(); return;
-    case State::Spline: execute_spline_point(); return;
-    case State::Nurbs: execute_nurbs_line(); return;
-    case State::Finished: return;
+    case State::body: execute_body(); return;
+    case State::spline: execute_spline_point(); return;
+    case State::nurbs: execute_nurbs_line(); return;
+    case State::finished: return;
   }
 }
 
 void KrlInterpreter::execute_body() {
   const KrlToken& head = tokens_[0];
-  if (head.kind == Kind::Name && head.text.front() == '$') return assign_system();
-  if (head.kind != Kind::Name) fail(head, fmt::format("expected a statement, found '{}'", head.text));
+  if (head.kind == Kind::name && head.text.front() == '$') return assign_system();
+  if (head.kind != Kind::name) fail(head, fmt::format("expected a statement, found '{}'", head.text));
   const std::string& w = head.text;
   if (w == "END") {
     ++pos_;
     expect_end("END");
     check_rest_after_end();
-    state_ = State::Finished;
+    state_ = State::finished;
     return;
   }
   if (w == "DECL") return declare();
@@ -236,13 +236,13 @@ void KrlInterpreter::execute_body() {
     expect_end("SPLINE");
     block_at_ = location(head);
     spline_ = {};
-    state_ = State::Spline;
+    state_ = State::spline;
     return;
   }
   if (w == "NURBS") {
     ++pos_;
     const KrlToken& kw = take("DEGREE");
-    if (kw.kind != Kind::Name || kw.text != "DEGREE") fail(kw, "expected DEGREE n after NURBS");
+    if (kw.kind != Kind::name || kw.text != "DEGREE") fail(kw, "expected DEGREE n after NURBS");
     const KrlToken& at = upcoming();
     const double degree = number("the degree");
     if (degree != std::floor(degree) || degree < 1 || degree > planner::Nurbs::max_degree)
@@ -252,7 +252,7 @@ void KrlInterpreter::execute_body() {
     nurbs_ = {};
     nurbs_.degree = static_cast<int>(degree);
     nurbs_has_knots_ = false;
-    state_ = State::Nurbs;
+    state_ = State::nurbs;
     return;
   }
   if (w == "SPL" || w == "SLIN" || w == "SCIRC") fail(head, fmt::format("{} outside SPLINE ... ENDSPLINE", w));
@@ -261,9 +261,9 @@ void KrlInterpreter::execute_body() {
   if (w == "DEF" || w == "DEFFCT" || w == "DEFDAT" || w == "GLOBAL") fail(head, "nested DEF is not supported");
   if (type_of(w)) fail(head, fmt::format("declare {} variables with DECL {} name", w, w));
   if (control_flow().count(w)) fail(head, fmt::format("{} is not supported: KRL control flow is outside the subset", w));
-  if (tokens_.size() > 1 && tokens_[1].kind == Kind::Punct && tokens_[1].text == "(")
+  if (tokens_.size() > 1 && tokens_[1].kind == Kind::punct && tokens_[1].text == "(")
     fail(head, fmt::format("calls ({}(...)) are not supported", w));
-  if (tokens_.size() > 1 && tokens_[1].kind == Kind::Punct && tokens_[1].text == "=") return assign_variable();
+  if (tokens_.size() > 1 && tokens_[1].kind == Kind::punct && tokens_[1].text == "=") return assign_variable();
   if (variables_.count(w.substr(0, w.find('.')))) return assign_variable();
   fail(head, fmt::format("unknown statement '{}'", w));
 }
@@ -275,7 +275,7 @@ void KrlInterpreter::check_rest_after_end() {
     tokens_ = lex_krl_line(line_, bad);
     if (bad) fail(bad, fmt::format("unexpected character '{}'", line_[bad - 1]));
     if (tokens_.empty()) continue;
-    if (tokens_[0].kind == Kind::Name && tokens_[0].text == "DEF")
+    if (tokens_[0].kind == Kind::name && tokens_[0].text == "DEF")
       fail(tokens_[0], "local subroutines (a second DEF) are not supported");
     fail(tokens_[0], "statement after END");
   }
@@ -286,7 +286,7 @@ void KrlInterpreter::check_rest_after_end() {
 KrlValue KrlInterpreter::aggregate(std::optional<Type> expected) {
   const KrlToken& open = tokens_[pos_ - 1];
   // Optional KUKA type prefix: {E6POS: X 1, ...}
-  if (pos_ + 1 < tokens_.size() && tokens_[pos_].kind == Kind::Name && tokens_[pos_ + 1].kind == Kind::Punct &&
+  if (pos_ + 1 < tokens_.size() && tokens_[pos_].kind == Kind::name && tokens_[pos_ + 1].kind == Kind::punct &&
       tokens_[pos_ + 1].text == ":") {
     const KrlToken& t = tokens_[pos_];
     const auto named = type_of(t.text);
@@ -302,7 +302,7 @@ KrlValue KrlInterpreter::aggregate(std::optional<Type> expected) {
   while (!take_punct('}')) {
     if (any) expect_punct(',', "',' or '}'");
     const KrlToken& key = take("a component name");
-    if (key.kind != Kind::Name) fail(key, fmt::format("expected a component name, found '{}'", key.text));
+    if (key.kind != Kind::name) fail(key, fmt::format("expected a component name, found '{}'", key.text));
     int index = -1;
     bool axis_key = false, external = false;
     for (int i = 0; i < 6; ++i) {
@@ -324,7 +324,7 @@ KrlValue KrlInterpreter::aggregate(std::optional<Type> expected) {
     if (external) {
       if (x != 0.0) fail(key, fmt::format("external axis {} is not supported: this machine has none", key.text));
     } else if (is_st) {
-      if (expected == Type::Frame) fail(key, "a FRAME has no S and T");
+      if (expected == Type::frame) fail(key, "a FRAME has no S and T");
       if (x != std::floor(x) || x < 0 || x > 255) fail(key, fmt::format("{} must be an integer 0..255", key.text));
       (key.text == "S" ? v.status : v.turn) = static_cast<int>(x);
     } else {
@@ -333,17 +333,17 @@ KrlValue KrlInterpreter::aggregate(std::optional<Type> expected) {
     any = true;
   }
   if (!any) fail(open, "empty aggregate");
-  v.type = expected ? *expected : (axis_family == 1 ? Type::Axis : Type::Pos);
+  v.type = expected ? *expected : (axis_family == 1 ? Type::axis : Type::pos);
   return v;
 }
 
 KrlValue KrlInterpreter::value(std::optional<Type> expected, const char* what) {
   const KrlToken& t = take(what);
-  if (t.kind == Kind::Punct && t.text == "{") return aggregate(expected);
-  if (t.kind == Kind::Name) {
+  if (t.kind == Kind::punct && t.text == "{") return aggregate(expected);
+  if (t.kind == Kind::name) {
     if (t.text == "$NULLFRAME") {
       KrlValue v;
-      v.type = Type::Frame;
+      v.type = Type::frame;
       v.values.fill(0.0);
       return v;
     }
@@ -361,13 +361,13 @@ void KrlInterpreter::declare() {
   ++pos_;
   const KrlToken& type_token = take("a type");
   const auto type = type_of(type_token.text);
-  if (type_token.kind != Kind::Name || !type)
+  if (type_token.kind != Kind::name || !type)
     fail(type_token, fmt::format("DECL of {} is not supported: POS, E6POS, FRAME, AXIS or E6AXIS", type_token.text));
   const KrlToken& name = take("a variable name");
-  if (name.kind != Kind::Name || name.text.front() == '$' || name.text.find('.') != std::string::npos)
+  if (name.kind != Kind::name || name.text.front() == '$' || name.text.find('.') != std::string::npos)
     fail(name, fmt::format("'{}' is not a variable name", name.text));
   if (variables_.count(name.text)) fail(name, fmt::format("{} is declared twice", name.text));
-  if (const KrlToken* t = peek(); t && t->kind == Kind::Punct && t->text == "[")
+  if (const KrlToken* t = peek(); t && t->kind == Kind::punct && t->text == "[")
     fail(*t, "arrays are not supported");
   KrlValue v;
   v.type = *type;
@@ -389,7 +389,7 @@ void KrlInterpreter::assign_variable() {
   if (base.size() == target.text.size()) {
     KrlValue v = value(var.type, "a value");
     v.type = var.type;
-    if (var.type == Type::Frame && (v.status || v.turn)) v.status.reset(), v.turn.reset();
+    if (var.type == Type::frame && (v.status || v.turn)) v.status.reset(), v.turn.reset();
     var = v;
   } else {
     const std::string part = target.text.substr(base.size() + 1);
@@ -398,7 +398,7 @@ void KrlInterpreter::assign_variable() {
     for (int i = 0; i < 6; ++i) {
       if ((is_axis(var.type) ? axis_keys[i] : pose_keys[i]) == part) var.values[i] = x, done = true;
     }
-    if (!is_axis(var.type) && var.type != Type::Frame && (part == "S" || part == "T")) {
+    if (!is_axis(var.type) && var.type != Type::frame && (part == "S" || part == "T")) {
       (part == "S" ? var.status : var.turn) = static_cast<int>(x);
       done = true;
     }
@@ -418,7 +418,7 @@ void KrlInterpreter::assign_system() {
     if (i != std::floor(i) || i < 1 || i > 6) fail(at, fmt::format("{} index must be 1..6", name));
     index = static_cast<int>(i);
     expect_punct(']', "']'");
-  } else if (const KrlToken* t = peek(); t && t->kind == Kind::Punct && t->text == "[") {
+  } else if (const KrlToken* t = peek(); t && t->kind == Kind::punct && t->text == "[") {
     fail(var, fmt::format("system variable {} is not supported", name));
   }
   expect_punct('=', "'='");
@@ -448,13 +448,13 @@ void KrlInterpreter::assign_system() {
     modal_.apo_cdis_mm = d;
   } else if (name == "$TOOL" || name == "$BASE") {
     const KrlToken& at = upcoming();
-    const KrlValue v = value(Type::Frame, "a FRAME");
+    const KrlValue v = value(Type::frame, "a FRAME");
     for (int i = 0; i < 6; ++i)
       if (!v.values[i]) fail(at, fmt::format("{} needs all of X Y Z A B C", name));
     (name == "$TOOL" ? modal_.tool : modal_.base) = frame_of(v);
   } else if (name == "$ORI_TYPE" || name == "$CIRC_TYPE") {
     const KrlToken& e = take("an #enum value");
-    if (e.kind != Kind::Enum) fail(e, fmt::format("expected an #enum value for {}", name));
+    if (e.kind != Kind::enum_literal) fail(e, fmt::format("expected an #enum value for {}", name));
     if (name == "$ORI_TYPE") {
       const auto mode = orientation_of(e.text);
       if (!mode)
@@ -464,7 +464,7 @@ void KrlInterpreter::assign_system() {
       modal_.orientation = *mode;
     } else {
       if (e.text != "BASE" && e.text != "PATH") fail(e, fmt::format("$CIRC_TYPE #{} is not #BASE or #PATH", e.text));
-      modal_.circ_type = e.text == "BASE" ? CircType::Base : CircType::Path;
+      modal_.circ_type = e.text == "BASE" ? CircType::base : CircType::path;
     }
   } else {
     fail(var, fmt::format("system variable {} is not supported", name));
@@ -477,11 +477,11 @@ void KrlInterpreter::assign_system() {
 bool KrlInterpreter::take_approximation() {
   const KrlToken* t = peek();
   if (!t) return false;
-  if (t->kind == Kind::Name && t->text == "C_DIS") {
+  if (t->kind == Kind::name && t->text == "C_DIS") {
     ++pos_;
     return true;
   }
-  if (t->kind == Kind::Name && (t->text == "C_PTP" || t->text == "C_VEL" || t->text == "C_ORI" || t->text == "C_SPL"))
+  if (t->kind == Kind::name && (t->text == "C_PTP" || t->text == "C_VEL" || t->text == "C_ORI" || t->text == "C_SPL"))
     fail(*t, fmt::format("{} approximation is not supported: use C_DIS with $APO.CDIS", t->text));
   return false;
 }
@@ -502,7 +502,7 @@ void KrlInterpreter::fill_from_current(KrlValue& v, const KrlToken& at) {
 
 RobotPose KrlInterpreter::cartesian_target(const char* what) {
   const KrlToken& at = upcoming();
-  KrlValue v = value(Type::Pos, what);
+  KrlValue v = value(Type::pos, what);
   fill_from_current(v, at);
   cartesian_ = v;
   axes_.reset();
@@ -565,7 +565,7 @@ void KrlInterpreter::require_path_settings(const KrlToken& head, const char* mot
 std::optional<double> KrlInterpreter::optional_circular_angle() {
   if (!take_punct(',')) return std::nullopt;
   const KrlToken& ca = take("CA");
-  if (ca.kind != Kind::Name || ca.text != "CA") fail(ca, "expected CA angle after the target");
+  if (ca.kind != Kind::name || ca.text != "CA") fail(ca, "expected CA angle after the target");
   const double angle = number("the circular angle");
   if (angle == 0.0) fail(ca, "CA 0 is not a circle");
   if (std::abs(angle) > max_circular_angle_deg)
@@ -576,7 +576,7 @@ std::optional<double> KrlInterpreter::optional_circular_angle() {
 void KrlInterpreter::wait() {
   const KrlToken& head = take("WAIT");
   const KrlToken& sec = take("SEC");
-  if (sec.kind != Kind::Name || sec.text != "SEC")
+  if (sec.kind != Kind::name || sec.text != "SEC")
     fail(sec, "WAIT FOR (conditions) is not supported: only WAIT SEC t");
   const KrlToken& at = upcoming();
   const double t = number("the time in s");
@@ -587,58 +587,58 @@ void KrlInterpreter::wait() {
 
 void KrlInterpreter::execute_spline_point() {
   const KrlToken& head = take("a spline statement");
-  if (head.kind == Kind::Name && head.text == "ENDSPLINE") {
+  if (head.kind == Kind::name && head.text == "ENDSPLINE") {
     const bool approx = take_approximation();
     expect_end("ENDSPLINE");
     if (spline_.points.empty()) fail(head, "SPLINE without points");
-    state_ = State::Body;
+    state_ = State::body;
     emit(std::move(spline_), block_at_, approx);
     return;
   }
-  if (head.kind == Kind::Name && head.text.front() == '$') {
+  if (head.kind == Kind::name && head.text.front() == '$') {
     pos_ = 0;
     return assign_system();
   }
   SplinePoint p;
   p.source = location(head);
   if (head.text == "SPL") {
-    p.kind = SplineSegmentKind::Spl;
+    p.kind = SplineSegmentKind::spl;
   } else if (head.text == "SLIN") {
-    p.kind = SplineSegmentKind::Slin;
+    p.kind = SplineSegmentKind::slin;
   } else if (head.text == "SCIRC") {
-    p.kind = SplineSegmentKind::Scirc;
+    p.kind = SplineSegmentKind::scirc;
   } else {
     fail(head, fmt::format("only SPL, SLIN, SCIRC and system variable assignments may stand in a SPLINE, found '{}'",
                            head.text));
   }
   require_path_settings(head, "SPLINE", true);
-  if (p.kind == SplineSegmentKind::Scirc) {
+  if (p.kind == SplineSegmentKind::scirc) {
     const std::optional<KrlValue> start = cartesian_;
     p.aux = cartesian_target("the auxiliary point");
     cartesian_ = start;
     expect_punct(',', "',' and the target");
   }
   p.target = cartesian_target("a Cartesian target");
-  if (p.kind == SplineSegmentKind::Scirc) p.angle_deg = optional_circular_angle();
+  if (p.kind == SplineSegmentKind::scirc) p.angle_deg = optional_circular_angle();
   expect_end("the spline point");
   spline_.points.push_back(std::move(p));
 }
 
 void KrlInterpreter::execute_nurbs_line() {
   const KrlToken& head = take("a NURBS statement");
-  if (head.kind == Kind::Name && head.text == "ENDNURBS") {
+  if (head.kind == Kind::name && head.text == "ENDNURBS") {
     const bool approx = take_approximation();
     expect_end("ENDNURBS");
     finish_nurbs();
-    state_ = State::Body;
+    state_ = State::body;
     emit(std::move(nurbs_), block_at_, approx);
     return;
   }
-  if (head.kind == Kind::Name && head.text == "NCP") {
+  if (head.kind == Kind::name && head.text == "NCP") {
     if (nurbs_has_knots_) fail(head, "NCP after KNOTS: give every control pose first");
     require_path_settings(head, "NURBS", true);
     const KrlToken& at = upcoming();
-    KrlValue v = value(Type::Frame, "a control pose {X, Y, Z [, A, B, C]}");
+    KrlValue v = value(Type::frame, "a control pose {X, Y, Z [, A, B, C]}");
     if (!v.values[0] || !v.values[1] || !v.values[2]) fail(at, "a control pose needs X, Y and Z");
     const bool has_abc = v.values[3] || v.values[4] || v.values[5];
     if (has_abc && !(v.values[3] && v.values[4] && v.values[5])) fail(at, "a control pose gives all of A B C or none");
@@ -651,7 +651,7 @@ void KrlInterpreter::execute_nurbs_line() {
                              here.x(), here.y(), here.z()));
     }
     double w = 1.0;
-    if (const KrlToken* t = peek(); t && t->kind == Kind::Name && t->text == "W") {
+    if (const KrlToken* t = peek(); t && t->kind == Kind::name && t->text == "W") {
       ++pos_;
       const KrlToken& wat = upcoming();
       w = number("the weight");
@@ -668,7 +668,7 @@ void KrlInterpreter::execute_nurbs_line() {
     }
     return;
   }
-  if (head.kind == Kind::Name && head.text == "KNOTS") {
+  if (head.kind == Kind::name && head.text == "KNOTS") {
     do {
       nurbs_.knots.push_back(number("a knot"));
     } while (take_punct(','));

@@ -18,8 +18,8 @@ namespace nurbsd::interp::krl {
 
 // A DECL'd variable or an aggregate literal: the components given so far.
 struct KrlValue {
-  enum class Type { Pos, E6Pos, Frame, Axis, E6Axis };
-  Type type = Type::Pos;
+  enum class Type { pos, e6pos, frame, axis, e6axis };
+  Type type = Type::pos;
   std::array<std::optional<double>, 6> values;  // X Y Z A B C, or A1..A6
   std::optional<int> status, turn;
 };
@@ -34,7 +34,7 @@ class KrlInterpreter {
   int lines_read() const { return at_.line; }
 
  private:
-  enum class State { BeforeDef, Body, Spline, Nurbs, Finished };
+  enum class State { before_def, body, spline, nurbs, finished };
 
   bool read_statement();  // false at the end of the stream
   void execute();
@@ -83,7 +83,7 @@ class KrlInterpreter {
   std::vector<KrlToken> tokens_;
   std::size_t pos_ = 0;
   KrlToken end_token_;
-  State state_ = State::BeforeDef;
+  State state_ = State::before_def;
   std::string program_name_;
   std::map<std::string, KrlValue> variables_;
   RobotModal modal_;

@@ -33,7 +33,7 @@ std::vector<KrlToken> lex_krl_line(std::string_view line, int& bad_column) {
     } else if (name_start(c) || (c == '#' && i + 1 < line.size() && name_start(line[i + 1]))) {
       std::size_t j = i + 1;
       while (j < line.size() && name_char(line[j])) ++j;
-      tokens.push_back({c == '#' ? KrlToken::Kind::Enum : KrlToken::Kind::Name,
+      tokens.push_back({c == '#' ? KrlToken::Kind::enum_literal : KrlToken::Kind::name,
                         upper(line.substr(c == '#' ? i + 1 : i, j - i - (c == '#' ? 1 : 0))), 0, column});
       i = j;
     } else if (digit(c) || (c == '.' && i + 1 < line.size() && digit(line[i + 1]))) {
@@ -44,7 +44,7 @@ std::vector<KrlToken> lex_krl_line(std::string_view line, int& bad_column) {
         return tokens;
       }
       const std::size_t j = static_cast<std::size_t>(end - line.data());
-      tokens.push_back({KrlToken::Kind::Number, std::string(line.substr(i, j - i)), v, column});
+      tokens.push_back({KrlToken::Kind::number, std::string(line.substr(i, j - i)), v, column});
       i = j;
     } else if (c == '\'') {
       // 'B0110' or 'H1F': KUKA's literals for S and T.
@@ -63,10 +63,10 @@ std::vector<KrlToken> lex_krl_line(std::string_view line, int& bad_column) {
         bad_column = column;
         return tokens;
       }
-      tokens.push_back({KrlToken::Kind::Number, std::string(line.substr(i, close + 1 - i)), static_cast<double>(v), column});
+      tokens.push_back({KrlToken::Kind::number, std::string(line.substr(i, close + 1 - i)), static_cast<double>(v), column});
       i = close + 1;
     } else if (std::string_view("{}(),=[]:-+").find(c) != std::string_view::npos) {
-      tokens.push_back({KrlToken::Kind::Punct, std::string(1, c), 0, column});
+      tokens.push_back({KrlToken::Kind::punct, std::string(1, c), 0, column});
       ++i;
     } else {
       bad_column = column;

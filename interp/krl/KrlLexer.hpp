@@ -10,8 +10,8 @@
 namespace nurbsd::interp::krl {
 
 struct KrlToken {
-  enum class Kind { Name, Number, Enum, Punct };
-  Kind kind = Kind::Punct;
+  enum class Kind { name, number, enum_literal, punct };
+  Kind kind = Kind::punct;
   std::string text;  // Name/Enum: upper case; Punct: the character
   double value = 0;  // Number
   int column = 0;    // 1-based byte column in the line

@@ -10,10 +10,10 @@
 #include "interp/krl/RobotPath.hpp"
 #include "kinematics/KukaStatusTurn.hpp"
 #include "kinematics/OpwKinematics.hpp"
-#include "planner/CircularArc.hpp"
-#include "planner/ExactParameterSolver.hpp"
-#include "planner/Line.hpp"
-#include "planner/PathRelativeOrientation.hpp"
+#include "planner/geometry/CircularArc.hpp"
+#include "planner/arclength/ExactParameterSolver.hpp"
+#include "planner/geometry/Line.hpp"
+#include "planner/orientation/PathRelativeOrientation.hpp"
 
 namespace nurbsd::interp::krl {
 
@@ -129,30 +129,30 @@ void KrlPathSource::read(const RobotBlock& block) {
 void KrlPathSource::joint_move(const RobotBlock& block, const PtpMove& ptp) {
   if (block.modal.approximated)
     throw ProgramError(block.source, "PTP: C_DIS is not supported on PTP: joint moves run rest to rest");
-  const kin::Kinematics& k = *robot_.kinematics;
+  const kinematics::Kinematics& k = *robot_.kinematics;
   const auto limits = k.joints();
-  kin::JointVector target(6);
+  kinematics::JointVector target(6);
   if (const auto* axes = std::get_if<JointTarget>(&ptp.target)) {
-    for (int i = 0; i < 6; ++i) target[i] = kin::from_user_units(limits[std::size_t(i)], axes->deg[std::size_t(i)]);
+    for (int i = 0; i < 6; ++i) target[i] = kinematics::from_user_units(limits[std::size_t(i)], axes->deg[std::size_t(i)]);
     if (const int j = k.first_joint_outside_travel(target); j >= 0) {
-      const kin::JointLimit& l = limits[std::size_t(j)];
+      const kinematics::JointLimit& l = limits[std::size_t(j)];
       throw ProgramError(block.source, fmt::format("PTP: A{} = {:g} {} is outside joint '{}' travel [{:g}, {:g}] {}", j + 1,
-                                                   axes->deg[std::size_t(j)], kin::user_unit(l), l.name,
-                                                   kin::to_user_units(l, l.min), kin::to_user_units(l, l.max), kin::user_unit(l)));
+                                                   axes->deg[std::size_t(j)], kinematics::user_unit(l), l.name,
+                                                   kinematics::to_user_units(l, l.min), kinematics::to_user_units(l, l.max), kinematics::user_unit(l)));
     }
   } else {
     const RobotPose& pose = std::get<RobotPose>(ptp.target);
     const Eigen::Isometry3d in_base = block.modal.base * pose.frame;
     const Eigen::Isometry3d goal = kinematics_pose(in_base.translation(), kuka_tool_z_frame(in_base.linear()));
-    kin::IkResult r;
+    kinematics::IkResult r;
     if (pose.status) {
-      const auto* opw = dynamic_cast<const kin::OpwKinematics*>(&k);
+      const auto* opw = dynamic_cast<const kinematics::OpwKinematics*>(&k);
       if (!opw) throw ProgramError(block.source, "PTP: S (Status) needs an OPW robot (solver = \"opw\")");
-      r = kin::KukaStatusTurn(*opw).inverse(goal, *pose.status, pose.turn, joints_, target);
+      r = kinematics::KukaStatusTurn(*opw).inverse(goal, *pose.status, pose.turn, joints_, target);
     } else {
       r = k.inverse(goal, joints_, target);
     }
-    if (!r) throw ProgramError(block.source, "PTP: the robot cannot reach the target: " + kin::describe(r, k));
+    if (!r) throw ProgramError(block.source, "PTP: the robot cannot reach the target: " + kinematics::describe(r, k));
   }
   planner::JointMove move{joints_, target};
   if (move.largest_step() < min_joint_step) return;
@@ -206,7 +206,7 @@ void KrlPathSource::cartesian(const RobotBlock& block) {
     item.table = std::make_unique<planner::ArcLengthTable>(*seg.curve);
     const double length = item.table->length();
     if (length < min_length_mm) {
-      if (seg.start_orientation.angularDistance(seg.target_orientation) > 1e-9 && m.orientation != planner::OrientationMode::FixedOrient)
+      if (seg.start_orientation.angularDistance(seg.target_orientation) > 1e-9 && m.orientation != planner::OrientationMode::fixed_orient)
         throw ProgramError(seg.source, fmt::format("{}: the tool turns without the tool point moving; a turn on the spot "
                                                    "is a PTP",
                                                    name));
@@ -218,10 +218,10 @@ void KrlPathSource::cartesian(const RobotBlock& block) {
     in.target = seg.target_orientation;
     in.path_length_mm = length;
     // X_TANGENT_POSE: Z stays normal to the surface the motion starts on (its start Z).
-    in.reference = {planner::TangentReference::Kind::SurfaceNormal, seg.start_orientation * Eigen::Vector3d::UnitZ()};
+    in.reference = {planner::TangentReference::Kind::surface_normal, seg.start_orientation * Eigen::Vector3d::UnitZ()};
     const bool on_circle = dynamic_cast<const planner::CircularArc*>(seg.curve.get()) != nullptr;
     try {
-      if (m.circ_type == CircType::Path && on_circle && m.orientation != planner::OrientationMode::XTangentPose)
+      if (m.circ_type == CircType::path && on_circle && m.orientation != planner::OrientationMode::x_tangent_pose)
         item.orientation = planner::make_path_relative_orientation(in, *seg.curve);
       else
         item.orientation = planner::make_rotational_interpolation(in, *seg.curve);
@@ -242,7 +242,7 @@ void KrlPathSource::cartesian(const RobotBlock& block) {
 }
 
 void KrlPathSource::follow(const planner::PathItem& item, const SourceLocation& at) {
-  const kin::Kinematics& k = *robot_.kinematics;
+  const kinematics::Kinematics& k = *robot_.kinematics;
   const planner::ArcLengthTable& table = *item.table;
   const planner::ExactParameterSolver u_of(table);
   const planner::CurveDerivatives d0 = item.curve->derivatives(item.curve->u_begin(), 3);
@@ -250,15 +250,15 @@ void KrlPathSource::follow(const planner::PathItem& item, const SourceLocation& 
   const double turn = item.orientation->orientation(0.0, d0).angularDistance(item.orientation->orientation(1.0, d1));
   const double wanted = std::max(table.length() / sample_mm, turn / sample_rad);
   const int n = static_cast<int>(std::clamp(std::ceil(wanted), 2.0, double(max_samples)));
-  kin::JointVector q(6);
+  kinematics::JointVector q(6);
   planner::CurveDerivatives d;
   for (int i = 1; i <= n; ++i) {
     const double s = table.length() * i / n;
     d = item.curve->derivatives(u_of.solve(s), 3);
     const Eigen::Quaterniond o = item.orientation->orientation(static_cast<double>(i) / n, d);
-    if (const kin::IkResult r = k.inverse(kinematics_pose(d.point, o), joints_, q); !r)
+    if (const kinematics::IkResult r = k.inverse(kinematics_pose(d.point, o), joints_, q); !r)
       throw ProgramError(at, fmt::format("the robot cannot reach ({:.3f}, {:.3f}, {:.3f}) mm in its base: {}", d.point.x(),
-                                         d.point.y(), d.point.z(), kin::describe(r, k)));
+                                         d.point.y(), d.point.z(), kinematics::describe(r, k)));
     joints_ = q;
     if (i == n) {
       tool_.translation() = d.point;

@@ -22,15 +22,15 @@
 
 #include "interp/krl/KrlInterpreter.hpp"
 #include "kinematics/Kinematics.hpp"
-#include "planner/MotionLimits.hpp"
-#include "planner/PathSource.hpp"
+#include "planner/limits/MotionLimits.hpp"
+#include "planner/trajectory/PathSource.hpp"
 
 namespace nurbsd::interp::krl {
 
 struct KrlRobot {
-  const kin::Kinematics* kinematics = nullptr;  // 6 joints, cartesian_dof() == 6
+  const kinematics::Kinematics* kinematics = nullptr;  // 6 joints, cartesian_dof() == 6
   planner::MotionLimits limits;                 // the machine's path limits
-  kin::JointVector start_joints;                // where the robot stands before the program
+  kinematics::JointVector start_joints;                // where the robot stands before the program
 };
 
 class KrlPathSource final : public planner::PathSource {
@@ -53,7 +53,7 @@ class KrlPathSource final : public planner::PathSource {
 
   KrlInterpreter* interpreter_;
   KrlRobot robot_;
-  kin::JointVector joints_;          // where the last item ends
+  kinematics::JointVector joints_;          // where the last item ends
   Eigen::Isometry3d tool_;           // its tool pose in the robot's base, KUKA's tool axes (X forward)
   std::deque<planner::PathItem> ready_;  // items read, at least the last block's until the next is read
   bool ended_ = false;                   // the interpreter is at END

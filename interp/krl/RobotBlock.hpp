@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "interp/SourceLocation.hpp"
-#include "planner/OrientationMode.hpp"
+#include "planner/orientation/OrientationMode.hpp"
 
 namespace nurbsd::interp::krl {
 
@@ -33,7 +33,7 @@ struct LinMove {
   RobotPose target;
 };
 
-enum class CircType { Base, Path };  // $CIRC_TYPE: orientation referred to the base or the path
+enum class CircType { base, path };  // $CIRC_TYPE: orientation referred to the base or the path
 
 struct CircMove {  // from the current position through aux to target; CA: the angle actually turned
   RobotPose aux;
@@ -41,17 +41,17 @@ struct CircMove {  // from the current position through aux to target; CA: the a
   std::optional<double> angle_deg;
 };
 
-enum class SplineSegmentKind { Spl, Slin, Scirc };
+enum class SplineSegmentKind { spl, slin, scirc };
 
 struct SplinePoint {
-  SplineSegmentKind kind = SplineSegmentKind::Spl;
+  SplineSegmentKind kind = SplineSegmentKind::spl;
   RobotPose target;
   std::optional<RobotPose> aux;      // SCIRC
   std::optional<double> angle_deg;   // SCIRC CA
   SourceLocation source;
 };
 
-// SPLINE ... ENDSPLINE. Runs of SPL points are an interpolating cubic (planner/InterpolatingSpline:
+// SPLINE ... ENDSPLINE. Runs of SPL points are an interpolating cubic (planner/geometry/InterpolatingSpline:
 // centripetal, averaged knots) from the current position through them; SLIN/SCIRC are line and arc pieces.
 struct SplineMove {
   std::vector<SplinePoint> points;
@@ -84,8 +84,8 @@ struct RobotModal {
   std::array<double, 6> acc_axis_pct{100, 100, 100, 100, 100, 100};  // $ACC_AXIS[1..6]
   Eigen::Isometry3d tool = Eigen::Isometry3d::Identity();  // $TOOL
   Eigen::Isometry3d base = Eigen::Isometry3d::Identity();  // $BASE
-  planner::OrientationMode orientation = planner::OrientationMode::FullPose;  // $ORI_TYPE (#VAR)
-  CircType circ_type = CircType::Base;
+  planner::OrientationMode orientation = planner::OrientationMode::full_pose;  // $ORI_TYPE (#VAR)
+  CircType circ_type = CircType::base;
   bool approximated = false;  // C_DIS on this motion: blend into the next within apo_cdis_mm
   double apo_cdis_mm = 0.0;   // $APO.CDIS
 };

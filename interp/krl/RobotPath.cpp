@@ -4,10 +4,10 @@
 #include <numbers>
 #include <stdexcept>
 
-#include "planner/CircularArc.hpp"
-#include "planner/InterpolatingSpline.hpp"
-#include "planner/Line.hpp"
-#include "planner/Nurbs.hpp"
+#include "planner/geometry/CircularArc.hpp"
+#include "planner/geometry/InterpolatingSpline.hpp"
+#include "planner/geometry/Line.hpp"
+#include "planner/geometry/Nurbs.hpp"
 
 namespace nurbsd::interp::krl {
 
@@ -83,13 +83,13 @@ std::vector<RobotSegment> robot_segments(const RobotBlock& block, const Eigen::I
         run_last = nullptr;
       };
       for (const SplinePoint& p : spline->points) {
-        if (p.kind == SplineSegmentKind::Spl) {
+        if (p.kind == SplineSegmentKind::spl) {
           run.push_back(p.target.frame.translation());
           run_last = &p;
           continue;
         }
         flush();
-        if (p.kind == SplineSegmentKind::Slin)
+        if (p.kind == SplineSegmentKind::slin)
           add(std::make_unique<planner::Line>(here, p.target.frame.translation()), rotation_of(p.target.frame), p.source);
         else
           add(circle(here, p.aux->frame.translation(), p.target.frame.translation(), p.angle_deg, p.source),

@@ -16,7 +16,7 @@
 
 #include "interp/ProgramError.hpp"
 #include "interp/krl/RobotBlock.hpp"
-#include "planner/Curve.hpp"
+#include "planner/geometry/Curve.hpp"
 
 namespace nurbsd::interp::krl {
 

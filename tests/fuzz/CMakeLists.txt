@@ -14,3 +14,11 @@ if(NURBSD_FUZZ)
   target_link_options(fuzz_krl PRIVATE -fsanitize=fuzzer)
   target_link_libraries(fuzz_krl PRIVATE nurbsd_interp)
 endif()
+
+# The daemon's command handling (tools/nurbsd over the scripted executor).
+if(NURBSD_FUZZ)
+  add_executable(fuzz_daemon_command FuzzDaemonCommand.cpp)
+  target_compile_options(fuzz_daemon_command PRIVATE -fsanitize=fuzzer)
+  target_link_options(fuzz_daemon_command PRIVATE -fsanitize=fuzzer)
+  target_link_libraries(fuzz_daemon_command PRIVATE nurbsd_scripted_executor)
+endif()

@@ -6,7 +6,7 @@
 
 #include <fmt/format.h>
 
-namespace nurbsd::test {
+namespace nurbsd::daemon::test {
 
 namespace {
 
@@ -126,4 +126,4 @@ void ScriptedJobExecutor::shutdown() {
   phase_ = Phase::stopped;
 }
 
-}  // namespace nurbsd::test
+}  // namespace nurbsd::daemon::test

@@ -10,7 +10,7 @@
 
 #include "tools/nurbsd/JobExecutor.hpp"
 
-namespace nurbsd::test {
+namespace nurbsd::daemon::test {
 
 class ScriptedJobExecutor final : public JobExecutor {
  public:
@@ -46,4 +46,4 @@ class ScriptedJobExecutor final : public JobExecutor {
   bool finished_ = false;
 };
 
-}  // namespace nurbsd::test
+}  // namespace nurbsd::daemon::test

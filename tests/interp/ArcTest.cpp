@@ -26,14 +26,14 @@ TEST(Arc, IncrementalCentreIsTheDefault) {
   expect_near(a.end, {0, 1, 0});
   expect_near(a.centre, {0, 0, 0});
   expect_near(a.normal, {0, 0, 1});
-  EXPECT_EQ(a.direction, ArcDirection::CounterClockwise);
+  EXPECT_EQ(a.direction, ArcDirection::counter_clockwise);
   EXPECT_EQ(a.extra_turns, 0);
 }
 
 TEST(Arc, AbsoluteCentreWithG90_1) {
   ArcMove a = single_arc("G90.1 G0 X1 Y0\nG2 X-1 Y0 I0 J0 F60\n");
   expect_near(a.centre, {0, 0, 0});
-  EXPECT_EQ(a.direction, ArcDirection::Clockwise);
+  EXPECT_EQ(a.direction, ArcDirection::clockwise);
 }
 
 TEST(Arc, RadiusFormPicksTheSideByDirectionAndSign) {

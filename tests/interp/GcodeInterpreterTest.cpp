@@ -58,11 +58,11 @@ TEST(GcodeInterpreter, InchProgramsBecomeMillimetres) {
 TEST(GcodeInterpreter, PathControlAndPlaneAreCarriedInEveryBlock) {
   auto blocks = run("G1 X1 F60\nG61 G18 X2\nG64 P0.02 X3\nG64 X4\n");
   ASSERT_EQ(blocks.size(), 4u);
-  EXPECT_EQ(blocks[0].modal.path_mode, PathMode::Blend);
-  EXPECT_EQ(blocks[0].modal.plane, Plane::XY);
-  EXPECT_EQ(blocks[1].modal.path_mode, PathMode::ExactStop);
-  EXPECT_EQ(blocks[1].modal.plane, Plane::ZX);
-  EXPECT_EQ(blocks[2].modal.path_mode, PathMode::Blend);
+  EXPECT_EQ(blocks[0].modal.path_mode, PathMode::blend);
+  EXPECT_EQ(blocks[0].modal.plane, Plane::xy);
+  EXPECT_EQ(blocks[1].modal.path_mode, PathMode::exact_stop);
+  EXPECT_EQ(blocks[1].modal.plane, Plane::zx);
+  EXPECT_EQ(blocks[2].modal.path_mode, PathMode::blend);
   EXPECT_DOUBLE_EQ(blocks[2].modal.blend_tolerance_mm.value(), 0.02);
   EXPECT_FALSE(blocks[3].modal.blend_tolerance_mm);
 }
@@ -104,13 +104,13 @@ TEST(GcodeInterpreter, EventsComeInRs274Order) {
   std::vector<std::pair<EventKind, double>> events;
   for (const auto& e : only<MachineEvent>(blocks)) events.emplace_back(e.kind, e.value);
   std::vector<std::pair<EventKind, double>> expected = {
-      {EventKind::ConstantSurfaceSpeed, 0}, {EventKind::SpindleSpeed, 200},
-      {EventKind::ToolSelect, 2},           {EventKind::ToolChange, 2},
-      {EventKind::SpindleClockwise, 0},     {EventKind::CoolantFlood, 0},
-      {EventKind::CoolantMist, 0},          {EventKind::CoolantFlood, 0},
-      {EventKind::SpindleStop, 0},          {EventKind::CoolantOff, 0},
-      {EventKind::ConstantRpm, 0},          {EventKind::Pause, 0},
-      {EventKind::OptionalPause, 1},        {EventKind::ProgramEnd, 30},
+      {EventKind::constant_surface_speed, 0}, {EventKind::spindle_speed, 200},
+      {EventKind::tool_select, 2},           {EventKind::tool_change, 2},
+      {EventKind::spindle_clockwise, 0},     {EventKind::coolant_flood, 0},
+      {EventKind::coolant_mist, 0},          {EventKind::coolant_flood, 0},
+      {EventKind::spindle_stop, 0},          {EventKind::coolant_off, 0},
+      {EventKind::constant_rpm, 0},          {EventKind::pause, 0},
+      {EventKind::optional_pause, 1},        {EventKind::program_end, 30},
   };
   EXPECT_EQ(events, expected);
   EXPECT_EQ(blocks.size(), expected.size());  // nothing after M30 is read
@@ -120,7 +120,7 @@ TEST(GcodeInterpreter, EventsComeInRs274Order) {
 TEST(GcodeInterpreter, ProgramEndsAtM2AndLaterLinesAreNotRead) {
   auto blocks = run("G0 X1\nM2\nthis is not G-code\n");
   ASSERT_EQ(blocks.size(), 2u);
-  EXPECT_EQ(std::get<MachineEvent>(blocks[1].payload).kind, EventKind::ProgramEnd);
+  EXPECT_EQ(std::get<MachineEvent>(blocks[1].payload).kind, EventKind::program_end);
 }
 
 TEST(GcodeInterpreter, PercentDelimitsTheProgram) {
@@ -138,7 +138,7 @@ TEST(GcodeInterpreter, Dwell) {
 TEST(GcodeInterpreter, CamSafetyLineIsAccepted) {
   auto blocks = run("G17 G21 G40 G49 G54 G80 G90 G91.1 G94 G97 G64\nG21 G40 G54 G90 G94\n");
   ASSERT_EQ(blocks.size(), 1u);  // only G97 is passed on
-  EXPECT_EQ(std::get<MachineEvent>(blocks[0].payload).kind, EventKind::ConstantRpm);
+  EXPECT_EQ(std::get<MachineEvent>(blocks[0].payload).kind, EventKind::constant_rpm);
 }
 
 TEST(GcodeInterpreter, G6_2AndG06_2AreOneCode) {

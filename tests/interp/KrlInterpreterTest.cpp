@@ -156,10 +156,10 @@ TEST(KrlInterpreter, SystemVariablesReachTheModalState) {
   EXPECT_TRUE(m.approximated);
   EXPECT_LT((m.tool.translation() - Eigen::Vector3d(0, 0, 120)).norm(), 1e-12);
   EXPECT_LT((m.base.linear() - zyx(90, 0, 0)).norm(), 1e-15);
-  EXPECT_EQ(m.circ_type, CircType::Path);
+  EXPECT_EQ(m.circ_type, CircType::path);
   using M = planner::OrientationMode;
-  EXPECT_EQ(b[0].modal.orientation, M::FullPose) << "KUKA's default is #VAR";
-  const M expected[] = {M::FixedOrient, M::FullPose, M::ZPose, M::ZPoseNoSpin, M::XTangentPose, M::FixedOrient, M::FullPose};
+  EXPECT_EQ(b[0].modal.orientation, M::full_pose) << "KUKA's default is #VAR";
+  const M expected[] = {M::fixed_orient, M::full_pose, M::z_pose, M::z_pose_no_spin, M::x_tangent_pose, M::fixed_orient, M::full_pose};
   for (int i = 0; i < 7; ++i) EXPECT_EQ(b[i + 1].modal.orientation, expected[i]) << i;
   EXPECT_FALSE(b[2].modal.approximated);
   EXPECT_TRUE(b[7].modal.base.isApprox(Eigen::Isometry3d::Identity()));
@@ -192,9 +192,9 @@ TEST(KrlInterpreter, SplineBlockKeepsItsPointsInOrder) {
   ASSERT_EQ(b.size(), 3u);
   const auto& s = std::get<SplineMove>(b[1].payload);
   ASSERT_EQ(s.points.size(), 4u);
-  EXPECT_EQ(s.points[0].kind, SplineSegmentKind::Spl);
-  EXPECT_EQ(s.points[1].kind, SplineSegmentKind::Slin);
-  EXPECT_EQ(s.points[2].kind, SplineSegmentKind::Scirc);
+  EXPECT_EQ(s.points[0].kind, SplineSegmentKind::spl);
+  EXPECT_EQ(s.points[1].kind, SplineSegmentKind::slin);
+  EXPECT_EQ(s.points[2].kind, SplineSegmentKind::scirc);
   EXPECT_LT((s.points[2].aux->frame.translation() - Eigen::Vector3d(550, 20, 400)).norm(), 1e-12);
   EXPECT_EQ(*s.points[2].angle_deg, 90.0);
   EXPECT_LT((s.points[1].target.frame.translation() - Eigen::Vector3d(540, 10, 400)).norm(), 1e-12);

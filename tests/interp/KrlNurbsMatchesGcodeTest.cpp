@@ -7,9 +7,9 @@
 
 #include "RunProgram.hpp"
 #include "interp/krl/KrlInterpreter.hpp"
-#include "planner/BlockInterpolator.hpp"
-#include "planner/Nurbs.hpp"
-#include "planner/TrapezoidalProfile.hpp"
+#include "planner/trajectory/BlockInterpolator.hpp"
+#include "planner/geometry/Nurbs.hpp"
+#include "planner/lookahead/TrapezoidalProfile.hpp"
 
 namespace nurbsd::interp {
 namespace {

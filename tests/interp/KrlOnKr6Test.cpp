@@ -21,9 +21,9 @@
 #include "kinematics/KinematicsFactory.hpp"
 #include "kinematics/KukaStatusTurn.hpp"
 #include "kinematics/OpwKinematics.hpp"
-#include "planner/OrientationSpeedLimit.hpp"
-#include "planner/PoseInterpolator.hpp"
-#include "planner/TrapezoidalProfile.hpp"
+#include "planner/limits/OrientationSpeedLimit.hpp"
+#include "planner/trajectory/PoseInterpolator.hpp"
+#include "planner/lookahead/TrapezoidalProfile.hpp"
 
 namespace nurbsd::interp::krl {
 namespace {
@@ -109,13 +109,13 @@ struct Totals {
 };
 
 TEST(KrlOnKr6, EveryMotionPlannedPerCycleWithinItsLimits) {
-  const kin::MachineKinematics machine = kin::load_kinematics(std::string(NURBSD_SOURCE_DIR) + "/machines/kr6r900.toml");
-  const auto& robot = dynamic_cast<const kin::OpwKinematics&>(*machine.kinematics);
-  const kin::KukaStatusTurn status_turn(robot);
+  const kinematics::MachineKinematics machine = kinematics::load_kinematics(std::string(NURBSD_SOURCE_DIR) + "/machines/kr6r900.toml");
+  const auto& robot = dynamic_cast<const kinematics::OpwKinematics&>(*machine.kinematics);
+  const kinematics::KukaStatusTurn status_turn(robot);
   std::istringstream text(program());
   KrlInterpreter krl(text, "every_motion.src");
 
-  kin::JointVector q(6), seed(6);
+  kinematics::JointVector q(6), seed(6);
   Eigen::Isometry3d tool = Eigen::Isometry3d::Identity();  // tool pose in $BASE, KUKA axes
   Totals t;
   int waits = 0;
@@ -136,11 +136,11 @@ TEST(KrlOnKr6, EveryMotionPlannedPerCycleWithinItsLimits) {
       } else {
         const auto& pose = std::get<RobotPose>(ptp->target);
         const Eigen::Isometry3d goal = flange(b, pose.frame.translation(), kuka_tool_z_frame(pose.frame.linear()));
-        kin::JointVector got(6);
-        { const auto rr = status_turn.inverse(goal, *pose.status, pose.turn, q, got); ASSERT_TRUE(rr) << kin::describe(rr, robot); }
+        kinematics::JointVector got(6);
+        { const auto rr = status_turn.inverse(goal, *pose.status, pose.turn, q, got); ASSERT_TRUE(rr) << kinematics::describe(rr, robot); }
         std::cout << "PTP S/T joints (deg): " << (got / deg).transpose() << "\n";
         EXPECT_EQ(status_turn.status(got), 2);
-        EXPECT_EQ(kin::KukaStatusTurn::turn(got), 10);
+        EXPECT_EQ(kinematics::KukaStatusTurn::turn(got), 10);
         q = got;
         tool = pose.frame;
       }
@@ -158,7 +158,7 @@ TEST(KrlOnKr6, EveryMotionPlannedPerCycleWithinItsLimits) {
       in.start = seg.start_orientation;
       in.target = seg.target_orientation;
       in.path_length_mm = table.length();
-      in.reference = {planner::TangentReference::Kind::SurfaceNormal, kSurfaceNormal};
+      in.reference = {planner::TangentReference::Kind::surface_normal, kSurfaceNormal};
       const auto orientation = planner::make_rotational_interpolation(in, *seg.curve);
       const double v_max = std::min(*b.modal.vel_cp_mm_s, planner::orientation_speed_limit(*orientation, table, w_max));
       planner::TrapezoidalProfile profile;
@@ -173,8 +173,8 @@ TEST(KrlOnKr6, EveryMotionPlannedPerCycleWithinItsLimits) {
         p = poses.next();
         ++t.cycles;
         seed = q;
-        const kin::IkResult r = robot.inverse(flange(b, p.path.point, p.orientation), seed, q);
-        ASSERT_TRUE(r) << kin::describe(r, robot) << " at " << seg.source.line << ":" << seg.source.column;
+        const kinematics::IkResult r = robot.inverse(flange(b, p.path.point, p.orientation), seed, q);
+        ASSERT_TRUE(r) << kinematics::describe(r, robot) << " at " << seg.source.line << ":" << seg.source.column;
         for (int i = 0; i < 6; ++i) {
           const double ratio = std::abs(q[i] - seed[i]) / (robot.joints()[i].max_velocity * cycle);
           if (ratio > t.worst_joint_step_ratio) t.worst_joint_step_ratio = ratio, t.worst_joint_line = seg.source.line;
@@ -182,9 +182,9 @@ TEST(KrlOnKr6, EveryMotionPlannedPerCycleWithinItsLimits) {
         t.worst_speed_ratio = std::max(t.worst_speed_ratio, p.path.path.v / *b.modal.vel_cp_mm_s);
         t.worst_ori_ratio = std::max(t.worst_ori_ratio, p.orientation.angularDistance(previous) / cycle / w_max);
         previous = p.orientation;
-        if (b.modal.orientation == planner::OrientationMode::XTangentPose)
+        if (b.modal.orientation == planner::OrientationMode::x_tangent_pose)
           t.worst_x_tangent = std::max(t.worst_x_tangent, (p.orientation * Eigen::Vector3d::UnitX() - p.path.tangent).norm());
-        if (b.modal.orientation == planner::OrientationMode::FullPose) {
+        if (b.modal.orientation == planner::OrientationMode::full_pose) {
           const double theta = seg.start_orientation.angularDistance(seg.target_orientation);
           t.worst_full_pose_angle = std::max(
               t.worst_full_pose_angle,
@@ -194,9 +194,9 @@ TEST(KrlOnKr6, EveryMotionPlannedPerCycleWithinItsLimits) {
       // Every motion ends on its target point; modes that reach the target orientation end on it.
       t.worst_end_position = std::max(t.worst_end_position, (p.path.point - seg.curve->point(seg.curve->u_end())).norm());
       const auto mode = b.modal.orientation;
-      if (mode == planner::OrientationMode::ZPose || mode == planner::OrientationMode::FullPose)
+      if (mode == planner::OrientationMode::z_pose || mode == planner::OrientationMode::full_pose)
         t.worst_end_orientation = std::max(t.worst_end_orientation, p.orientation.angularDistance(seg.target_orientation));
-      if (mode == planner::OrientationMode::ZPoseNoSpin)
+      if (mode == planner::OrientationMode::z_pose_no_spin)
         t.worst_end_orientation = std::max(t.worst_end_orientation, (p.orientation * Eigen::Vector3d::UnitZ() -
                                                                      seg.target_orientation * Eigen::Vector3d::UnitZ()).norm());
       tool.translation() = p.path.point;

@@ -24,9 +24,9 @@
 #include "kinematics/KinematicsFactory.hpp"
 #include "kinematics/KukaStatusTurn.hpp"
 #include "kinematics/OpwKinematics.hpp"
-#include "planner/QuinticBezier.hpp"
-#include "planner/SetpointJoints.hpp"
-#include "planner/Trajectory.hpp"
+#include "planner/geometry/QuinticBezier.hpp"
+#include "planner/joints/SetpointJoints.hpp"
+#include "planner/trajectory/Trajectory.hpp"
 
 namespace nurbsd::interp::krl {
 namespace {
@@ -42,16 +42,16 @@ std::string program() {
 }
 
 struct Robot {
-  kin::MachineKinematics machine = kin::load_kinematics(std::string(NURBSD_SOURCE_DIR) + "/machines/kr6r900.toml");
+  kinematics::MachineKinematics machine = kinematics::load_kinematics(std::string(NURBSD_SOURCE_DIR) + "/machines/kr6r900.toml");
   planner::MotionLimits limits{1e-3, 0.01, 250.0, 1000.0, 20000.0, {}};  // machines/kr6r900.toml [path]
   InterpreterSettings settings;
   Eigen::Vector3d start{500, 0, 250};
-  const kin::Kinematics& k() const { return *machine.kinematics; }
+  const kinematics::Kinematics& k() const { return *machine.kinematics; }
 };
 
 // The mode of each source line, read off the program text as a programmer would.
 struct LineMode {
-  planner::OrientationMode mode = planner::OrientationMode::FullPose;
+  planner::OrientationMode mode = planner::OrientationMode::full_pose;
   bool circ_path = false;
 };
 std::map<int, LineMode> modes_by_line(const std::string& text) {
@@ -61,11 +61,11 @@ std::map<int, LineMode> modes_by_line(const std::string& text) {
   std::string line;
   for (int n = 1; std::getline(in, line); ++n) {
     const auto has = [&](const char* s) { return line.find(s) != std::string::npos; };
-    if (has("#Z_POSE_NO_SPIN")) now.mode = planner::OrientationMode::ZPoseNoSpin;
-    else if (has("#Z_POSE")) now.mode = planner::OrientationMode::ZPose;
-    else if (has("#VAR") || has("#FULL_POSE")) now.mode = planner::OrientationMode::FullPose;
-    else if (has("#CONSTANT") || has("#FIXED_ORIENT")) now.mode = planner::OrientationMode::FixedOrient;
-    else if (has("#X_TANGENT_POSE")) now.mode = planner::OrientationMode::XTangentPose;
+    if (has("#Z_POSE_NO_SPIN")) now.mode = planner::OrientationMode::z_pose_no_spin;
+    else if (has("#Z_POSE")) now.mode = planner::OrientationMode::z_pose;
+    else if (has("#VAR") || has("#FULL_POSE")) now.mode = planner::OrientationMode::full_pose;
+    else if (has("#CONSTANT") || has("#FIXED_ORIENT")) now.mode = planner::OrientationMode::fixed_orient;
+    else if (has("#X_TANGENT_POSE")) now.mode = planner::OrientationMode::x_tangent_pose;
     if (has("$CIRC_TYPE")) now.circ_path = has("#PATH");
     out[n] = now;
   }
@@ -78,10 +78,10 @@ struct Row {
   int line = 0;
   Eigen::Vector3d point, tangent, circle_axis = Eigen::Vector3d::Zero();
   Eigen::Quaterniond orientation = Eigen::Quaterniond::Identity();
-  kin::JointVector q;
+  kinematics::JointVector q;
   bool joint = false;
   bool blend = false;  // a C_DIS blend: it turns from one motion's orientation to the next's, no mode's rule
-  kin::JointVector joint_start, joint_target;
+  kinematics::JointVector joint_start, joint_target;
 };
 
 std::vector<Row> plan(const Robot& r, const std::string& text, const std::string& name) {
@@ -91,7 +91,7 @@ std::vector<Row> plan(const Robot& r, const std::string& text, const std::string
   options.limits = r.limits;
   planner::Trajectory trajectory(source, options, r.start);
   std::vector<Row> rows;
-  kin::JointVector q = kin::JointVector::Zero(6), seed = q;
+  kinematics::JointVector q = kinematics::JointVector::Zero(6), seed = q;
   planner::PathSetpoint sp;
   while (trajectory.next(sp)) {
     Row row;
@@ -99,8 +99,8 @@ std::vector<Row> plan(const Robot& r, const std::string& text, const std::string
     row.segment = sp.segment, row.line = sp.line;
     row.blend = dynamic_cast<const planner::QuinticBezier*>(sp.curve) != nullptr;
     seed = q;
-    const kin::IkResult ik = planner::setpoint_joints(sp, r.k(), r.machine.tool_orientation, seed, q);
-    if (!ik) throw std::runtime_error(kin::describe(ik, r.k()) + " at line " + std::to_string(sp.line));
+    const kinematics::IkResult ik = planner::setpoint_joints(sp, r.k(), r.machine.tool_orientation, seed, q);
+    if (!ik) throw std::runtime_error(kinematics::describe(ik, r.k()) + " at line " + std::to_string(sp.line));
     row.q = q;
     const Eigen::Isometry3d pose = planner::setpoint_pose(sp, r.k(), r.machine.tool_orientation, q);
     row.point = pose.translation();
@@ -186,7 +186,7 @@ TEST(KrlTrajectory, EveryStatementThroughThePlannerKeepsTheModesAndLimits) {
       const Row& x = rows[i];
       const double f = span > 0 ? (x.fraction - first.fraction) / span : 0;
       const Eigen::Vector3d z = x.orientation * Eigen::Vector3d::UnitZ();
-      if (m.circ_path && first.circle_axis.norm() > 0 && m.mode == planner::OrientationMode::FixedOrient) {
+      if (m.circ_path && first.circle_axis.norm() > 0 && m.mode == planner::OrientationMode::fixed_orient) {
         // Constant relative to the circle's frame (tangent, axis x tangent, axis).
         const auto frame = [](const Row& y) {
           Eigen::Matrix3d f3;
@@ -198,21 +198,21 @@ TEST(KrlTrajectory, EveryStatementThroughThePlannerKeepsTheModesAndLimits) {
         continue;
       }
       switch (m.mode) {
-        case planner::OrientationMode::XTangentPose:
+        case planner::OrientationMode::x_tangent_pose:
           worst_x = std::max(worst_x, (x.orientation * Eigen::Vector3d::UnitX() - x.tangent).norm());
           break;
-        case planner::OrientationMode::FullPose:
+        case planner::OrientationMode::full_pose:
           worst_full = std::max(worst_full, std::abs(x.orientation.angularDistance(first.orientation) - turn * f));
           break;
-        case planner::OrientationMode::ZPose:
-        case planner::OrientationMode::ZPoseNoSpin: {
+        case planner::OrientationMode::z_pose:
+        case planner::OrientationMode::z_pose_no_spin: {
           worst_tilt = std::max(worst_tilt, std::abs(angle(z, z0) - tilt * f));
           if (tilt > 1e-6) worst_tilt_plane = std::max(worst_tilt_plane, std::abs(z.dot(z0.cross(z1).normalized())));
-          if (m.mode == planner::OrientationMode::ZPoseNoSpin)  // no spin: the whole turn is the tilt
+          if (m.mode == planner::OrientationMode::z_pose_no_spin)  // no spin: the whole turn is the tilt
             worst_full = std::max(worst_full, std::abs(x.orientation.angularDistance(first.orientation) - tilt * f));
           break;
         }
-        case planner::OrientationMode::FixedOrient:
+        case planner::OrientationMode::fixed_orient:
           worst_fixed = std::max(worst_fixed, x.orientation.angularDistance(first.orientation));
           break;
       }
@@ -239,8 +239,8 @@ TEST(KrlTrajectory, EveryStatementThroughThePlannerKeepsTheModesAndLimits) {
   EXPECT_GT(blend_rows, 0);
   EXPECT_EQ(ptp_moves, 4) << "home, side, start (S/T), home";
   EXPECT_EQ(path_circles, 1);
-  for (auto mode : {planner::OrientationMode::XTangentPose, planner::OrientationMode::FullPose, planner::OrientationMode::ZPose,
-                    planner::OrientationMode::ZPoseNoSpin, planner::OrientationMode::FixedOrient})
+  for (auto mode : {planner::OrientationMode::x_tangent_pose, planner::OrientationMode::full_pose, planner::OrientationMode::z_pose,
+                    planner::OrientationMode::z_pose_no_spin, planner::OrientationMode::fixed_orient})
     EXPECT_GE(seen[mode], 1) << planner::to_string(mode);
   EXPECT_LE(worst_v, 1 + 1e-9);
   EXPECT_LE(worst_omega, 1 + 1e-9);
@@ -288,10 +288,10 @@ TEST(KrlTrajectory, CartesianPtpReachesItsTargetOnTheStatusAndTurnBranch) {
   const auto rows = plan(r, "DEF t()\n$BASE = {X 450, Y 0, Z 250, A 0, B 0, C 0}\n"
                             "PTP {X 0, Y 0, Z 0, A 175, B 60, C 170, S 'B010', T 'B001010'}\nEND\n", "ptp.src");
   ASSERT_FALSE(rows.empty());
-  const kin::JointVector q = rows.back().q;
-  const kin::KukaStatusTurn st(dynamic_cast<const kin::OpwKinematics&>(r.k()));
+  const kinematics::JointVector q = rows.back().q;
+  const kinematics::KukaStatusTurn st(dynamic_cast<const kinematics::OpwKinematics&>(r.k()));
   EXPECT_EQ(st.status(q), 2);
-  EXPECT_EQ(kin::KukaStatusTurn::turn(q), 10);
+  EXPECT_EQ(kinematics::KukaStatusTurn::turn(q), 10);
   const Eigen::Isometry3d target = Eigen::Translation3d(450, 0, 250) * frame_from_xyzabc(0, 0, 0, 175, 60, 170);
   const Eigen::Isometry3d got = r.k().forward(q);
   EXPECT_LT((got.translation() - target.translation()).norm(), 1e-9);
@@ -328,7 +328,7 @@ TEST(KrlTrajectory, BadProgramsSayFileLineColumn) {
 }
 
 TEST(KrlTrajectory, KrlOnAGantryIsRefused) {
-  const kin::MachineKinematics gantry = kin::load_kinematics(std::string(NURBSD_SOURCE_DIR) + "/machines/gantry-xyz.toml");
+  const kinematics::MachineKinematics gantry = kinematics::load_kinematics(std::string(NURBSD_SOURCE_DIR) + "/machines/gantry-xyz.toml");
   const InterpreterSettings settings;
   std::istringstream in("DEF t()\nEND\n");
   try {

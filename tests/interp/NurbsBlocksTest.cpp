@@ -32,7 +32,7 @@ TEST(FanucNurbs, CurveAsWritten) {
   EXPECT_EQ(c.control_points[1], Vector3d(10, 0, 0));
   EXPECT_EQ(c.control_points[2], Vector3d(10, 10, 0));
   EXPECT_EQ(c.control_points[3], Vector3d(20, 10, 5));  // Y left out: the previous point's
-  EXPECT_EQ(c.dialect, NurbsDialect::FanucG06_2);
+  EXPECT_EQ(c.dialect, NurbsDialect::fanuc_g06_2);
   const MotionBlock& curve_block = blocks[1];
   EXPECT_EQ(curve_block.source.line, 3);
   EXPECT_EQ(curve_block.source.column, 1);
@@ -88,7 +88,7 @@ TEST(LinuxCncNurbs, G6_2OnEveryBlockWithQReportedBeforeTheCurve) {
       "G6.2 K1\nG6.2 K1\nG6.2 K1\n");
   ASSERT_EQ(blocks.size(), 3u);
   auto q = std::get<MachineEvent>(blocks[1].payload);
-  EXPECT_EQ(q.kind, EventKind::NurbsMethod);
+  EXPECT_EQ(q.kind, EventKind::nurbs_method);
   EXPECT_EQ(q.value, 2.0);
   EXPECT_EQ(blocks[1].source.column, 34);
   auto c = std::get<NurbsMove>(blocks[2].payload);
@@ -110,7 +110,7 @@ TEST(LinuxCncSpline, G5_2WithWeightOnTheOpeningBlock) {
   auto c = only<NurbsMove>(run("G17 G0 X0 Y0\nF100\nG5.2 P1 L3\n X0 Y1 P1\n X2 Y2 P1\n X2 Y0 P1\n"
                                " X0 Y0 P2\nG5.3\n"));
   ASSERT_EQ(c.size(), 1u);
-  EXPECT_EQ(c[0].dialect, NurbsDialect::LinuxCncG5_2);
+  EXPECT_EQ(c[0].dialect, NurbsDialect::linuxcnc_g5_2);
   EXPECT_EQ(c[0].order, 3);
   EXPECT_EQ(c[0].control_points,
             (std::vector<Vector3d>{{0, 0, 0}, {0, 1, 0}, {2, 2, 0}, {2, 0, 0}, {0, 0, 0}}));

@@ -8,10 +8,10 @@
 
 #include "interp/krl/KrlInterpreter.hpp"
 #include "interp/krl/RobotPath.hpp"
-#include "planner/ArcLengthTable.hpp"
-#include "planner/CircularArc.hpp"
-#include "planner/InterpolatingSpline.hpp"
-#include "planner/Nurbs.hpp"
+#include "planner/arclength/ArcLengthTable.hpp"
+#include "planner/geometry/CircularArc.hpp"
+#include "planner/geometry/InterpolatingSpline.hpp"
+#include "planner/geometry/Nurbs.hpp"
 
 namespace nurbsd::interp::krl {
 namespace {

@@ -34,7 +34,7 @@ endif()
 # Benchmarks live in tests/bench/ (bench_kinematics*.cpp); the target is defined here so the
 # kinematics area keeps its build in one place. It needs KDL for the comparison.
 if(NURBSD_BENCHMARKS AND NURBSD_PEER_TESTS)
-  add_executable(bench_kinematics ${PROJECT_SOURCE_DIR}/tests/bench/bench_kinematics.cpp)
+  add_executable(bench_kinematics ${PROJECT_SOURCE_DIR}/tests/bench/KinematicsBench.cpp)
   target_link_libraries(bench_kinematics PRIVATE nurbsd_kinematics nurbsd_kdl_peer benchmark::benchmark)
   target_compile_definitions(bench_kinematics PRIVATE NURBSD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()

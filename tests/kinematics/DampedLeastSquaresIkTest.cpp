@@ -4,7 +4,7 @@
 
 #include "KinematicsTestSupport.hpp"
 
-namespace nurbsd::kin {
+namespace nurbsd::kinematics {
 namespace {
 
 using test::joints6;
@@ -63,4 +63,4 @@ TEST(DampedLeastSquaresIk, OutOfReachDoesNotConvergeWithinTheBound) {
 }
 
 }  // namespace
-}  // namespace nurbsd::kin
+}  // namespace nurbsd::kinematics

@@ -2,7 +2,7 @@
 
 #include <gtest/gtest.h>
 
-namespace nurbsd::kin {
+namespace nurbsd::kinematics {
 namespace {
 
 JointLimit axis_limit(const char* name, double min, double max) {
@@ -79,4 +79,4 @@ TEST(GantryXyz, RejectsAnAxisWithoutMotor) {
 }
 
 }  // namespace
-}  // namespace nurbsd::kin
+}  // namespace nurbsd::kinematics

@@ -2,7 +2,7 @@
 
 #include <gtest/gtest.h>
 
-namespace nurbsd::kin {
+namespace nurbsd::kinematics {
 namespace {
 
 std::vector<JointLimit> two_joints() {
@@ -47,4 +47,4 @@ TEST(JointLimitCheck, SpeedBoundJointIsNamedInDegrees) {
 }
 
 }  // namespace
-}  // namespace nurbsd::kin
+}  // namespace nurbsd::kinematics

@@ -2,7 +2,7 @@
 
 #include <gtest/gtest.h>
 
-namespace nurbsd::kin {
+namespace nurbsd::kinematics {
 namespace {
 
 // q_i(t) = a_i t^2 + b_i t + c_i: the fit's slope and curvature at the newest sample are
@@ -69,4 +69,4 @@ TEST(JointMotionEstimator, ResetStartsOver) {
 }
 
 }  // namespace
-}  // namespace nurbsd::kin
+}  // namespace nurbsd::kinematics

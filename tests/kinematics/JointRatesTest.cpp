@@ -6,7 +6,7 @@
 #include "kinematics/GantryXyz.hpp"
 #include "kinematics/KinematicsFactory.hpp"
 
-namespace nurbsd::kin {
+namespace nurbsd::kinematics {
 namespace {
 
 // Tool twist of a short joint-space step, from two poses.
@@ -63,4 +63,4 @@ TEST(JointRates, GantryDualMotorsTurnTogether) {
 }
 
 }  // namespace
-}  // namespace nurbsd::kin
+}  // namespace nurbsd::kinematics

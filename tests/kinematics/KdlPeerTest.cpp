@@ -9,7 +9,7 @@
 #include "KinematicsTestSupport.hpp"
 #include "kinematics/DampedLeastSquaresIk.hpp"
 
-namespace nurbsd::kin {
+namespace nurbsd::kinematics {
 namespace {
 
 using test::kMetre;
@@ -69,4 +69,4 @@ TEST(KdlPeer, Kr6ForwardKinematicsAndJacobianMatchKdl) { compare_with_kdl("kr6r9
 TEST(KdlPeer, Ur5ForwardKinematicsAndJacobianMatchKdl) { compare_with_kdl("ur5.urdf", "world", "tool0", 5000); }
 
 }  // namespace
-}  // namespace nurbsd::kin
+}  // namespace nurbsd::kinematics

@@ -9,7 +9,7 @@
 #include "kinematics/GantryXyz.hpp"
 #include "kinematics/OpwKinematics.hpp"
 
-namespace nurbsd::kin {
+namespace nurbsd::kinematics {
 namespace {
 
 using test::machine_path;
@@ -195,4 +195,4 @@ TEST(KinematicsFactory, MissingFileIsAnError) {
 }
 
 }  // namespace
-}  // namespace nurbsd::kin
+}  // namespace nurbsd::kinematics

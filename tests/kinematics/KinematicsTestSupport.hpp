@@ -8,7 +8,7 @@
 #include "kinematics/DampedLeastSquaresIk.hpp"
 #include "kinematics/OpwKinematics.hpp"
 
-namespace nurbsd::kin::test {
+namespace nurbsd::kinematics::test {
 
 inline std::string machine_path(const std::string& file) { return std::string(NURBSD_SOURCE_DIR) + "/machines/" + file; }
 
@@ -50,4 +50,4 @@ inline double orientation_error(const Eigen::Isometry3d& a, const Eigen::Isometr
   return Eigen::AngleAxisd(a.linear() * b.linear().transpose()).angle();
 }
 
-}  // namespace nurbsd::kin::test
+}  // namespace nurbsd::kinematics::test

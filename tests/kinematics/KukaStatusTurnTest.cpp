@@ -9,7 +9,7 @@
 #include "KinematicsTestSupport.hpp"
 #include "kinematics/KukaStatusTurn.hpp"
 
-namespace nurbsd::kin {
+namespace nurbsd::kinematics {
 namespace {
 
 using test::joints6;
@@ -90,4 +90,4 @@ TEST(KukaStatusTurn, StatusNoBranchHasIsUnreachable) {
 }
 
 }  // namespace
-}  // namespace nurbsd::kin
+}  // namespace nurbsd::kinematics

@@ -6,7 +6,7 @@
 
 #include "KinematicsTestSupport.hpp"
 
-namespace nurbsd::kin {
+namespace nurbsd::kinematics {
 namespace {
 
 using test::joints6;
@@ -179,4 +179,4 @@ TEST(OpwKinematics, OutOfReachIsUnreachable) {
 }
 
 }  // namespace
-}  // namespace nurbsd::kin
+}  // namespace nurbsd::kinematics

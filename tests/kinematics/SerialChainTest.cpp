@@ -4,7 +4,7 @@
 
 #include "KinematicsTestSupport.hpp"
 
-namespace nurbsd::kin {
+namespace nurbsd::kinematics {
 namespace {
 
 using test::joints6;
@@ -111,4 +111,4 @@ TEST(SerialChain, ErrorsNameTheFileAndWhatIsWrong) {
 }
 
 }  // namespace
-}  // namespace nurbsd::kin
+}  // namespace nurbsd::kinematics

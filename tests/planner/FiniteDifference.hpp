@@ -1,7 +1,7 @@
 #pragma once
 // Central differences of a curve's own lower derivatives: a second method for its analytic derivatives.
 
-#include "planner/Curve.hpp"
+#include "planner/geometry/Curve.hpp"
 
 namespace nurbsd::planner::test {
 

@@ -4,7 +4,7 @@
 
 #include <vector>
 
-#include "planner/Trajectory.hpp"
+#include "planner/trajectory/Trajectory.hpp"
 
 namespace nurbsd::planner::test {
 

@@ -5,7 +5,7 @@
 #include <memory>
 #include <optional>
 
-#include "planner/PathSource.hpp"
+#include "planner/trajectory/PathSource.hpp"
 
 namespace nurbsd::planner {
 

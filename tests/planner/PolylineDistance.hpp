@@ -1,7 +1,7 @@
 #pragma once
 // Two-way distance between a curve and a polyline by plain dense sampling, for checking fits: the
 // curve sampled evenly in its parameter, every polyline segment sampled as finely, each sample's
-// distance to the nearest segment of the other side. Independent of planner/PolylineDeviation (no
+// distance to the nearest segment of the other side. Independent of planner/blending/PolylineDeviation (no
 // Newton, no parameters, no span bookkeeping). Test-only.
 
 #include <Eigen/Core>
@@ -10,7 +10,7 @@
 #include <span>
 #include <vector>
 
-#include "planner/Curve.hpp"
+#include "planner/geometry/Curve.hpp"
 
 namespace nurbsd::test {
 

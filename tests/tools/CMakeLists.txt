@@ -49,3 +49,4 @@ nurbs_plan_test(nurbs_plan_krl_tests unit NurbsPlanKrlTest.cpp)
 nurbs_plan_test(nurbs_plan_corpus_tests corpus NurbsPlanCorpusTest.cpp)
 # Dense CAM output (rounded 0.01 mm chords) fitted into curves, measured from nurbs-plan's CSV (issue #4).
 nurbs_plan_test(nurbs_plan_camfit_tests unit NurbsPlanCamFitTest.cpp)
+add_subdirectory(nurbsd)

@@ -14,7 +14,7 @@
 #include <cmath>
 
 #include "SetpointTrace.hpp"
-#include "planner/MotionLimits.hpp"
+#include "planner/limits/MotionLimits.hpp"
 
 namespace nurbsd::test {
 

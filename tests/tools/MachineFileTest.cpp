@@ -13,7 +13,7 @@ namespace nurbsd::test {
 namespace {
 
 TEST(MachineFile, GantryHandsOutEverySection) {
-  const tools::MachineFile m = tools::load_machine_file(NURBSD_GANTRY_TOML);
+  const machine::MachineFile m = machine::load_machine_file(NURBSD_GANTRY_TOML);
   EXPECT_EQ(m.name, "gantry-xyz");
   EXPECT_DOUBLE_EQ(m.cycle_hz, 1000.0);
   EXPECT_DOUBLE_EQ(m.limits.cycle_s, 1e-3);
@@ -32,14 +32,14 @@ TEST(MachineFile, GantryHandsOutEverySection) {
     for (double z : {-50.0, 50.0}) {
       Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
       pose.translation() = Eigen::Vector3d(x, x, z) + m.interpreter.work_offsets.at(54);
-      kin::JointVector q(m.kinematics.kinematics->joint_count());
+      kinematics::JointVector q(m.kinematics.kinematics->joint_count());
       EXPECT_TRUE(m.kinematics.kinematics->inverse(pose, q, q)) << x << " " << z;
       EXPECT_EQ(m.kinematics.kinematics->first_joint_outside_travel(q), -1) << x << " " << z;
     }
 }
 
 TEST(MachineFile, RobotHasNoCartesianAxisLimits) {
-  const tools::MachineFile m = tools::load_machine_file(NURBSD_KR6_TOML);
+  const machine::MachineFile m = machine::load_machine_file(NURBSD_KR6_TOML);
   EXPECT_EQ(m.kinematics.kinematics->cartesian_dof(), 6);
   EXPECT_TRUE(std::isinf(m.limits.axes[0].max_velocity));
 }
@@ -56,21 +56,21 @@ std::string variant(const std::string& from, const std::string& to) {
 
 void expect_error(const std::string& file, const std::string& pattern) {
   try {
-    tools::load_machine_file(file);
+    machine::load_machine_file(file);
     ADD_FAILURE() << "no error, expected " << pattern;
-  } catch (const tools::MachineFileError& e) {
+  } catch (const machine::MachineFileError& e) {
     EXPECT_TRUE(std::regex_search(e.what(), std::regex(pattern))) << e.what();
   }
 }
 
 TEST(MachineFile, G64WithoutPBlendsOnlyWhereTheMachineSaysWithinWhat) {
-  EXPECT_DOUBLE_EQ(tools::load_machine_file(NURBSD_GANTRY_TOML).interpreter.blend_tolerance_mm, 0.0);
-  EXPECT_DOUBLE_EQ(tools::load_machine_file(NURBSD_KR6_TOML).interpreter.blend_tolerance_mm, 0.0);
-  const auto m = tools::load_machine_file(variant("tolerance_mm = 0.005", "tolerance_mm = 0.005\nblend_tolerance_mm = 0.02"));
+  EXPECT_DOUBLE_EQ(machine::load_machine_file(NURBSD_GANTRY_TOML).interpreter.blend_tolerance_mm, 0.0);
+  EXPECT_DOUBLE_EQ(machine::load_machine_file(NURBSD_KR6_TOML).interpreter.blend_tolerance_mm, 0.0);
+  const auto m = machine::load_machine_file(variant("tolerance_mm = 0.005", "tolerance_mm = 0.005\nblend_tolerance_mm = 0.02"));
   EXPECT_DOUBLE_EQ(m.interpreter.blend_tolerance_mm, 0.02);
   EXPECT_DOUBLE_EQ(m.limits.tolerance_mm, 0.005);
   EXPECT_DOUBLE_EQ(
-      tools::load_machine_file(variant("tolerance_mm = 0.005", "tolerance_mm = 0.005\nblend_tolerance_mm = 0"))
+      machine::load_machine_file(variant("tolerance_mm = 0.005", "tolerance_mm = 0.005\nblend_tolerance_mm = 0"))
           .interpreter.blend_tolerance_mm,
       0.0);
   expect_error(variant("tolerance_mm = 0.005", "tolerance_mm = 0.005\nblend_tolerance_mm = -0.1"),
@@ -98,7 +98,7 @@ TEST(MachineFile, AxisJerkIsOptional) {
   std::ifstream in(NURBSD_GANTRY_TOML);
   std::string text((std::istreambuf_iterator<char>(in)), {});
   for (int k = 0; k < 3; ++k) text.replace(text.find("max_jerk = 100000.0"), 19, k == 0 ? "max_jerk = 90000.0" : "");
-  const tools::MachineFile m = tools::load_machine_file(write_file(temp_dir("machine") / "no-y-jerk.toml", text));
+  const machine::MachineFile m = machine::load_machine_file(write_file(temp_dir("machine") / "no-y-jerk.toml", text));
   EXPECT_DOUBLE_EQ(m.limits.axes[0].max_jerk, 90000.0);
   EXPECT_TRUE(std::isinf(m.limits.axes[1].max_jerk));
   EXPECT_DOUBLE_EQ(m.limits.axes[2].max_jerk, 80000.0);

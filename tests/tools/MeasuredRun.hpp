@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "SetpointTrace.hpp"
-#include "planner/MotionLimits.hpp"
+#include "planner/limits/MotionLimits.hpp"
 
 namespace nurbsd::test {
 

@@ -18,7 +18,7 @@ namespace {
 
 using Eigen::Vector3d;
 
-const tools::MachineFile machine = tools::load_machine_file(NURBSD_GANTRY_TOML);
+const machine::MachineFile machine = machine::load_machine_file(NURBSD_GANTRY_TOML);
 const planner::MotionLimits& lim = machine.limits;
 constexpr int nurbs_line = 4;   // the G06.2 block
 

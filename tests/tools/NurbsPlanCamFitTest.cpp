@@ -29,7 +29,7 @@ const std::string machine_toml = [] {
   text = std::regex_replace(text, std::regex("\nmax_jerk = [0-9.]+"), "");
   return write_file(temp_dir("camfit-machine") / "gantry-xyz.toml", text);
 }();
-const tools::MachineFile machine = tools::load_machine_file(machine_toml);
+const machine::MachineFile machine = machine::load_machine_file(machine_toml);
 const planner::MotionLimits& lim = machine.limits;
 const double fit_tolerance = machine.fit.tolerance_mm;
 
@@ -181,15 +181,15 @@ TEST(RoundedSquare, KeepsItsCornersWithinTheFitTolerance) {
 
 TEST(MachineFitTolerance, IsReadDefaultsToTheChordToleranceAndRefusesNegative) {
   EXPECT_DOUBLE_EQ(machine.fit.tolerance_mm, 0.005);
-  EXPECT_DOUBLE_EQ(tools::load_machine_file(NURBSD_KR6_TOML).fit.tolerance_mm, 0.01);  // no key: [path].tolerance_mm
+  EXPECT_DOUBLE_EQ(machine::load_machine_file(NURBSD_KR6_TOML).fit.tolerance_mm, 0.01);  // no key: [path].tolerance_mm
   std::ifstream in(NURBSD_GANTRY_TOML);
   std::string text((std::istreambuf_iterator<char>(in)), {});
   text.replace(text.find("fit_tolerance_mm = 0.005"), 24, "fit_tolerance_mm = -0.1");
   const std::string file = write_file(temp_dir("fitkey") / "negative.toml", text);
   try {
-    tools::load_machine_file(file);
+    machine::load_machine_file(file);
     ADD_FAILURE() << "a negative fit tolerance loaded";
-  } catch (const tools::MachineFileError& e) {
+  } catch (const machine::MachineFileError& e) {
     EXPECT_TRUE(std::regex_search(e.what(), std::regex(R"(negative\.toml:\d+:\d+: \[path\]\.fit_tolerance_mm: expected .* at least 0)")))
         << e.what();
   }

@@ -12,7 +12,7 @@
 #include "RunNurbsPlan.hpp"
 #include "interp/CurveBuilder.hpp"
 #include "interp/GcodeInterpreter.hpp"
-#include "planner/Nurbs.hpp"
+#include "planner/geometry/Nurbs.hpp"
 
 namespace nurbsd::test {
 namespace {

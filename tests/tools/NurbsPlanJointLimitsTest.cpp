@@ -1,6 +1,6 @@
 // nurbs-plan on the KR6 R900 with the joints' limits through the planner, measured from its CSV as
 // a scope would: every joint's speed and acceleration by the paper's quadratic fit (eqs. 24-25,
-// kin::JointMotionEstimator) and by plain finite differences, against the URDF speeds and the machine
+// kinematics::JointMotionEstimator) and by plain finite differences, against the URDF speeds and the machine
 // file's accelerations. The same program planned with --no-joint-limits (the Cartesian limits only)
 // breaks a joint's limit: that is what the joint limits change. And the paths a robot cannot follow
 // are refused before any setpoint, at file:line:col, naming the joint.
@@ -44,7 +44,7 @@ Edit orientation_speed(const std::string& deg_s) {
 
 struct JointTrace {
   std::vector<double> t;
-  std::vector<kin::JointVector> q;  // rad
+  std::vector<kinematics::JointVector> q;  // rad
   std::vector<Eigen::Quaterniond> tool;
 };
 
@@ -64,7 +64,7 @@ JointTrace read_joints(const std::string& csv, int joints) {
     std::istringstream s(row);
     std::string cell;
     while (std::getline(s, cell, ',')) v.push_back(std::stod(cell));
-    kin::JointVector q(joints);
+    kinematics::JointVector q(joints);
     for (int j = 0; j < joints; ++j) q[j] = v[std::size_t(column.at("j" + std::to_string(j + 1)))] * M_PI / 180.0;
     tr.t.push_back(v[0]);
     tr.q.push_back(q);
@@ -81,12 +81,12 @@ struct JointPeaks {
 
 // Largest |speed| / limit and |acceleration| / limit per joint, by both estimators, and the largest
 // per-cycle step / (speed limit * cycle).
-JointPeaks measure(const JointTrace& tr, std::span<const kin::JointLimit> limits) {
+JointPeaks measure(const JointTrace& tr, std::span<const kinematics::JointLimit> limits) {
   const int n = static_cast<int>(limits.size());
   JointPeaks p;
   for (auto* v : {&p.fit_speed, &p.fit_accel, &p.fd_speed, &p.fd_accel, &p.step}) v->assign(std::size_t(n), 0.0);
-  kin::JointMotionEstimator est(n);
-  kin::JointMotion fit{kin::JointVector(n), kin::JointVector(n)}, fd = fit;
+  kinematics::JointMotionEstimator est(n);
+  kinematics::JointMotion fit{kinematics::JointVector(n), kinematics::JointVector(n)}, fd = fit;
   for (std::size_t k = 0; k < tr.t.size(); ++k) {
     est.push(tr.t[k], tr.q[k]);
     if (k > 0)
@@ -107,7 +107,7 @@ JointPeaks measure(const JointTrace& tr, std::span<const kin::JointLimit> limits
   return p;
 }
 
-void print(const char* what, const JointPeaks& p, std::span<const kin::JointLimit> limits) {
+void print(const char* what, const JointPeaks& p, std::span<const kinematics::JointLimit> limits) {
   std::printf("[ %s ] per joint, share of its limit (quadratic fit / finite differences):\n", what);
   for (std::size_t j = 0; j < limits.size(); ++j)
     std::printf("  %s: speed %.4f / %.4f, accel %.4f / %.4f, cycle step %.4f\n", limits[j].name.c_str(), p.fit_speed[j],
@@ -136,7 +136,7 @@ TEST(NurbsPlanJointLimits, Kr6SetpointsKeepEveryJointInsideItsLimits) {
   // At 1000 mm/s^2 of path acceleration (the shipped KR6 has 450) the hook drives joint 6 past its limit.
   const std::string machine_file =
       kr6_variant("kr6-tangent", {kTangentMode, {"max_accel_mm_s2 = 450", "max_accel_mm_s2 = 1000"}});
-  const tools::MachineFile machine = tools::load_machine_file(machine_file);
+  const machine::MachineFile machine = machine::load_machine_file(machine_file);
   const auto limits = machine.kinematics.kinematics->joints();
   const auto dir = temp_dir("joints");
   const std::string ngc = write_file(dir / "hook.ngc", kHook);
@@ -223,18 +223,18 @@ TEST(NurbsPlanJointLimits, TangentToolRefusesCornersAndVerticalMoves) {
 }
 
 TEST(NurbsPlanJointLimits, MachineFileOrientationKeys) {
-  const tools::MachineFile fixed = tools::load_machine_file(NURBSD_KR6_TOML);
-  EXPECT_EQ(fixed.orientation_mode, planner::OrientationMode::FixedOrient);
+  const machine::MachineFile fixed = machine::load_machine_file(NURBSD_KR6_TOML);
+  EXPECT_EQ(fixed.orientation_mode, planner::OrientationMode::fixed_orient);
   EXPECT_TRUE(std::isinf(fixed.limits.max_orientation_rad_s));
-  const tools::MachineFile tangent =
-      tools::load_machine_file(kr6_variant("kr6-keys", {kTangentMode, orientation_speed("90")}));
-  EXPECT_EQ(tangent.orientation_mode, planner::OrientationMode::XTangentPose);
+  const machine::MachineFile tangent =
+      machine::load_machine_file(kr6_variant("kr6-keys", {kTangentMode, orientation_speed("90")}));
+  EXPECT_EQ(tangent.orientation_mode, planner::OrientationMode::x_tangent_pose);
   EXPECT_NEAR(tangent.limits.max_orientation_rad_s, M_PI / 2, 1e-15);
   auto expect_error = [](const std::string& file, const std::string& text) {
     try {
-      tools::load_machine_file(file);
+      machine::load_machine_file(file);
       ADD_FAILURE() << "no error, expected " << text;
-    } catch (const tools::MachineFileError& e) {
+    } catch (const machine::MachineFileError& e) {
       EXPECT_NE(std::string(e.what()).find(text), std::string::npos) << e.what();
     }
   };

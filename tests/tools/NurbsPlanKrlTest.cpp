@@ -121,7 +121,7 @@ TEST(NurbsPlanKrl, EveryStatementSampleKeepsItsLimitsRowByRow) {
   ASSERT_EQ(r.status, 0) << r.out;
   const Rows rows = read_rows(csv);
   ASSERT_GT(rows.size(), 5000u);
-  const tools::MachineFile m = tools::load_machine_file(NURBSD_KR6_TOML);
+  const machine::MachineFile m = machine::load_machine_file(NURBSD_KR6_TOML);
   const auto joints = m.kinematics.kinematics->joints();
   const double dt = 1e-3, w_max = 40.0 * M_PI / 180, v_cp = 200.0;
   const std::vector<int> ptp{line_of(file, "PTP home"), line_of(file, "PTP side"), line_of(file, "PTP start"),

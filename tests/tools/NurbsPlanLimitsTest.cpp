@@ -25,11 +25,11 @@ using Eigen::Vector3d;
 
 struct Machine {
   std::string toml;
-  tools::MachineFile file;
+  machine::MachineFile file;
   const planner::MotionLimits& lim() const { return file.limits; }
 };
 
-Machine load(const std::string& toml) { return {toml, tools::load_machine_file(toml)}; }
+Machine load(const std::string& toml) { return {toml, machine::load_machine_file(toml)}; }
 
 // The gantry with every axis's jerk 10 % above the path's 50000 mm/s^3: the turning terms then
 // take the speed down on the mix's 20 mm arc and the 50 mm polyline circle at full feed.

@@ -8,23 +8,23 @@
 #include "kinematics/GantryXyz.hpp"
 #include "kinematics/MachineTableReader.hpp"
 
-namespace nurbsd::tools {
+namespace nurbsd::machine {
 
 namespace {
 
 const toml::table& section(const std::filesystem::path& file, const toml::table& root, const std::string& key,
                            const std::string& expected) {
   const toml::table* t = root[key].as_table();
-  if (!t) kin::MachineTableReader(file, root, "").fail(key, "missing; expected a [" + key + "] table with " + expected);
+  if (!t) kinematics::MachineTableReader(file, root, "").fail(key, "missing; expected a [" + key + "] table with " + expected);
   return *t;
 }
 
 void read_path(const std::filesystem::path& file, const toml::table& root, MachineFile& m) {
   const toml::table& cycle = section(file, root, "cycle", "hz");
-  m.cycle_hz = kin::MachineTableReader(file, cycle, "[cycle]").positive("hz", "the interpolation rate (Hz)");
+  m.cycle_hz = kinematics::MachineTableReader(file, cycle, "[cycle]").positive("hz", "the interpolation rate (Hz)");
   m.limits.cycle_s = 1.0 / m.cycle_hz;
   const toml::table& path = section(file, root, "path", "tolerance_mm, max_feed_mm_s, max_accel_mm_s2, max_jerk_mm_s3");
-  const kin::MachineTableReader r(file, path, "[path]");
+  const kinematics::MachineTableReader r(file, path, "[path]");
   m.limits.tolerance_mm = r.positive("tolerance_mm", "the chord tolerance (mm)");
   m.limits.max_feed_mm_s = r.positive("max_feed_mm_s", "the path speed limit (mm/s)");
   m.limits.max_accel_mm_s2 = r.positive("max_accel_mm_s2", "the path acceleration limit (mm/s^2)");
@@ -46,7 +46,7 @@ void read_path(const std::filesystem::path& file, const toml::table& root, Machi
 void read_work_offsets(const std::filesystem::path& file, const toml::table& root, MachineFile& m) {
   const toml::table* offsets = root["work_offsets"].as_table();
   if (!offsets) return;  // G54 at the machine origin; others refused by the interpreter
-  const kin::MachineTableReader r(file, *offsets, "[work_offsets]");
+  const kinematics::MachineTableReader r(file, *offsets, "[work_offsets]");
   for (const auto& [key, value] : *offsets) {
     const std::string name(key.str());
     int code = 0;
@@ -60,7 +60,7 @@ void read_work_offsets(const std::filesystem::path& file, const toml::table& roo
 void read_tools(const std::filesystem::path& file, const toml::table& root, MachineFile& m) {
   const toml::table* tools = root["tools"].as_table();
   if (!tools) return;
-  const kin::MachineTableReader r(file, *tools, "[tools]");
+  const kinematics::MachineTableReader r(file, *tools, "[tools]");
   for (const auto& [key, value] : *tools) {
     const std::string name(key.str());
     int number = 0;
@@ -70,14 +70,14 @@ void read_tools(const std::filesystem::path& file, const toml::table& root, Mach
     const toml::table* entry = value.as_table();
     if (!entry) r.fail(name, "expected { length_mm = ... }");
     m.interpreter.tool_lengths_mm[number] =
-        kin::MachineTableReader(file, *entry, "[tools]." + name).number("length_mm", "the tool length (mm)");
+        kinematics::MachineTableReader(file, *entry, "[tools]." + name).number("length_mm", "the tool length (mm)");
   }
 }
 
 // A gantry's axis limits are its motors' (the slower of two on one axis; jerk infinite unless
 // given); a robot's Cartesian axes are no motors, so only the path limits bound them.
 void read_axis_limits(MachineFile& m) {
-  const auto* gantry = dynamic_cast<const kin::GantryXyz*>(m.kinematics.kinematics.get());
+  const auto* gantry = dynamic_cast<const kinematics::GantryXyz*>(m.kinematics.kinematics.get());
   if (!gantry) return;
   const auto joints = gantry->joints();
   for (std::size_t i = 0; i < joints.size(); ++i) {
@@ -93,12 +93,12 @@ void read_axis_limits(MachineFile& m) {
 void read_orientation_mode(const std::filesystem::path& file, const toml::table& root, MachineFile& m) {
   const toml::table* kin = root["kinematics"].as_table();
   if (!kin || !kin->contains("orientation_mode")) return;
-  const kin::MachineTableReader r(file, *kin, "[kinematics]");
+  const kinematics::MachineTableReader r(file, *kin, "[kinematics]");
   const std::string expected = "\"fixed_orient\" or \"x_tangent_pose\"";
   const std::string mode = r.string("orientation_mode", expected);
   if (m.kind != "serial_6r") r.fail("orientation_mode", "only a robot (kind = \"serial_6r\") has a tool orientation");
-  if (mode == "fixed_orient") m.orientation_mode = planner::OrientationMode::FixedOrient;
-  else if (mode == "x_tangent_pose") m.orientation_mode = planner::OrientationMode::XTangentPose;
+  if (mode == "fixed_orient") m.orientation_mode = planner::OrientationMode::fixed_orient;
+  else if (mode == "x_tangent_pose") m.orientation_mode = planner::OrientationMode::x_tangent_pose;
   else r.fail("orientation_mode", "expected " + expected + ", got \"" + mode + "\"");
 }
 
@@ -114,7 +114,7 @@ MachineFile load_machine_file(const std::filesystem::path& file) {
     throw MachineFileError(file.string() + ":" + std::to_string(e.source().begin.line) + ":" +
                            std::to_string(e.source().begin.column) + ": " + std::string(e.description()));
   }
-  m.kinematics = kin::load_kinematics(file);
+  m.kinematics = kinematics::load_kinematics(file);
   m.name = m.kinematics.name;
   m.kind = m.kinematics.kind;
   read_path(file, root, m);
@@ -127,4 +127,4 @@ MachineFile load_machine_file(const std::filesystem::path& file) {
   return m;
 }
 
-}  // namespace nurbsd::tools
+}  // namespace nurbsd::machine

@@ -9,13 +9,13 @@
 
 #include "interp/InterpreterSettings.hpp"
 #include "kinematics/KinematicsFactory.hpp"
-#include "planner/LineRunFitter.hpp"
-#include "planner/MotionLimits.hpp"
-#include "planner/OrientationMode.hpp"
+#include "planner/blending/LineRunFitter.hpp"
+#include "planner/limits/MotionLimits.hpp"
+#include "planner/orientation/OrientationMode.hpp"
 
-namespace nurbsd::tools {
+namespace nurbsd::machine {
 
-using kin::MachineFileError;
+using kinematics::MachineFileError;
 
 struct MachineFile {
   std::filesystem::path path;
@@ -25,12 +25,12 @@ struct MachineFile {
   planner::MotionLimits limits;          // cycle from [cycle].hz, the rest from [path] and [[joints]]
   planner::LineRunFitterOptions fit;     // tolerance from [path].fit_tolerance_mm
   interp::InterpreterSettings interpreter;
-  kin::MachineKinematics kinematics;
+  kinematics::MachineKinematics kinematics;
   // A robot's tool orientation along G-code moves ([kinematics] orientation_mode).
-  planner::OrientationMode orientation_mode = planner::OrientationMode::FixedOrient;
+  planner::OrientationMode orientation_mode = planner::OrientationMode::fixed_orient;
 };
 
 // Throws MachineFileError.
 MachineFile load_machine_file(const std::filesystem::path& file);
 
-}  // namespace nurbsd::tools
+}  // namespace nurbsd::machine

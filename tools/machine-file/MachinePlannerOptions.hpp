@@ -6,9 +6,9 @@
 
 #include "MachineFile.hpp"
 #include "interp/ProgramSource.hpp"
-#include "planner/PathPlanner.hpp"
+#include "planner/trajectory/PathPlanner.hpp"
 
-namespace nurbsd::tools {
+namespace nurbsd::machine {
 
 // Keeps a reference to machine's kinematics in the result.
 inline planner::PathPlannerOptions planner_options(const MachineFile& machine) {
@@ -27,4 +27,4 @@ inline void set_tool_orientation(interp::ProgramSource& source, const MachineFil
     source.set_gcode_orientation(machine.orientation_mode, machine.kinematics.tool_orientation);
 }
 
-}  // namespace nurbsd::tools
+}  // namespace nurbsd::machine

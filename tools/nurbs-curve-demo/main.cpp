@@ -12,11 +12,11 @@
 #include <string>
 #include <vector>
 
-#include "planner/BlockInterpolator.hpp"
-#include "planner/CentripetalLimit.hpp"
-#include "planner/ChordErrorLimit.hpp"
-#include "planner/ReferenceCurves.hpp"
-#include "planner/TrapezoidalProfile.hpp"
+#include "planner/trajectory/BlockInterpolator.hpp"
+#include "planner/limits/CentripetalLimit.hpp"
+#include "planner/limits/ChordErrorLimit.hpp"
+#include "planner/geometry/ReferenceCurves.hpp"
+#include "planner/lookahead/TrapezoidalProfile.hpp"
 
 namespace {
 

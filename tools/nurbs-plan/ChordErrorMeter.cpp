@@ -2,7 +2,7 @@
 
 #include <algorithm>
 
-namespace nurbsd::tools {
+namespace nurbsd::plan {
 
 namespace {
 
@@ -31,4 +31,4 @@ void ChordErrorMeter::add(const planner::PathSetpoint& sp) {
   point_ = sp.machine;
 }
 
-}  // namespace nurbsd::tools
+}  // namespace nurbsd::plan

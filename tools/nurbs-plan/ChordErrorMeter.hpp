@@ -6,9 +6,9 @@
 #include <Eigen/Core>
 #include <cstddef>
 
-#include "planner/PathInterpolator.hpp"
+#include "planner/trajectory/PathInterpolator.hpp"
 
-namespace nurbsd::tools {
+namespace nurbsd::plan {
 
 class ChordErrorMeter {
  public:
@@ -23,4 +23,4 @@ class ChordErrorMeter {
   double max_ = 0.0;
 };
 
-}  // namespace nurbsd::tools
+}  // namespace nurbsd::plan

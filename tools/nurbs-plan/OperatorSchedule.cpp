@@ -7,7 +7,7 @@
 #include <cmath>
 #include <stdexcept>
 
-namespace nurbsd::tools {
+namespace nurbsd::plan {
 
 namespace {
 
@@ -70,4 +70,4 @@ void OperatorSchedule::apply_due(planner::Trajectory& trajectory, std::vector<st
   }
 }
 
-}  // namespace nurbsd::tools
+}  // namespace nurbsd::plan

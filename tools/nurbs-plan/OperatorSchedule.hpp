@@ -7,9 +7,9 @@
 #include <string>
 #include <vector>
 
-#include "planner/Trajectory.hpp"
+#include "planner/trajectory/Trajectory.hpp"
 
-namespace nurbsd::tools {
+namespace nurbsd::plan {
 
 struct OperatorAction {
   enum class Kind { hold, resume, set_override, abort };
@@ -39,4 +39,4 @@ class OperatorSchedule {
   std::size_t next_ = 0;
 };
 
-}  // namespace nurbsd::tools
+}  // namespace nurbsd::plan

@@ -6,7 +6,7 @@
 #include <cstdio>
 #include <string>
 
-namespace nurbsd::tools {
+namespace nurbsd::plan {
 
 ProgressBar::ProgressBar(std::uintmax_t total) : total_(std::max<std::uintmax_t>(total, 1)), enabled_(isatty(2) != 0) {}
 
@@ -29,4 +29,4 @@ void ProgressBar::finish() {
   std::fflush(stderr);
 }
 
-}  // namespace nurbsd::tools
+}  // namespace nurbsd::plan

@@ -5,7 +5,7 @@
 #include <chrono>
 #include <cstdint>
 
-namespace nurbsd::tools {
+namespace nurbsd::plan {
 
 class ProgressBar {
  public:
@@ -20,4 +20,4 @@ class ProgressBar {
   std::chrono::steady_clock::time_point last_{};
 };
 
-}  // namespace nurbsd::tools
+}  // namespace nurbsd::plan

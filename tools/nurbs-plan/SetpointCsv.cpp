@@ -4,13 +4,13 @@
 
 #include <fmt/format.h>
 
-#include "planner/SetpointJoints.hpp"
+#include "planner/joints/SetpointJoints.hpp"
 
-namespace nurbsd::tools {
+namespace nurbsd::plan {
 
-SetpointCsv::SetpointCsv(std::ostream& out, const kin::MachineKinematics& machine)
+SetpointCsv::SetpointCsv(std::ostream& out, const kinematics::MachineKinematics& machine)
     : out_(&out), machine_(&machine), robot_(machine.kinematics->cartesian_dof() == 6) {
-  q_ = kin::JointVector::Zero(machine.kinematics->joint_count());
+  q_ = kinematics::JointVector::Zero(machine.kinematics->joint_count());
 }
 
 void SetpointCsv::write_header() {
@@ -20,7 +20,7 @@ void SetpointCsv::write_header() {
     h += ",qw,qx,qy,qz";
     for (std::size_t i = 0; i < joints.size(); ++i) h += fmt::format(",j{}", i + 1);
   } else {
-    for (const kin::JointLimit& j : joints) h += ",motor_" + j.name;
+    for (const kinematics::JointLimit& j : joints) h += ",motor_" + j.name;
   }
   *out_ << h << '\n';
 }
@@ -28,11 +28,11 @@ void SetpointCsv::write_header() {
 void SetpointCsv::write(const planner::PathSetpoint& sp) {
   row_.clear();
   auto out = std::back_inserter(row_);
-  const kin::Kinematics& k = *machine_->kinematics;
-  const kin::JointVector seed = q_;
-  if (const kin::IkResult r = planner::setpoint_joints(sp, k, machine_->tool_orientation, seed, q_); !r)
+  const kinematics::Kinematics& k = *machine_->kinematics;
+  const kinematics::JointVector seed = q_;
+  if (const kinematics::IkResult r = planner::setpoint_joints(sp, k, machine_->tool_orientation, seed, q_); !r)
     throw std::runtime_error(fmt::format("the machine cannot reach ({:.3f}, {:.3f}, {:.3f}) mm: {}", sp.machine.x(),
-                                         sp.machine.y(), sp.machine.z(), kin::describe(r, k)));
+                                         sp.machine.y(), sp.machine.z(), kinematics::describe(r, k)));
   // A joint move (PTP) has no Cartesian point of its own: the pose is its joints' forward kinematics.
   const Eigen::Isometry3d pose = planner::setpoint_pose(sp, k, machine_->tool_orientation, q_);
   const Eigen::Vector3d machine = pose.translation(), program = machine - (sp.machine - sp.program);
@@ -45,9 +45,9 @@ void SetpointCsv::write(const planner::PathSetpoint& sp) {
   }
   const auto joints = k.joints();
   for (int i = 0; i < k.joint_count(); ++i)
-    fmt::format_to(out, ",{:.9f}", kin::to_user_units(joints[static_cast<std::size_t>(i)], q_[i]));
+    fmt::format_to(out, ",{:.9f}", kinematics::to_user_units(joints[static_cast<std::size_t>(i)], q_[i]));
   row_ += '\n';
   out_->write(row_.data(), static_cast<std::streamsize>(row_.size()));
 }
 
-}  // namespace nurbsd::tools
+}  // namespace nurbsd::plan

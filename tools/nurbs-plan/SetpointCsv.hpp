@@ -4,21 +4,21 @@
 // per machine kind: a gantry's motor positions (motor_NAME, mm); a robot's tool orientation
 // (qw qx qy qz, fixed for G-code) and joints j1..jN in degrees, from the kinematics.
 // A joint move's rows (KRL PTP) give its joints and their forward kinematics (pose, x y z, mx my mz);
-// their feed is the speed along the move's virtual path (planner/JointMove.hpp), not the tool's.
+// their feed is the speed along the move's virtual path (planner/joints/JointMove.hpp), not the tool's.
 // Positions carry 1e-9 mm so that finite differences of them are meaningful.
 
 #include <ostream>
 #include <string>
 
 #include "kinematics/KinematicsFactory.hpp"
-#include "planner/PathInterpolator.hpp"
+#include "planner/trajectory/PathInterpolator.hpp"
 
-namespace nurbsd::tools {
+namespace nurbsd::plan {
 
 class SetpointCsv {
  public:
   // Keeps references to out and machine.
-  SetpointCsv(std::ostream& out, const kin::MachineKinematics& machine);
+  SetpointCsv(std::ostream& out, const kinematics::MachineKinematics& machine);
 
   void write_header();
   // Throws std::runtime_error naming the joint when the kinematics cannot reach the point.
@@ -26,10 +26,10 @@ class SetpointCsv {
 
  private:
   std::ostream* out_;
-  const kin::MachineKinematics* machine_;
+  const kinematics::MachineKinematics* machine_;
   bool robot_;
-  kin::JointVector q_;
+  kinematics::JointVector q_;
   std::string row_;
 };
 
-}  // namespace nurbsd::tools
+}  // namespace nurbsd::plan

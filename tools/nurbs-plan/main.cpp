@@ -21,9 +21,9 @@
 #include "interp/ProgramCheck.hpp"
 #include "interp/ProgramPathSource.hpp"
 #include "interp/ProgramSource.hpp"
-#include "planner/LineRunFitter.hpp"
-#include "planner/PathError.hpp"
-#include "planner/Trajectory.hpp"
+#include "planner/blending/LineRunFitter.hpp"
+#include "planner/trajectory/PathError.hpp"
+#include "planner/trajectory/Trajectory.hpp"
 
 namespace fs = std::filesystem;
 using namespace nurbsd;
@@ -38,14 +38,14 @@ struct Arguments {
   std::vector<std::string> override_at;
 };
 
-tools::OperatorSchedule operator_schedule(const Arguments& a) {
-  std::vector<tools::OperatorAction> actions;
-  using Kind = tools::OperatorAction::Kind;
+plan::OperatorSchedule operator_schedule(const Arguments& a) {
+  std::vector<plan::OperatorAction> actions;
+  using Kind = plan::OperatorAction::Kind;
   for (double t : a.hold_at) actions.push_back({Kind::hold, t, 1.0});
   for (double t : a.resume_at) actions.push_back({Kind::resume, t, 1.0});
   for (double t : a.abort_at) actions.push_back({Kind::abort, t, 1.0});
-  for (const std::string& o : a.override_at) actions.push_back(tools::parse_override_at(o));
-  return tools::OperatorSchedule(std::move(actions));
+  for (const std::string& o : a.override_at) actions.push_back(plan::parse_override_at(o));
+  return plan::OperatorSchedule(std::move(actions));
 }
 
 struct Summary {
@@ -63,7 +63,7 @@ std::string json_string(const std::string& s) {
   return out + '"';
 }
 
-void apply_overrides(const Arguments& a, tools::MachineFile& m) {
+void apply_overrides(const Arguments& a, machine::MachineFile& m) {
   if (a.cycle_hz) m.cycle_hz = *a.cycle_hz, m.limits.cycle_s = 1.0 / *a.cycle_hz;
   if (a.tolerance) m.limits.tolerance_mm = *a.tolerance;
   if (a.max_feed) m.limits.max_feed_mm_s = *a.max_feed;
@@ -71,7 +71,7 @@ void apply_overrides(const Arguments& a, tools::MachineFile& m) {
   if (a.max_jerk) m.limits.max_jerk_mm_s3 = *a.max_jerk;
   if (a.fit_tolerance) m.fit.tolerance_mm = *a.fit_tolerance;
   if (const std::string err = planner::check_limits(m.limits); !err.empty())
-    throw tools::MachineFileError("nurbs-plan: error: " + err);
+    throw machine::MachineFileError("nurbs-plan: error: " + err);
 }
 
 // The next setpoint; a path the machine cannot follow is reported at its program line.
@@ -85,20 +85,20 @@ bool next_setpoint(planner::Trajectory& trajectory, const std::string& program, 
 }
 
 // Plans the whole program, writing rows to csv (if any). Throws interp::ProgramError.
-Summary plan(const Arguments& a, const tools::MachineFile& m, tools::OperatorSchedule& actions, std::ostream* csv) {
+Summary plan(const Arguments& a, const machine::MachineFile& m, plan::OperatorSchedule& actions, std::ostream* csv) {
   std::ifstream in(a.program);
   const Eigen::Vector3d start = interp::start_position(m.interpreter);
   interp::ProgramSource source(in, a.program, {&m.interpreter, &m.kinematics, m.limits, {}}, start);
-  tools::set_tool_orientation(source, m);
+  machine::set_tool_orientation(source, m);
   planner::LineRunFitter fitter(source, m.fit);
-  planner::PathPlannerOptions options = tools::planner_options(m);
+  planner::PathPlannerOptions options = machine::planner_options(m);
   if (a.no_joint_limits) options.kinematics = nullptr;
   planner::Trajectory trajectory(fitter, options, start);
   std::vector<std::string> refused;
-  std::optional<tools::SetpointCsv> rows;
+  std::optional<plan::SetpointCsv> rows;
   if (csv) rows.emplace(*csv, m.kinematics), rows->write_header();
-  tools::ChordErrorMeter meter;
-  tools::ProgressBar progress(fs::file_size(a.program));
+  plan::ChordErrorMeter meter;
+  plan::ProgressBar progress(fs::file_size(a.program));
   Summary s;
   planner::PathSetpoint sp;
   while (true) {
@@ -142,9 +142,9 @@ Summary plan(const Arguments& a, const tools::MachineFile& m, tools::OperatorSch
 }
 
 int run(const Arguments& a) {
-  tools::MachineFile machine = tools::load_machine_file(a.machine);
+  machine::MachineFile machine = machine::load_machine_file(a.machine);
   apply_overrides(a, machine);
-  tools::OperatorSchedule actions = operator_schedule(a);
+  plan::OperatorSchedule actions = operator_schedule(a);
   std::ifstream in(a.program);
   if (!in) {
     std::cerr << a.program << ": error: cannot open the program\n";
@@ -243,7 +243,7 @@ int main(int argc, char** argv) {
   } catch (const interp::ProgramError& e) {
     std::cerr << e.what() << '\n';
     return 1;
-  } catch (const tools::MachineFileError& e) {
+  } catch (const machine::MachineFileError& e) {
     std::cerr << e.what() << '\n';
     return 2;
   } catch (const std::exception& e) {

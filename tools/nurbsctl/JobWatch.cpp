@@ -1,6 +1,6 @@
 #include "tools/nurbsctl/JobWatch.hpp"
 
-namespace nurbsd {
+namespace nurbsd::ctl {
 
 std::optional<hal::StatusSample> JobWatch::feed(const std::vector<hal::StatusSample>& batch) {
   for (const hal::StatusSample& s : batch) {
@@ -10,4 +10,4 @@ std::optional<hal::StatusSample> JobWatch::feed(const std::vector<hal::StatusSam
   return std::nullopt;
 }
 
-}  // namespace nurbsd
+}  // namespace nurbsd::ctl

@@ -7,7 +7,7 @@
 
 #include "hal/dds/DdsSamples.hpp"
 
-namespace nurbsd {
+namespace nurbsd::ctl {
 
 class JobWatch {
  public:
@@ -19,4 +19,4 @@ class JobWatch {
   bool started_ = false;
 };
 
-}  // namespace nurbsd
+}  // namespace nurbsd::ctl

@@ -6,7 +6,7 @@
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
-namespace nurbsd {
+namespace nurbsd::ctl {
 
 std::string status_report(const hal::StatusSample& s) {
   std::string out = fmt::format(
@@ -34,4 +34,4 @@ std::string progress_line(const hal::StatusSample& s, int bar_width) {
                      s.state);
 }
 
-}  // namespace nurbsd
+}  // namespace nurbsd::ctl

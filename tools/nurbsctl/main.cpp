@@ -92,7 +92,7 @@ Exit watch(DdsMachineClient& client) {
     if (status->state == last_state && now - last_print < 500ms) continue;  // a readable pace
     last_state = status->state;
     last_print = now;
-    fmt::print("{}{}{}", tty ? "\r" : "", nurbsd::progress_line(*status), tty ? "\033[K" : "\n");
+    fmt::print("{}{}{}", tty ? "\r" : "", nurbsd::ctl::progress_line(*status), tty ? "\033[K" : "\n");
     std::fflush(stdout);
   }
   if (tty) fmt::print("\n");
@@ -110,7 +110,7 @@ Exit run(DdsMachineClient& client, const std::string& file, std::chrono::millise
   if (const Exit e = command(client, "start", "", timeout, true); e != ok) return e;
   const bool tty = ::isatty(STDOUT_FILENO) != 0;
   const auto started = Clock::now();
-  nurbsd::JobWatch job;
+  nurbsd::ctl::JobWatch job;
   int printed_tenth = -1;
   bool abort_sent = false;
   auto last_heard = Clock::now();
@@ -134,9 +134,9 @@ Exit run(DdsMachineClient& client, const std::string& file, std::chrono::millise
     const StatusSample* status = ended ? &*ended : &taken.back();
     const int tenth = static_cast<int>(status->progress * 10.0);
     if (tty) {
-      fmt::print("\r{}\033[K", nurbsd::progress_line(*status));
+      fmt::print("\r{}\033[K", nurbsd::ctl::progress_line(*status));
     } else if (tenth != printed_tenth || ended) {
-      fmt::print("{}\n", nurbsd::progress_line(*status));
+      fmt::print("{}\n", nurbsd::ctl::progress_line(*status));
       printed_tenth = tenth;
     }
     std::fflush(stdout);
@@ -199,7 +199,7 @@ int main(int argc, char** argv) {
     const std::string verb = app.get_subcommands().front()->get_name();
     if (verb == "status") {
       if (watch_flag) return watch(client);
-      fmt::print("{}", nurbsd::status_report(*client.last_status()));
+      fmt::print("{}", nurbsd::ctl::status_report(*client.last_status()));
       return ok;
     }
     if (verb == "run") return run(client, file, timeout);

@@ -4,7 +4,7 @@
 
 #include <stdexcept>
 
-namespace nurbsd {
+namespace nurbsd::daemon {
 
 BusSpec BusSpec::parse(std::string_view text) {
   constexpr std::string_view socketcan = "socketcan:";
@@ -20,4 +20,4 @@ BusSpec BusSpec::parse(std::string_view text) {
 
 std::string BusSpec::to_string() const { return kind == Kind::sim ? "sim" : "socketcan:" + interface; }
 
-}  // namespace nurbsd
+}  // namespace nurbsd::daemon

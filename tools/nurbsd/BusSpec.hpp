@@ -3,7 +3,7 @@
 #include <string>
 #include <string_view>
 
-namespace nurbsd {
+namespace nurbsd::daemon {
 
 struct BusSpec {
   enum class Kind { sim, socketcan };
@@ -15,4 +15,4 @@ struct BusSpec {
   std::string to_string() const;
 };
 
-}  // namespace nurbsd
+}  // namespace nurbsd::daemon

@@ -14,7 +14,7 @@
 #include "tools/nurbsd/JournalLog.hpp"
 #include "tools/nurbsd/MachineName.hpp"
 
-namespace nurbsd {
+namespace nurbsd::daemon {
 
 namespace {
 
@@ -102,4 +102,4 @@ int run_daemon(int argc, char** argv, const ExecutorFactory& make_executor) {
   }
 }
 
-}  // namespace nurbsd
+}  // namespace nurbsd::daemon

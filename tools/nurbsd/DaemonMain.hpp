@@ -10,7 +10,7 @@
 #include "tools/nurbsd/BusSpec.hpp"
 #include "tools/nurbsd/JobExecutor.hpp"
 
-namespace nurbsd {
+namespace nurbsd::daemon {
 
 struct DaemonOptions {
   std::filesystem::path machine_file;
@@ -24,4 +24,4 @@ using ExecutorFactory = std::function<std::unique_ptr<JobExecutor>(const DaemonO
 
 int run_daemon(int argc, char** argv, const ExecutorFactory& make_executor);
 
-}  // namespace nurbsd
+}  // namespace nurbsd::daemon

@@ -5,7 +5,7 @@
 
 #include <fmt/format.h>
 
-namespace nurbsd {
+namespace nurbsd::daemon {
 
 FeedOverride FeedOverride::parse(std::string_view text) {
   double value = 0.0;
@@ -20,4 +20,4 @@ FeedOverride FeedOverride::parse(std::string_view text) {
   return {value, {}};
 }
 
-}  // namespace nurbsd
+}  // namespace nurbsd::daemon

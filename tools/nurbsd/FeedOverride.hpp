@@ -4,7 +4,7 @@
 #include <string>
 #include <string_view>
 
-namespace nurbsd {
+namespace nurbsd::daemon {
 
 struct FeedOverride {
   static constexpr double min = 0.0;
@@ -16,4 +16,4 @@ struct FeedOverride {
   static FeedOverride parse(std::string_view text);
 };
 
-}  // namespace nurbsd
+}  // namespace nurbsd::daemon

@@ -5,7 +5,7 @@
 
 #include "tools/nurbsd/FeedOverride.hpp"
 
-namespace nurbsd {
+namespace nurbsd::daemon {
 
 namespace {
 
@@ -121,4 +121,4 @@ hal::StatusSample JobDaemon::status() const {
   return s;
 }
 
-}  // namespace nurbsd
+}  // namespace nurbsd::daemon

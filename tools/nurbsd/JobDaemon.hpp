@@ -10,7 +10,7 @@
 #include "tools/nurbsd/JobStateMachine.hpp"
 #include "tools/nurbsd/ProgramPath.hpp"
 
-namespace nurbsd {
+namespace nurbsd::daemon {
 
 class JobDaemon {
  public:
@@ -39,4 +39,4 @@ class JobDaemon {
   double feed_override_ = 1.0;
 };
 
-}  // namespace nurbsd
+}  // namespace nurbsd::daemon

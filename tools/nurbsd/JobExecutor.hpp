@@ -11,7 +11,7 @@
 
 #include "tools/nurbsd/ProgramPath.hpp"
 
-namespace nurbsd {
+namespace nurbsd::daemon {
 
 struct ExecutorResult {
   bool ok = true;
@@ -58,4 +58,4 @@ class JobExecutor {
   virtual void shutdown() = 0;
 };
 
-}  // namespace nurbsd
+}  // namespace nurbsd::daemon

@@ -7,7 +7,7 @@
 
 #include "tools/machine-file/MachinePlannerOptions.hpp"
 
-namespace nurbsd {
+namespace nurbsd::daemon {
 
 namespace {
 
@@ -18,7 +18,7 @@ constexpr auto answer_wait = std::chrono::milliseconds(500);
 
 }  // namespace
 
-JobPlanner::JobPlanner(const ProgramText& program, const tools::MachineFile& machine,
+JobPlanner::JobPlanner(const ProgramText& program, const machine::MachineFile& machine,
                        const Eigen::Vector3d& start_machine, hal::SpscQueue<MotionSetpoint>& queue, Options options,
                        std::function<void()> primed)
     : machine_(machine),
@@ -26,12 +26,12 @@ JobPlanner::JobPlanner(const ProgramText& program, const tools::MachineFile& mac
       source_(text_, program.name, {&machine.interpreter, &machine.kinematics, machine.limits, options.start_joints},
               start_machine),
       fitter_(source_, machine.fit),
-      planner_(fitter_, tools::planner_options(machine)),
+      planner_(fitter_, machine::planner_options(machine)),
       interpolator_(machine.limits.cycle_s, start_machine),
       queue_(queue),
       options_(options),
       primed_(std::move(primed)) {
-  tools::set_tool_orientation(source_, machine);
+  machine::set_tool_orientation(source_, machine);
   if (options_.lead_cycles < 1 || options_.lead_cycles >= queue.capacity())
     throw std::invalid_argument("job planner: the lead must be shorter than the queue");
   if (options_.feed_override != 1.0) planner_.set_override(options_.feed_override, 0.0);
@@ -103,8 +103,8 @@ bool JobPlanner::produce() {
     m.line = sp.line;
     if (sp.joint_move) {
       // A joint move runs on its joints; its pose (for status) is their forward kinematics.
-      const kin::Kinematics& k = *machine_.kinematics.kinematics;
-      kin::JointVector q;
+      const kinematics::Kinematics& k = *machine_.kinematics.kinematics;
+      kinematics::JointVector q;
       sp.joint_move->at(sp.fraction, q);
       m.joint_count = static_cast<std::int32_t>(q.size());
       for (Eigen::Index j = 0; j < q.size(); ++j) m.joints[std::size_t(j)] = q[j];
@@ -148,4 +148,4 @@ void JobPlanner::run(std::stop_token stop) {
   changed_.notify_all();
 }
 
-}  // namespace nurbsd
+}  // namespace nurbsd::daemon

@@ -16,14 +16,14 @@
 
 #include "hal/SpscQueue.hpp"
 #include "interp/ProgramSource.hpp"
-#include "planner/LineRunFitter.hpp"
-#include "planner/PathInterpolator.hpp"
-#include "planner/PathPlanner.hpp"
+#include "planner/blending/LineRunFitter.hpp"
+#include "planner/trajectory/PathInterpolator.hpp"
+#include "planner/trajectory/PathPlanner.hpp"
 #include "tools/machine-file/MachineFile.hpp"
 #include "tools/nurbsd/MotionSetpoint.hpp"
 #include "tools/nurbsd/ProgramPath.hpp"
 
-namespace nurbsd {
+namespace nurbsd::daemon {
 
 class JobPlanner {
  public:
@@ -33,12 +33,12 @@ class JobPlanner {
     std::size_t lead_cycles = 40;  // setpoints kept queued ahead of the loop
     double feed_override = 1.0;
     // Where a robot's joints stand (KRL programs start there); empty: from start_machine.
-    std::optional<kin::JointVector> start_joints;
+    std::optional<kinematics::JointVector> start_joints;
   };
 
   // Keeps references to machine and queue; `primed` is called once the first lead is queued (or the
   // whole job, if shorter). start_machine: where the machine stands.
-  JobPlanner(const ProgramText& program, const tools::MachineFile& machine, const Eigen::Vector3d& start_machine,
+  JobPlanner(const ProgramText& program, const machine::MachineFile& machine, const Eigen::Vector3d& start_machine,
              hal::SpscQueue<MotionSetpoint>& queue, Options options, std::function<void()> primed);
   ~JobPlanner();  // stops the thread
   JobPlanner(const JobPlanner&) = delete;
@@ -63,7 +63,7 @@ class JobPlanner {
   bool produce();
   void apply(const Request& r);
 
-  const tools::MachineFile& machine_;
+  const machine::MachineFile& machine_;
   std::istringstream text_;
   interp::ProgramSource source_;
   planner::LineRunFitter fitter_;  // runs of short lines as curves, between the program and the planner
@@ -86,4 +86,4 @@ class JobPlanner {
   std::jthread thread_;
 };
 
-}  // namespace nurbsd
+}  // namespace nurbsd::daemon

@@ -4,7 +4,7 @@
 #include <stdexcept>
 #include <utility>
 
-namespace nurbsd {
+namespace nurbsd::daemon {
 
 namespace {
 
@@ -126,4 +126,4 @@ void JobStateMachine::fault(std::string error) {
   state_ = JobState::fault;
 }
 
-}  // namespace nurbsd
+}  // namespace nurbsd::daemon

@@ -9,7 +9,7 @@
 #include <string>
 #include <string_view>
 
-namespace nurbsd {
+namespace nurbsd::daemon {
 
 enum class JobState { idle, loaded, running, paused, done, aborted, fault };
 enum class JobVerb { load, start, pause, resume, abort, override_feed, reset };
@@ -39,4 +39,4 @@ class JobStateMachine {
   std::string fault_error_;
 };
 
-}  // namespace nurbsd
+}  // namespace nurbsd::daemon

@@ -7,7 +7,7 @@
 #include <spdlog/sinks/stdout_sinks.h>
 #include <spdlog/spdlog.h>
 
-namespace nurbsd {
+namespace nurbsd::daemon {
 
 namespace {
 
@@ -37,4 +37,4 @@ void log_to_stdout_for_journald() {
   spdlog::set_default_logger(std::move(logger));
 }
 
-}  // namespace nurbsd
+}  // namespace nurbsd::daemon

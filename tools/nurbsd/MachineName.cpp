@@ -7,7 +7,7 @@
 
 #include "hal/dds/SampleCheck.hpp"
 
-namespace nurbsd {
+namespace nurbsd::daemon {
 
 std::string machine_name_problem(const std::string& name) {
   if (name.empty() || name.size() > hal::SampleLimits::machine_chars) {
@@ -41,4 +41,4 @@ std::string read_machine_name(const std::filesystem::path& machine_file) {
   return *name;
 }
 
-}  // namespace nurbsd
+}  // namespace nurbsd::daemon

@@ -13,7 +13,7 @@
 #include "hal/DriveStartup.hpp"
 #include "interp/ProgramPathSource.hpp"
 
-namespace nurbsd {
+namespace nurbsd::daemon {
 
 namespace {
 
@@ -22,22 +22,22 @@ namespace {
 constexpr double at_start_mm = 0.01;
 
 // The joints (mm or deg, [[joints]] order) of a machine position, for simulated drives at power-on.
-std::vector<double> joints_at(const tools::MachineFile& machine, const Eigen::Vector3d& position) {
-  const kin::Kinematics& k = *machine.kinematics.kinematics;
+std::vector<double> joints_at(const machine::MachineFile& machine, const Eigen::Vector3d& position) {
+  const kinematics::Kinematics& k = *machine.kinematics.kinematics;
   Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
   pose.linear() = machine.kinematics.tool_orientation.toRotationMatrix();
   pose.translation() = position;
-  kin::JointVector q = kin::JointVector::Zero(k.joint_count());
-  if (const kin::IkResult r = k.inverse(pose, kin::JointVector::Zero(k.joint_count()), q); !r)
+  kinematics::JointVector q = kinematics::JointVector::Zero(k.joint_count());
+  if (const kinematics::IkResult r = k.inverse(pose, kinematics::JointVector::Zero(k.joint_count()), q); !r)
     throw std::runtime_error(fmt::format("{}: the start position ({:.3f}, {:.3f}, {:.3f}) mm is out of reach: {}",
                                          machine.path.string(), position.x(), position.y(), position.z(),
-                                         kin::describe(r, k)));
+                                         kinematics::describe(r, k)));
   std::vector<double> out;
-  for (int j = 0; j < k.joint_count(); ++j) out.push_back(kin::to_user_units(k.joints()[std::size_t(j)], q[j]));
+  for (int j = 0; j < k.joint_count(); ++j) out.push_back(kinematics::to_user_units(k.joints()[std::size_t(j)], q[j]));
   return out;
 }
 
-void check_joints_match(const tools::MachineFile& machine, const hal::BusConfig& bus) {
+void check_joints_match(const machine::MachineFile& machine, const hal::BusConfig& bus) {
   const auto joints = machine.kinematics.kinematics->joints();
   bool same = joints.size() == bus.joints.size();
   for (std::size_t j = 0; same && j < joints.size(); ++j) same = joints[j].name == bus.joints[j];
@@ -49,7 +49,7 @@ void check_joints_match(const tools::MachineFile& machine, const hal::BusConfig&
 }  // namespace
 
 MotionJobExecutor::MotionJobExecutor(const std::filesystem::path& machine_file, const BusSpec& bus, Options options)
-    : machine_(tools::load_machine_file(machine_file)),
+    : machine_(machine::load_machine_file(machine_file)),
       bus_config_(hal::read_bus_config(toml::parse_file(machine_file.string()), machine_file.string())),
       options_(options) {
   check_joints_match(machine_, bus_config_);
@@ -96,11 +96,11 @@ Eigen::Vector3d MotionJobExecutor::machine_position() const {
   return (p - start).norm() < at_start_mm ? start : p;
 }
 
-kin::JointVector MotionJobExecutor::joint_position() const {
-  const kin::Kinematics& k = *machine_.kinematics.kinematics;
+kinematics::JointVector MotionJobExecutor::joint_position() const {
+  const kinematics::Kinematics& k = *machine_.kinematics.kinematics;
   const SetpointFollower::Report r = follower_->report();
-  kin::JointVector q(k.joint_count());
-  for (int j = 0; j < k.joint_count(); ++j) q[j] = kin::from_user_units(k.joints()[std::size_t(j)], r.joints[std::size_t(j)]);
+  kinematics::JointVector q(k.joint_count());
+  for (int j = 0; j < k.joint_count(); ++j) q[j] = kinematics::from_user_units(k.joints()[std::size_t(j)], r.joints[std::size_t(j)]);
   return q;
 }
 
@@ -187,7 +187,7 @@ void MotionJobExecutor::poll(ExecutorSnapshot& snapshot) {
     } else if (job_ && phase == SetpointFollower::Phase::failed) {
       const MotionSetpoint at = follower_->refused();
       fault_ = fmt::format("line {}: the machine cannot reach ({:.3f}, {:.3f}, {:.3f}) mm: {}", at.line, at.machine[0],
-                           at.machine[1], at.machine[2], kin::describe(follower_->refusal(), *machine_.kinematics.kinematics));
+                           at.machine[1], at.machine[2], kinematics::describe(follower_->refusal(), *machine_.kinematics.kinematics));
       master_->request_quick_stop();
       drop_job();
     } else if (job_ && !job_->failure().empty()) {
@@ -239,4 +239,4 @@ void MotionJobExecutor::shutdown() {
   spdlog::info("drives disabled, real-time loop stopped");
 }
 
-}  // namespace nurbsd
+}  // namespace nurbsd::daemon

@@ -25,7 +25,7 @@
 #include "tools/nurbsd/SetpointFollower.hpp"
 #include "tools/nurbsd/SimulatedDrives.hpp"
 
-namespace nurbsd {
+namespace nurbsd::daemon {
 
 class MotionJobExecutor final : public JobExecutor {
  public:
@@ -53,7 +53,7 @@ class MotionJobExecutor final : public JobExecutor {
   void shutdown() override;
 
   // Diagnostics (tests, logs).
-  const tools::MachineFile& machine() const { return machine_; }
+  const machine::MachineFile& machine() const { return machine_; }
   hal::RealtimeLoop::Stats loop_stats() const { return loop_->stats(); }
   std::uint64_t starved_cycles() const { return follower_->starved_cycles(); }
   SimulatedDrives* simulated_drives() { return sim_.get(); }
@@ -66,14 +66,14 @@ class MotionJobExecutor final : public JobExecutor {
   // The machine's position from the joints the loop reports (machine coordinates).
   Eigen::Vector3d machine_position() const;
   // The joints the drives are commanded to (a KRL program starts from them).
-  kin::JointVector joint_position() const;
+  kinematics::JointVector joint_position() const;
   // Leaves the job: its planner thread is stopped and the loop follows nothing.
   void drop_job();
   bool moving() const;
   ExecutorResult act(JobPlanner::Action action, double factor = 1.0);
   bool wait_enabled(std::chrono::milliseconds timeout) const;
 
-  tools::MachineFile machine_;
+  machine::MachineFile machine_;
   hal::BusConfig bus_config_;
   Options options_;
   std::unique_ptr<SimulatedDrives> sim_;
@@ -92,4 +92,4 @@ class MotionJobExecutor final : public JobExecutor {
   bool shut_down_ = false;
 };
 
-}  // namespace nurbsd
+}  // namespace nurbsd::daemon

@@ -6,7 +6,7 @@
 
 #include "kinematics/JointSpace.hpp"
 
-namespace nurbsd {
+namespace nurbsd::daemon {
 
 struct MotionSetpoint {
   std::uint32_t job = 0;             // the job it belongs to; the loop drops those of other jobs
@@ -18,10 +18,10 @@ struct MotionSetpoint {
   std::array<double, 4> orientation{1.0, 0.0, 0.0, 0.0};
   bool has_orientation = false;
   // A joint move's (KRL PTP) joint targets, rad / mm, taken as they are; 0 joints: invert `machine`.
-  std::array<double, kin::kMaxJoints> joints{};
+  std::array<double, kinematics::kMaxJoints> joints{};
   std::int32_t joint_count = 0;
   std::int32_t line = 0;             // source line
   bool last = false;                 // the job's end: at rest, nothing follows
 };
 
-}  // namespace nurbsd
+}  // namespace nurbsd::daemon

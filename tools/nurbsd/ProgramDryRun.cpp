@@ -5,16 +5,16 @@
 #include <fmt/format.h>
 
 #include "interp/ProgramSource.hpp"
-#include "planner/LineRunFitter.hpp"
-#include "planner/PathError.hpp"
-#include "planner/SetpointJoints.hpp"
-#include "planner/Trajectory.hpp"
+#include "planner/blending/LineRunFitter.hpp"
+#include "planner/trajectory/PathError.hpp"
+#include "planner/joints/SetpointJoints.hpp"
+#include "planner/trajectory/Trajectory.hpp"
 #include "tools/machine-file/MachinePlannerOptions.hpp"
 
-namespace nurbsd {
+namespace nurbsd::daemon {
 
-DryRun dry_run(const ProgramText& program, const tools::MachineFile& machine, const Eigen::Vector3d& start_machine,
-               const std::optional<kin::JointVector>& start_joints) {
+DryRun dry_run(const ProgramText& program, const machine::MachineFile& machine, const Eigen::Vector3d& start_machine,
+               const std::optional<kinematics::JointVector>& start_joints) {
   DryRun result;
   {
     // The interpreter alone first: its errors come at once, without planning up to them.
@@ -26,14 +26,14 @@ DryRun dry_run(const ProgramText& program, const tools::MachineFile& machine, co
     }
   }
   std::istringstream text(program.text);
-  const planner::PathPlannerOptions options = tools::planner_options(machine);
-  const kin::Kinematics& k = *machine.kinematics.kinematics;
-  kin::JointVector q = kin::JointVector::Zero(k.joint_count()), solved = q;
+  const planner::PathPlannerOptions options = machine::planner_options(machine);
+  const kinematics::Kinematics& k = *machine.kinematics.kinematics;
+  kinematics::JointVector q = kinematics::JointVector::Zero(k.joint_count()), solved = q;
   std::size_t blocks = 0, moves = 0;
   try {
     interp::ProgramSource source(text, program.name, {&machine.interpreter, &machine.kinematics, machine.limits, start_joints},
                                  start_machine);
-    tools::set_tool_orientation(source, machine);
+    machine::set_tool_orientation(source, machine);
     planner::LineRunFitter fitter(source, machine.fit);  // as the job will run it
     planner::Trajectory trajectory(fitter, options, start_machine);
     planner::PathSetpoint sp;
@@ -41,11 +41,11 @@ DryRun dry_run(const ProgramText& program, const tools::MachineFile& machine, co
     while (trajectory.next(sp)) {
       ++result.cycles;
       // The first point is solved from the zero seed; then each from the last, as the loop does.
-      const kin::IkResult r =
+      const kinematics::IkResult r =
           planner::setpoint_joints(sp, k, machine.kinematics.tool_orientation, seeded ? q : solved, solved);
       if (!r)
         return {fmt::format("{}:{}:1: the machine cannot reach ({:.3f}, {:.3f}, {:.3f}) mm: {}", program.name,
-                            sp.line, sp.machine.x(), sp.machine.y(), sp.machine.z(), kin::describe(r, k))};
+                            sp.line, sp.machine.x(), sp.machine.y(), sp.machine.z(), kinematics::describe(r, k))};
       q = solved;
       seeded = true;
       if (sp.last) result.duration_s = sp.t;
@@ -67,4 +67,4 @@ DryRun dry_run(const ProgramText& program, const tools::MachineFile& machine, co
   return result;
 }
 
-}  // namespace nurbsd
+}  // namespace nurbsd::daemon

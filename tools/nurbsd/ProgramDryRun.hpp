@@ -12,7 +12,7 @@
 #include "tools/machine-file/MachineFile.hpp"
 #include "tools/nurbsd/ProgramPath.hpp"
 
-namespace nurbsd {
+namespace nurbsd::daemon {
 
 struct DryRun {
   std::string error;  // empty when the program can run
@@ -27,7 +27,7 @@ struct DryRun {
 
 // start_machine: where the machine will start from (machine coordinates, mm); start_joints: a robot's
 // joints there, where a KRL program starts (empty: the inverse of start_machine).
-DryRun dry_run(const ProgramText& program, const tools::MachineFile& machine, const Eigen::Vector3d& start_machine,
-               const std::optional<kin::JointVector>& start_joints = {});
+DryRun dry_run(const ProgramText& program, const machine::MachineFile& machine, const Eigen::Vector3d& start_machine,
+               const std::optional<kinematics::JointVector>& start_joints = {});
 
-}  // namespace nurbsd
+}  // namespace nurbsd::daemon

@@ -10,7 +10,7 @@
 
 #include <fmt/format.h>
 
-namespace nurbsd {
+namespace nurbsd::daemon {
 
 namespace fs = std::filesystem;
 
@@ -90,4 +90,4 @@ ProgramRead ProgramPath::read(std::string_view relative) const {
   return {{std::string(relative), real, std::move(text)}, {}};
 }
 
-}  // namespace nurbsd
+}  // namespace nurbsd::daemon

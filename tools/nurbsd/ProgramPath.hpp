@@ -8,7 +8,7 @@
 #include <string>
 #include <string_view>
 
-namespace nurbsd {
+namespace nurbsd::daemon {
 
 // A program as the daemon hands it to the executor: read once, by us, from a checked file.
 struct ProgramText {
@@ -37,4 +37,4 @@ class ProgramPath {
   std::filesystem::path directory_;  // real path
 };
 
-}  // namespace nurbsd
+}  // namespace nurbsd::daemon

@@ -1,10 +1,10 @@
 #include "tools/nurbsd/SetpointFollower.hpp"
 
-namespace nurbsd {
+namespace nurbsd::daemon {
 
-SetpointFollower::SetpointFollower(const kin::MachineKinematics& machine, std::size_t queue_capacity)
+SetpointFollower::SetpointFollower(const kinematics::MachineKinematics& machine, std::size_t queue_capacity)
     : kinematics_(*machine.kinematics), queue_(queue_capacity) {
-  q_ = kin::JointVector::Zero(kinematics_.joint_count());
+  q_ = kinematics::JointVector::Zero(kinematics_.joint_count());
   solved_ = q_;
   fixed_orientation_ = machine.tool_orientation.toRotationMatrix();
 }
@@ -20,7 +20,7 @@ MotionSetpoint SetpointFollower::refused() const {
   return refused_;
 }
 
-kin::IkResult SetpointFollower::refusal() const {
+kinematics::IkResult SetpointFollower::refusal() const {
   (void)phase_.load(std::memory_order_acquire);
   return refusal_;
 }
@@ -32,7 +32,7 @@ void SetpointFollower::update(const hal::CycleContext&, hal::JointIo& io) noexce
   if (job != following_job_) {
     // A new job (or a cancel): start from where the drives are commanded now.
     following_job_ = job;
-    for (int j = 0; j < n; ++j) q_[j] = kin::from_user_units(joints[std::size_t(j)], io.target[std::size_t(j)]);
+    for (int j = 0; j < n; ++j) q_[j] = kinematics::from_user_units(joints[std::size_t(j)], io.target[std::size_t(j)]);
   }
   MotionSetpoint sp;
   const Phase phase = phase_.load(std::memory_order_relaxed);
@@ -62,7 +62,7 @@ void SetpointFollower::update(const hal::CycleContext&, hal::JointIo& io) noexce
                                                            sp.orientation[3]).toRotationMatrix()
                                       : fixed_orientation_;
   for (int j = 0; j < sp.joint_count && j < n; ++j) solved_[j] = sp.joints[std::size_t(j)];
-  if (const kin::IkResult r = sp.joint_count == n ? kin::IkResult{} : kinematics_.inverse(pose_, q_, solved_); !r) {
+  if (const kinematics::IkResult r = sp.joint_count == n ? kinematics::IkResult{} : kinematics_.inverse(pose_, q_, solved_); !r) {
     refused_ = sp;
     refusal_ = r;
     phase_.store(Phase::failed, std::memory_order_release);
@@ -70,7 +70,7 @@ void SetpointFollower::update(const hal::CycleContext&, hal::JointIo& io) noexce
     return;
   }
   q_ = solved_;
-  for (int j = 0; j < n; ++j) io.target[std::size_t(j)] = kin::to_user_units(joints[std::size_t(j)], q_[j]);
+  for (int j = 0; j < n; ++j) io.target[std::size_t(j)] = kinematics::to_user_units(joints[std::size_t(j)], q_[j]);
   for (int k = 0; k < 3; ++k) program_[std::size_t(k)].store(sp.program[std::size_t(k)], std::memory_order_relaxed);
   s_.store(sp.s, std::memory_order_relaxed);
   v_.store(sp.v, std::memory_order_relaxed);
@@ -99,4 +99,4 @@ SetpointFollower::Report SetpointFollower::report() const {
   return r;
 }
 
-}  // namespace nurbsd
+}  // namespace nurbsd::daemon

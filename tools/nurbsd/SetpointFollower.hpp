@@ -14,14 +14,14 @@
 #include "kinematics/KinematicsFactory.hpp"
 #include "tools/nurbsd/MotionSetpoint.hpp"
 
-namespace nurbsd {
+namespace nurbsd::daemon {
 
 class SetpointFollower final : public hal::CycleCallback {
  public:
   enum class Phase { idle, waiting, following, ended, failed };
 
   // Keeps a reference to the machine's kinematics. queue_capacity: setpoints the planner may run ahead.
-  SetpointFollower(const kin::MachineKinematics& machine, std::size_t queue_capacity);
+  SetpointFollower(const kinematics::MachineKinematics& machine, std::size_t queue_capacity);
 
   hal::SpscQueue<MotionSetpoint>& queue() { return queue_; }
 
@@ -38,10 +38,10 @@ class SetpointFollower final : public hal::CycleCallback {
   std::uint64_t starved_cycles() const { return starved_.load(std::memory_order_relaxed); }
   // The setpoint the inverse kinematics refused (phase failed), and why.
   MotionSetpoint refused() const;
-  kin::IkResult refusal() const;
+  kinematics::IkResult refusal() const;
   struct Report {
     std::array<double, 3> program{};
-    std::array<double, kin::kMaxJoints> joints{};  // mm or deg: targets while enabled, else actual
+    std::array<double, kinematics::kMaxJoints> joints{};  // mm or deg: targets while enabled, else actual
     int joint_count = 0;
     double s = 0.0, v = 0.0;
     std::int32_t line = 0;
@@ -52,10 +52,10 @@ class SetpointFollower final : public hal::CycleCallback {
  private:
   void publish(const hal::JointIo& io);
 
-  const kin::Kinematics& kinematics_;
+  const kinematics::Kinematics& kinematics_;
   hal::SpscQueue<MotionSetpoint> queue_;
-  kin::JointVector q_;        // last commanded joints (rad / mm), the seed of the next inverse
-  kin::JointVector solved_;
+  kinematics::JointVector q_;        // last commanded joints (rad / mm), the seed of the next inverse
+  kinematics::JointVector solved_;
   Eigen::Isometry3d pose_ = Eigen::Isometry3d::Identity();
   Eigen::Matrix3d fixed_orientation_;  // the machine's, for setpoints without their own
   std::uint32_t following_job_ = 0;
@@ -65,13 +65,13 @@ class SetpointFollower final : public hal::CycleCallback {
   std::atomic<std::uint64_t> starved_{0};
 
   std::array<std::atomic<double>, 3> program_{};
-  std::array<std::atomic<double>, kin::kMaxJoints> joints_{};
+  std::array<std::atomic<double>, kinematics::kMaxJoints> joints_{};
   std::atomic<double> s_{0.0}, v_{0.0};
   std::atomic<std::int32_t> line_{0};
   std::atomic<bool> enabled_{false};
   // Written by the loop before phase_ becomes failed (release), read after (acquire).
   MotionSetpoint refused_;
-  kin::IkResult refusal_;
+  kinematics::IkResult refusal_;
 };
 
-}  // namespace nurbsd
+}  // namespace nurbsd::daemon

@@ -4,7 +4,7 @@
 
 #include <fmt/format.h>
 
-namespace nurbsd {
+namespace nurbsd::daemon {
 
 SimulatedDrives::SimulatedDrives(const hal::BusConfig& config, std::span<const double> joints)
     : segment_(hal::LoopbackSegment::create()), drives_end_(segment_->attach()), master_end_(segment_->attach()) {
@@ -29,4 +29,4 @@ SimulatedDrives::~SimulatedDrives() {
   if (thread_.joinable()) thread_.join();
 }
 
-}  // namespace nurbsd
+}  // namespace nurbsd::daemon

@@ -10,7 +10,7 @@
 #include "hal/LoopbackCanBus.hpp"
 #include "tools/nurbs-drive-sim/DriveSimulator.hpp"
 
-namespace nurbsd {
+namespace nurbsd::daemon {
 
 class SimulatedDrives {
  public:
@@ -33,4 +33,4 @@ class SimulatedDrives {
   std::jthread thread_;
 };
 
-}  // namespace nurbsd
+}  // namespace nurbsd::daemon

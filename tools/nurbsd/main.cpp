@@ -7,9 +7,9 @@
 
 namespace {
 
-std::unique_ptr<nurbsd::JobExecutor> make_motion_executor(const nurbsd::DaemonOptions& options, std::string& error) {
+std::unique_ptr<nurbsd::daemon::JobExecutor> make_motion_executor(const nurbsd::daemon::DaemonOptions& options, std::string& error) {
   try {
-    return std::make_unique<nurbsd::MotionJobExecutor>(options.machine_file, options.bus);
+    return std::make_unique<nurbsd::daemon::MotionJobExecutor>(options.machine_file, options.bus);
   } catch (const std::exception& e) {
     error = e.what();
     return nullptr;
@@ -18,4 +18,4 @@ std::unique_ptr<nurbsd::JobExecutor> make_motion_executor(const nurbsd::DaemonOp
 
 }  // namespace
 
-int main(int argc, char** argv) { return nurbsd::run_daemon(argc, argv, make_motion_executor); }
+int main(int argc, char** argv) { return nurbsd::daemon::run_daemon(argc, argv, make_motion_executor); }

@@ -1,0 +1,175 @@
+#include "planner/trajectory/PathPlanner.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "planner/limits/CurveSpeedLimit.hpp"
+#include "planner/limits/MoveSpeedLimits.hpp"
+
+namespace nurbsd::planner {
+
+namespace {
+
+LookaheadLimits lookahead_limits(const PathPlannerOptions& o) {
+  if (const std::string err = check_limits(o.limits); !err.empty()) throw std::invalid_argument(err);
+  if (!(o.plan_step_s > 0.0)) throw std::invalid_argument("plan step must be > 0 s");
+  return {o.limits.max_feed_mm_s, o.limits.max_accel_mm_s2, o.limits.max_jerk_mm_s3, o.min_window_segments};
+}
+
+}  // namespace
+
+PathPlanner::PathPlanner(PathSource& source, const PathPlannerOptions& options)
+    : source_(&source), options_(options), lookahead_(lookahead_limits(options)), splice_(options.limits) {
+  if (options.kinematics)
+    joints_.emplace(*options.kinematics, options.tool_orientation, JointSpeedLimitOptions{options.limits.max_accel_mm_s2});
+}
+
+void PathPlanner::plan_until(double t) {
+  while (!finished_ && published_until_ < t) {
+    if (standing()) break;
+    pull();
+    replan();
+    publish();
+    const bool at_rest = lookahead_.end_time() <= clock_;
+    if (dwell_s_ >= 0.0 && at_rest) {
+      resume_at_ = lookahead_.end_time() + dwell_s_;
+      dwell_s_ = -1.0;
+    }
+    // A stop the operator asked for is no end of the program.
+    if (source_done_ && !splice_.waiting() && at_rest && resume_at_ < 0.0 && !operator_stop()) {
+      finished_ = true;
+      break;
+    }
+    double next = clock_ + options_.plan_step_s;
+    if (resume_at_ >= 0.0 && next >= resume_at_) {
+      next = std::max(resume_at_, clock_);
+      resume_at_ = -1.0;
+    }
+    clock_ = next;
+  }
+}
+
+void PathPlanner::replan() {
+  bool ok = false;
+  try {
+    ok = lookahead_.plan(clock_);
+  } catch (const std::logic_error& e) {
+    // The lookahead leaves its last plan (which can stop within the known path) untouched when a
+    // re-plan fails; count it and go on with that plan, but never loop without end.
+    if (stats_.failed_replans == 0) stats_.first_failure = e.what();
+  }
+  if (ok) {
+    ++stats_.replans;
+    failed_in_a_row_ = 0;
+    return;
+  }
+  ++stats_.failed_replans;
+  if (++failed_in_a_row_ > max_failed_in_a_row)
+    throw std::runtime_error("lookahead: no plan in " + std::to_string(max_failed_in_a_row) +
+                             " re-plans in a row; first failure: " + stats_.first_failure);
+}
+
+void PathPlanner::pull() {
+  while (!source_done_ && dwell_s_ < 0.0 && resume_at_ < 0.0 && lookahead_.wants_segments(clock_)) {
+    std::optional<PathItem> item = source_->next();
+    if (!item) {
+      source_done_ = true;
+      flush_pending();
+      return;
+    }
+    add(*item);
+  }
+}
+
+void PathPlanner::add(PathItem& item) {
+  ++stats_.items;
+  if (!item.curve) {
+    flush_pending();
+    dwell_s_ = std::max(0.0, item.stop_s);
+    return;
+  }
+  splice_.add(item, spliced_);
+  append_spliced();
+}
+
+void PathPlanner::flush_pending() {
+  splice_.stop(spliced_);
+  append_spliced();
+}
+
+void PathPlanner::append_spliced() {
+  for (SplicedSegment& piece : spliced_) {
+    PlannedSegment& seg = piece.segment;
+    const ArcLengthTable& limits_table = piece.limits_table ? *piece.limits_table : *seg.table;
+    // A joint move's virtual line carries only the path limits that were mapped onto its joints; the
+    // robot then stands at its target, where the next move's joints start.
+    if (seg.joint_move && joints_) joints_->stand_at(seg.joint_move->target);
+    PathSegment limits{seg.length(), piece.feed_mm_s,
+                       seg.joint_move ? curve_speed_limits(limits_table, options_.limits)
+                                      : move_speed_limits(limits_table, seg.orientation.get(), seg.line, options_.limits,
+                                                          piece.max_orientation_speed_rad_s, joints_ ? &*joints_ : nullptr),
+                       piece.junction_v_max};
+    limits.limits.back().s_end = limits.length;  // the coarse table's length may differ in the last digits
+    seg.s_begin = s_next_;
+    seg.index = stats_.segments;
+    lookahead_.append(limits);
+    s_next_ += limits.length;
+    stats_.path_length_mm += limits.length;
+    ++stats_.segments;
+    segments_.push_back(std::move(seg));
+  }
+  spliced_.clear();
+  stats_.blends = splice_.blends();
+}
+
+void PathPlanner::publish() {
+  // Pieces that ended by the last publication went out then; no re-plan reaches behind `now`.
+  for (const PlannedPiece& p : lookahead_.pieces()) {
+    if (p.t_end() > clock_) break;
+    if (p.t_end() <= published_clock_ && published_clock_ >= 0.0) continue;
+    pieces_.push_back(p);
+    published_until_ = p.t_end();
+  }
+  published_clock_ = clock_;
+  lookahead_.release_before(std::min(clock_, keep_from_));
+}
+
+bool PathPlanner::operator_stop() const { return lookahead_.holding() || lookahead_.override_factor() == 0.0; }
+
+bool PathPlanner::standing() const { return operator_stop() && lookahead_.end_time() <= published_until_; }
+
+bool PathPlanner::hold(double now) { return republish(lookahead_.hold(now), now); }
+bool PathPlanner::resume(double now) { return republish(lookahead_.resume(now), now); }
+bool PathPlanner::set_override(double factor, double now) {
+  return republish(lookahead_.set_override(factor, now), now);
+}
+
+bool PathPlanner::abort(double now) {
+  const bool stopped = lookahead_.abort(now);
+  if (stopped) {
+    // The path beyond the stop is gone: nothing more is read or appended.
+    splice_.clear();
+    source_done_ = true;
+    dwell_s_ = resume_at_ = -1.0;
+  }
+  return republish(stopped, now);
+}
+
+bool PathPlanner::republish(bool replanned, double now) {
+  if (!replanned) return false;
+  // What ends by `now` was not touched by the re-plan; the rest goes out again from the lookahead.
+  while (!pieces_.empty() && pieces_.back().t_end() > now) pieces_.pop_back();
+  published_until_ = pieces_.empty() ? now : pieces_.back().t_end();
+  published_clock_ = now;
+  clock_ = std::max(clock_, now);
+  publish();
+  return true;
+}
+
+void PathPlanner::release(std::size_t n_segments, std::size_t m_pieces) {
+  for (; n_segments > 0 && !segments_.empty(); --n_segments) segments_.pop_front();
+  for (; m_pieces > 0 && !pieces_.empty(); --m_pieces) pieces_.pop_front();
+}
+
+}  // namespace nurbsd::planner

@@ -1,0 +1,23 @@
+# Unit tests of the daemon (tools/nurbsd) and of nurbsctl's job watch, in-process.
+add_executable(test_daemon_frame
+  JobStateMachineTest.cpp
+  ProgramPathTest.cpp
+  FeedOverrideTest.cpp
+  JobDaemonTest.cpp
+  JobWatchTest.cpp
+)
+target_link_libraries(test_daemon_frame PRIVATE nurbsd_scripted_executor nurbsctl_view GTest::gtest_main)
+gtest_discover_tests(test_daemon_frame PROPERTIES LABELS unit)
+
+# The motion pipeline in-process: gantry-xyz, simulated drives on the loopback bus, the real-time loop.
+add_executable(motion_executor_tests MotionExecutorTest.cpp)
+target_link_libraries(motion_executor_tests PRIVATE nurbsd_motion GTest::gtest_main)
+target_compile_definitions(motion_executor_tests PRIVATE NURBSD_GANTRY_TOML="${PROJECT_SOURCE_DIR}/machines/gantry-xyz.toml")
+gtest_discover_tests(motion_executor_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 30)
+
+# The KR6 in the daemon: LOAD's dry run refuses the joints' travel and the wrist singularity before
+# motion; the real-time follower solves each setpoint with the orientation it carries.
+add_executable(dry_run_joint_tests DryRunJointLimitsTest.cpp SetpointFollowerOrientationTest.cpp)
+target_link_libraries(dry_run_joint_tests PRIVATE nurbsd_motion GTest::gtest_main)
+target_compile_definitions(dry_run_joint_tests PRIVATE NURBSD_KR6_TOML="${PROJECT_SOURCE_DIR}/machines/kr6r900.toml")
+gtest_discover_tests(dry_run_joint_tests PROPERTIES LABELS unit)
