@@ -26,7 +26,14 @@ endif()
 target_sources(nurbsd_interp PRIVATE
   krl/KrlInterpreter.cpp
   krl/KrlLexer.cpp
+  krl/KrlMotionSyntax.cpp
+  krl/KrlNurbsBlock.cpp
   krl/KrlPathSource.cpp
+  krl/KrlSplineBlock.cpp
+  krl/KrlTargets.cpp
+  krl/KrlTokenCursor.cpp
+  krl/KrlValue.cpp
+  krl/KrlValueReader.cpp
   krl/KukaFrame.cpp
   krl/RobotPath.cpp
 )
