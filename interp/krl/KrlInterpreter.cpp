@@ -2,7 +2,6 @@
 
 #include <fmt/format.h>
 
-#include <algorithm>
 #include <cmath>
 #include <memory>
 #include <set>
@@ -83,12 +82,7 @@ bool KrlInterpreter::read_statement() {
   return false;
 }
 
-void KrlInterpreter::fail(int column, const std::string& message) const {
-  SourceLocation l = at_;
-  l.line = std::max(l.line, 1);
-  l.column = column;
-  throw ProgramError(l, message);
-}
+void KrlInterpreter::fail(int column, const std::string& message) const { KrlTokenCursor({}, at_).fail(column, message); }
 
 void KrlInterpreter::emit(RobotPayload payload, const SourceLocation& at, bool approximated) {
   RobotBlock b{std::move(payload), at, modal_};
