@@ -20,6 +20,8 @@ debian_packages=(
   time  # /usr/bin/time -v: peak memory in tools/bench
   qemu-system-x86 busybox-static cpio kmod
   python3 python3-venv python3-dev python3-matplotlib
+  libboost-dev nlohmann-json3-dev  # nurbsd-web: Boost.Beast HTTP server, JSON for the page's API
+  chromium chromium-driver  # nurbsd-web's browser tests (Selenium drives Debian's Chromium)
 )
 
 missing=()
@@ -35,7 +37,7 @@ fi
 
 # Python peers: Debian's interpreter, so that the venv matches the Debian C libraries.
 venv=$build/venv
-python_packages=(numpy==1.* python-can==4.* canopen==2.* geomdl==5.* ruckig==0.*)
+python_packages=(numpy==1.* python-can==4.* canopen==2.* geomdl==5.* ruckig==0.* selenium==4.*)
 if [ ! -x "$venv/bin/python" ]; then
   mkdir -p "$build"
   /usr/bin/python3 -m venv --system-site-packages "$venv"

@@ -1,0 +1,327 @@
+"""nurbsd-web in a real browser: Debian's headless Chromium, driven by Selenium, against the
+shipped `nurbsd --bus sim`. What the page shows is checked against what an independent DDS
+client (the Python Cyclone binding, nurbsd_dds.Client) sees the daemon do.
+
+Runs nurbsd-web with --insecure: DDS Security (issue #16) has no identity flags yet, and this test
+is about the pendant, on a loopback-only domain of its own.
+"""
+import argparse
+import http.client
+import json
+import os
+import shutil
+import signal
+import statistics
+import subprocess
+import sys
+import tempfile
+import time
+import unittest
+from pathlib import Path
+
+from selenium import webdriver
+from selenium.webdriver.chrome.service import Service
+from selenium.webdriver.common.by import By
+from selenium.webdriver.common.keys import Keys
+from selenium.webdriver.support.ui import Select, WebDriverWait
+
+sys.path.insert(0, str(Path(__file__).parent))
+import nurbsd_dds  # noqa: E402  (sets this process's discovery tag before any participant)
+
+ARGS = None
+MACHINE = "gantry-xyz"
+
+
+def parse_arguments():
+    parser = argparse.ArgumentParser()
+    parser.add_argument("--nurbsd", required=True)
+    parser.add_argument("--web", required=True)
+    parser.add_argument("--source", required=True, help="the repository")
+    parser.add_argument("--artifacts", required=True, help="where screenshots go")
+    parser.add_argument("--domain", type=int, required=True)
+    return parser.parse_known_args()
+
+
+def chromium():
+    options = webdriver.ChromeOptions()
+    options.binary_location = "/usr/bin/chromium"
+    profile = tempfile.mkdtemp(prefix="nurbsd-web-chromium-")
+    for flag in ("--headless", "--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",
+                 "--disable-background-networking", "--disable-component-update", "--disable-sync",
+                 "--disable-dev-shm-usage", "--window-size=1400,900", f"--user-data-dir={profile}"):
+        options.add_argument(flag)
+    driver = webdriver.Chrome(service=Service("/usr/bin/chromedriver"), options=options)
+    driver.profile = profile
+    return driver
+
+
+def close(driver):
+    driver.quit()
+    shutil.rmtree(driver.profile, ignore_errors=True)
+
+
+class Processes:
+    """nurbsd and nurbsd-web over one program directory, on the test's domain."""
+
+    def __init__(self, root):
+        self.root = Path(root)
+        self.programs = self.root / "programs"
+        self.programs.mkdir()
+        shutil.copy(Path(ARGS.source) / "machines/samples/sample-mix.ngc", self.programs)
+        (self.root / "secret.ngc").write_text("G1 Z-500\n")
+        self.machine_file = Path(ARGS.source) / "machines/gantry-xyz.toml"
+        self.daemon = None
+        self.start_daemon()
+        self.web_log = open(self.root / "web.log", "w+b")
+        self.web = subprocess.Popen(
+            [ARGS.web, "--port", "0", "--insecure", "--programs", str(self.programs), "--machine-file",
+             str(self.machine_file), "--domain", str(ARGS.domain)],
+            stdout=subprocess.PIPE, stderr=self.web_log)
+        line = self.web.stdout.readline().decode()
+        assert "serving http://" in line, f"nurbsd-web did not start: {line!r} {self.web_log_text()}"
+        self.url = line.split("serving ")[1].split()[0]
+        self.host, self.port = self.url[len("http://"):].rstrip("/").rsplit(":", 1)
+
+    def start_daemon(self):
+        log = open(self.root / "nurbsd.log", "ab")
+        self.daemon = subprocess.Popen(
+            [ARGS.nurbsd, "--machine", str(self.machine_file), "--bus", "sim", "--programs", str(self.programs),
+             "--domain", str(ARGS.domain)], stdout=log, stderr=subprocess.STDOUT)
+
+    def stop_daemon(self):
+        self.daemon.send_signal(signal.SIGTERM)
+        return self.daemon.wait(20)
+
+    def web_log_text(self):
+        self.web_log.flush()
+        return (self.root / "web.log").read_text(errors="replace")
+
+    def stop(self):
+        self.web.send_signal(signal.SIGTERM)
+        web_code = self.web.wait(20)
+        daemon_code = self.stop_daemon() if self.daemon.poll() is None else self.daemon.returncode
+        return web_code, daemon_code
+
+
+class WebPendantTest(unittest.TestCase):
+    @classmethod
+    def setUpClass(cls):
+        cls.tmp = tempfile.TemporaryDirectory(prefix="nurbsd-web-test-")
+        cls.run = Processes(cls.tmp.name)
+        cls.dds = nurbsd_dds.Client(ARGS.domain, name="web-test-observer")
+        cls.dds.wait_for([MACHINE], timeout=60)
+        cls.artifacts = Path(ARGS.artifacts)
+        cls.artifacts.mkdir(parents=True, exist_ok=True)
+
+    @classmethod
+    def tearDownClass(cls):
+        web_code, daemon_code = cls.run.stop()
+        cls.tmp.cleanup()
+        assert web_code == 0, f"nurbsd-web exit status {web_code}"
+        assert daemon_code == 0, f"nurbsd exit status {daemon_code}"
+
+    def setUp(self):
+        state = self.dds.wait_state(MACHINE, nurbsd_dds.ALL_STATES, timeout=30).state
+        if state in ("running", "paused"):
+            self.dds.request(MACHINE, "abort")
+            state = self.dds.wait_state(MACHINE, {"aborted", "done", "fault"}, timeout=30).state
+        if state != "idle":
+            self.assertTrue(self.dds.request(MACHINE, "reset").accepted)
+        self.dds.wait_state(MACHINE, {"idle"})
+        self.assertTrue(self.dds.request(MACHINE, "override", "1.0").accepted)
+
+    # -- helpers -----------------------------------------------------------------------------
+    def open_page(self):
+        driver = chromium()
+        self.addCleanup(close, driver)
+        driver.get(self.run.url)
+        wait = WebDriverWait(driver, 30, poll_frequency=0.05)
+        wait.until(lambda d: any(o.get_attribute("value") == MACHINE
+                                 for o in d.find_elements(By.CSS_SELECTOR, "#machine-select option")))
+        Select(driver.find_element(By.ID, "machine-select")).select_by_value(MACHINE)
+        return driver, wait
+
+    def text(self, driver, element_id):
+        return driver.find_element(By.ID, element_id).text
+
+    def current_line(self, driver):
+        lines = driver.find_elements(By.CSS_SELECTOR, "#program-text .ln.current")
+        return int(lines[0].get_attribute("data-line")) if lines else None
+
+    def dds_status(self):
+        self.dds.poll()
+        return self.dds.latest[MACHINE]
+
+    def wait_dds(self, predicate, what, timeout=20.0):
+        deadline = time.monotonic() + timeout
+        while time.monotonic() < deadline:
+            status = self.dds_status()
+            if predicate(status):
+                return status
+            time.sleep(0.02)
+        self.fail(f"daemon did not {what} within {timeout} s (state {self.dds_status().state})")
+
+    def click(self, driver, button):
+        driver.find_element(By.ID, f"btn-{button}").click()
+
+    def load_and_start(self, driver, wait):
+        wait.until(lambda d: "sample-mix.ngc" in [o.get_attribute("value") for o in
+                                                  d.find_elements(By.CSS_SELECTOR, "#program-select option")])
+        Select(driver.find_element(By.ID, "program-select")).select_by_value("sample-mix.ngc")
+        self.click(driver, "load")
+        self.wait_dds(lambda s: s.state == "loaded", "load the program")
+        wait.until(lambda d: self.text(d, "state") == "loaded")
+        # The dry run's toolpath arrives with the program text.
+        wait.until(lambda d: "mm planned" in self.text(d, "preview-info"))
+        wait.until(lambda d: len(d.find_elements(By.CSS_SELECTOR, "#program-text .ln")) == 22)
+        self.click(driver, "start")
+        self.wait_dds(lambda s: s.state == "running", "start")
+        # Slow the job so that a slow machine sees every step of the test while it runs.
+        slider = driver.find_element(By.ID, "override-slider")
+        slider.click()  # the middle: 100 %
+        for _ in range(14):
+            slider.send_keys(Keys.ARROW_LEFT)  # 5 % each
+        return slider
+
+    # -- tests -------------------------------------------------------------------------------
+    def test_job_from_the_browser(self):
+        driver, wait = self.open_page()
+        slider = self.load_and_start(driver, wait)
+        # The override slider moves the daemon's feed override (seen on DDS, not on the page).
+        self.wait_dds(lambda s: abs(s.feed_override - 0.30) < 1e-9, "follow the slider to 30 %")
+        wait.until(lambda d: self.text(d, "override-value") == "30")
+
+        # The position readout follows the machine.
+        wait.until(lambda d: self.text(d, "state") == "running")
+        first = [self.text(driver, f"pos-m{a}") for a in "xyz"]
+        wait.until(lambda d: [self.text(d, f"pos-m{a}") for a in "xyz"] != first)
+        program_x = self.text(driver, "pos-px")
+        self.assertNotEqual(program_x, "–", "program coordinates from the dry run's work offset")
+        # The highlight is on the daemon's line, and moves.
+        line = wait.until(lambda d: self.current_line(d))
+        self.assertGreater(line, 1)
+        wait.until(lambda d: (self.current_line(d) or 0) > line)
+        dds_line = self.dds_status().line
+        self.assertLessEqual(abs(dds_line - self.current_line(driver)), 1)
+        time.sleep(1.0)  # some path run, some feed plotted
+        driver.save_screenshot(str(self.artifacts / "web-pendant-running.png"))
+
+        # Status reaches the page at the rate it leaves the daemon, unpolled.
+        t0 = time.monotonic()
+        self.dds.poll()
+        dds_before = len(self.dds.status_log)
+        page_before = driver.execute_script("return window.nurbsdMetrics.events")
+        time.sleep(2.0)
+        self.dds.poll()
+        dds_rate = (len(self.dds.status_log) - dds_before) / (time.monotonic() - t0)
+        page_rate = (driver.execute_script("return window.nurbsdMetrics.events") - page_before) / 2.0
+        latencies = driver.execute_script("return window.nurbsdMetrics.latencies.slice(-50)")
+        print(f"status: daemon {dds_rate:.1f}/s on DDS, page {page_rate:.1f}/s; nurbsd-web to page latency "
+              f"p50 {statistics.median(latencies):.1f} ms, max {max(latencies):.1f} ms", file=sys.stderr)
+        self.assertGreater(page_rate, 0.8 * dds_rate)
+
+        # Pause and resume, then abort, each seen by the daemon.
+        self.click(driver, "pause")
+        self.wait_dds(lambda s: s.state == "paused", "pause")
+        wait.until(lambda d: self.text(d, "state") == "paused")
+        self.click(driver, "resume")
+        self.wait_dds(lambda s: s.state == "running", "resume")
+        self.click(driver, "abort")
+        self.wait_dds(lambda s: s.state == "aborted", "abort")
+        wait.until(lambda d: self.text(d, "state") == "aborted")
+
+    def test_two_browsers(self):
+        first, first_wait = self.open_page()
+        second, second_wait = self.open_page()
+        self.load_and_start(first, first_wait)
+        # The second browser sees the job the first one started, and both follow it.
+        for driver, wait in ((first, first_wait), (second, second_wait)):
+            wait.until(lambda d: self.text(d, "state") == "running")
+            wait.until(lambda d: self.current_line(d) is not None)
+        before = self.text(second, "pos-mx")
+        second_wait.until(lambda d: self.text(d, "pos-mx") != before)
+        time.sleep(1.0)
+        first.save_screenshot(str(self.artifacts / "web-pendant-browser-1.png"))
+        second.save_screenshot(str(self.artifacts / "web-pendant-browser-2.png"))
+        # A command from the second browser acts on the job the first started.
+        self.click(second, "pause")
+        self.wait_dds(lambda s: s.state == "paused", "pause from the second browser")
+        first_wait.until(lambda d: self.text(d, "state") == "paused")
+        self.click(first, "btn-estop".removeprefix("btn-"))
+        self.wait_dds(lambda s: s.state == "aborted", "stop from the big button")
+        second_wait.until(lambda d: self.text(d, "state") == "aborted")
+
+    def test_daemon_restart(self):
+        driver, wait = self.open_page()
+        wait.until(lambda d: self.text(d, "state") == "idle")
+        self.assertEqual(self.run.stop_daemon(), 0)
+        wait.until(lambda d: self.text(d, "state") == "no daemon")
+        self.run.start_daemon()
+        WebDriverWait(driver, 60, poll_frequency=0.05).until(lambda d: self.text(d, "state") == "idle")
+        self.dds.wait_for([MACHINE], timeout=60)
+        # Commands reach the new daemon.
+        Select(driver.find_element(By.ID, "program-select")).select_by_value("sample-mix.ngc")
+        self.click(driver, "load")
+        self.wait_dds(lambda s: s.state == "loaded", "load through the pendant after the restart", timeout=30)
+
+    def request(self, method, path, body=None, headers=None):
+        connection = http.client.HTTPConnection(self.run.host, int(self.run.port), timeout=30)
+        h = {"Host": f"{self.run.host}:{self.run.port}", "Content-Type": "application/json"}
+        h.update(headers or {})
+        connection.request(method, path, body=body, headers=h)
+        response = connection.getresponse()
+        data = response.read()
+        connection.close()
+        return response.status, json.loads(data) if data else {}
+
+    def command(self, body, headers=None):
+        return self.request("POST", "/api/command", body=body, headers=headers)
+
+    def test_bad_input_is_refused_with_the_reason(self):
+        cases = [
+            (self.command(json.dumps({"machine": MACHINE, "verb": "selfdestruct"})), 400, "unknown verb 'selfdestruct'"),
+            (self.command('{"machine": "gantry-xyz", "verb": '), 400, "malformed JSON"),
+            (self.command('[1, 2, 3]'), 400, "expected a JSON object"),
+            (self.command(json.dumps({"machine": MACHINE, "verb": 7})), 400, "'verb' must be a string"),
+            (self.command(json.dumps({"machine": MACHINE, "verb": "load", "argument": "x" * 5000})), 413,
+             "at most 4096"),
+            (self.command(json.dumps({"machine": MACHINE, "verb": "override", "argument": "y" * 2000})), 400,
+             "at most 1024"),
+            (self.command(json.dumps({"machine": MACHINE, "verb": "load", "argument": "../secret.ngc"})), 400,
+             ".."),
+            (self.command(json.dumps({"machine": MACHINE, "verb": "load", "argument": "/etc/passwd"})), 400,
+             "absolute"),
+            (self.request("GET", "/api/program?name=..%2Fsecret.ngc"), 400, ".."),
+            (self.request("GET", "/api/preview?name=%2Fetc%2Fpasswd"), 400, "absolute"),
+            (self.request("GET", "/api/program?name=%zz"), 400, "malformed query"),
+            (self.command(json.dumps({"machine": MACHINE, "verb": "override", "argument": "banana"})), 409, ""),
+            (self.command(json.dumps({"machine": "no-such-machine", "verb": "start"})), 503, "no nurbsd"),
+            (self.command(json.dumps({"machine": MACHINE, "verb": "start"}), {"Origin": "http://evil.example"}),
+             403, "origin"),
+            (self.command(json.dumps({"machine": MACHINE, "verb": "start"}), {"Content-Type": "text/plain"}),
+             415, "application/json"),
+            (self.command(json.dumps({"machine": MACHINE, "verb": "start"}), {"Host": "evil.example:80"}),
+             421, "not this pendant"),
+            (self.request("GET", "/../../etc/passwd"), 404, "no file"),
+            (self.request("GET", "/api/command"), 405, "POST only"),
+        ]
+        for (status, body), want_status, want_reason in cases:
+            with self.subTest(want_reason or want_status):
+                self.assertEqual(status, want_status, body)
+                reason = body.get("error", body.get("message", ""))
+                self.assertIn(want_reason.lower(), reason.lower(), body)
+        # The daemon refused the bad override itself, with its reason.
+        status, body = self.command(json.dumps({"machine": MACHINE, "verb": "override", "argument": "banana"}))
+        self.assertFalse(body["accepted"])
+        self.assertTrue(body["message"])
+        # Unharmed: the daemon is idle, answers, and took none of these.
+        self.assertEqual(self.dds_status().state, "idle")
+        self.assertTrue(self.dds.request(MACHINE, "load", "sample-mix.ngc").accepted)
+        status, body = self.command(json.dumps({"machine": MACHINE, "verb": "reset"}))
+        self.assertEqual((status, body["accepted"]), (200, True), body)
+        self.assertEqual(self.run.web.poll(), None, "nurbsd-web still runs")
+
+
+if __name__ == "__main__":
+    ARGS, rest = parse_arguments()
+    unittest.main(argv=[sys.argv[0], *rest], verbosity=2)

@@ -1,0 +1,70 @@
+#pragma once
+// nurbsd-web's DDS side, a client like nurbsctl: follows every machine's status on the domain
+// into the StatusHub (a machine silent for `silence` is published as "no daemon", so the page
+// shows a daemon restart and follows the new one), and relays the page's commands to a machine
+// through one DdsMachineClient per machine, each command answered by the daemon's own reply.
+#include <array>
+#include <atomic>
+#include <chrono>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <string>
+#include <thread>
+
+#include "hal/dds/DdsDomain.hpp"
+#include "hal/dds/DdsMachineClient.hpp"
+#include "hal/dds/DdsSamples.hpp"
+#include "tools/nurbsd-web/StatusHub.hpp"
+
+namespace nurbsd::web {
+
+struct RelayResult {
+  bool delivered = false;  // false: no daemon answered
+  bool accepted = false;
+  std::string message;
+};
+
+class DdsBridge {
+ public:
+  DdsBridge(const hal::DdsDomain& domain, StatusHub& hub, std::string client_name,
+            std::chrono::milliseconds silence = std::chrono::milliseconds(1500));
+  ~DdsBridge();
+  DdsBridge(const DdsBridge&) = delete;
+  DdsBridge& operator=(const DdsBridge&) = delete;
+
+  RelayResult relay(const std::string& machine, const std::string& verb, const std::string& argument,
+                    std::chrono::milliseconds timeout);
+  // The machine's newest status, when it is on the domain now.
+  std::optional<hal::StatusSample> status(const std::string& machine);
+
+ private:
+  struct Machine {
+    hal::StatusSample status;
+    std::chrono::steady_clock::time_point heard;
+    bool present = false;
+  };
+  struct Relay {
+    std::mutex mutex;  // one command at a time per machine, as from one nurbsctl
+    std::unique_ptr<hal::DdsMachineClient> client;
+  };
+
+  void follow_status();
+
+  const hal::DdsDomain& domain_;
+  StatusHub& hub_;
+  std::string client_name_;
+  std::chrono::milliseconds silence_;
+  std::mutex machines_mutex_;
+  std::map<std::string, Machine> machines_;
+  std::mutex relays_mutex_;
+  std::map<std::string, std::shared_ptr<Relay>> relays_;
+  std::atomic<bool> stop_{false};
+  std::thread follower_;
+};
+
+// The page's view of one status sample (and of a machine that went silent).
+std::string status_event(const hal::StatusSample& status, bool present);
+
+}  // namespace nurbsd::web
