@@ -69,7 +69,13 @@ class Processes:
         self.programs.mkdir()
         shutil.copy(Path(ARGS.source) / "machines/samples/sample-mix.ngc", self.programs)
         (self.root / "secret.ngc").write_text("G1 Z-500\n")
-        self.machine_file = Path(ARGS.source) / "machines/gantry-xyz.toml"
+        # The gantry as shipped, but for a heartbeat of 500 ms instead of 100: its drives are simulated
+        # by threads of the daemon, which starve for >150 ms while Chromium starts on a loaded 2-core
+        # machine, and a lost heartbeat (rightly) faults the machine; that is not what this test is about.
+        shipped = (Path(ARGS.source) / "machines/gantry-xyz.toml").read_text()
+        assert "heartbeat_ms = 100" in shipped
+        self.machine_file = self.root / "gantry-xyz.toml"
+        self.machine_file.write_text(shipped.replace("heartbeat_ms = 100", "heartbeat_ms = 500"))
         self.daemon = None
         self.start_daemon()
         self.web_log = open(self.root / "web.log", "w+b")
@@ -77,16 +83,20 @@ class Processes:
             [ARGS.web, "--port", "0", "--insecure", "--programs", str(self.programs), "--machine-file",
              str(self.machine_file), "--domain", str(ARGS.domain)],
             stdout=subprocess.PIPE, stderr=self.web_log)
-        line = self.web.stdout.readline().decode()
-        assert "serving http://" in line, f"nurbsd-web did not start: {line!r} {self.web_log_text()}"
+        line = ""
+        while "serving http://" not in line:  # its log goes to stdout too
+            line = self.web.stdout.readline().decode()
+            if not line:
+                self.stop()
+                raise AssertionError(f"nurbsd-web did not start: {self.web_log_text()}")
         self.url = line.split("serving ")[1].split()[0]
         self.host, self.port = self.url[len("http://"):].rstrip("/").rsplit(":", 1)
 
     def start_daemon(self):
-        log = open(self.root / "nurbsd.log", "ab")
-        self.daemon = subprocess.Popen(
-            [ARGS.nurbsd, "--machine", str(self.machine_file), "--bus", "sim", "--programs", str(self.programs),
-             "--domain", str(ARGS.domain)], stdout=log, stderr=subprocess.STDOUT)
+        with open(self.root / "nurbsd.log", "ab") as log:
+            self.daemon = subprocess.Popen(
+                [ARGS.nurbsd, "--machine", str(self.machine_file), "--bus", "sim", "--programs", str(self.programs),
+                 "--domain", str(ARGS.domain)], stdout=log, stderr=subprocess.STDOUT)
 
     def stop_daemon(self):
         self.daemon.send_signal(signal.SIGTERM)
@@ -99,6 +109,8 @@ class Processes:
     def stop(self):
         self.web.send_signal(signal.SIGTERM)
         web_code = self.web.wait(20)
+        self.web.stdout.close()
+        self.web_log.close()
         daemon_code = self.stop_daemon() if self.daemon.poll() is None else self.daemon.returncode
         return web_code, daemon_code
 
@@ -107,7 +119,7 @@ class WebPendantTest(unittest.TestCase):
     @classmethod
     def setUpClass(cls):
         cls.tmp = tempfile.TemporaryDirectory(prefix="nurbsd-web-test-")
-        cls.run = Processes(cls.tmp.name)
+        cls.procs = Processes(cls.tmp.name)
         cls.dds = nurbsd_dds.Client(ARGS.domain, name="web-test-observer")
         cls.dds.wait_for([MACHINE], timeout=60)
         cls.artifacts = Path(ARGS.artifacts)
@@ -115,7 +127,9 @@ class WebPendantTest(unittest.TestCase):
 
     @classmethod
     def tearDownClass(cls):
-        web_code, daemon_code = cls.run.stop()
+        web_code, daemon_code = cls.procs.stop()
+        for log in ("nurbsd.log", "web.log"):  # kept with the screenshots, for whoever reads a failure
+            shutil.copy(Path(cls.tmp.name) / log, cls.artifacts / log)
         cls.tmp.cleanup()
         assert web_code == 0, f"nurbsd-web exit status {web_code}"
         assert daemon_code == 0, f"nurbsd exit status {daemon_code}"
@@ -134,7 +148,7 @@ class WebPendantTest(unittest.TestCase):
     def open_page(self):
         driver = chromium()
         self.addCleanup(close, driver)
-        driver.get(self.run.url)
+        driver.get(self.procs.url)
         wait = WebDriverWait(driver, 30, poll_frequency=0.05)
         wait.until(lambda d: any(o.get_attribute("value") == MACHINE
                                  for o in d.find_elements(By.CSS_SELECTOR, "#machine-select option")))
@@ -254,9 +268,9 @@ class WebPendantTest(unittest.TestCase):
     def test_daemon_restart(self):
         driver, wait = self.open_page()
         wait.until(lambda d: self.text(d, "state") == "idle")
-        self.assertEqual(self.run.stop_daemon(), 0)
+        self.assertEqual(self.procs.stop_daemon(), 0)
         wait.until(lambda d: self.text(d, "state") == "no daemon")
-        self.run.start_daemon()
+        self.procs.start_daemon()
         WebDriverWait(driver, 60, poll_frequency=0.05).until(lambda d: self.text(d, "state") == "idle")
         self.dds.wait_for([MACHINE], timeout=60)
         # Commands reach the new daemon.
@@ -265,8 +279,8 @@ class WebPendantTest(unittest.TestCase):
         self.wait_dds(lambda s: s.state == "loaded", "load through the pendant after the restart", timeout=30)
 
     def request(self, method, path, body=None, headers=None):
-        connection = http.client.HTTPConnection(self.run.host, int(self.run.port), timeout=30)
-        h = {"Host": f"{self.run.host}:{self.run.port}", "Content-Type": "application/json"}
+        connection = http.client.HTTPConnection(self.procs.host, int(self.procs.port), timeout=30)
+        h = {"Host": f"{self.procs.host}:{self.procs.port}", "Content-Type": "application/json"}
         h.update(headers or {})
         connection.request(method, path, body=body, headers=h)
         response = connection.getresponse()
@@ -319,7 +333,7 @@ class WebPendantTest(unittest.TestCase):
         self.assertTrue(self.dds.request(MACHINE, "load", "sample-mix.ngc").accepted)
         status, body = self.command(json.dumps({"machine": MACHINE, "verb": "reset"}))
         self.assertEqual((status, body["accepted"]), (200, True), body)
-        self.assertEqual(self.run.web.poll(), None, "nurbsd-web still runs")
+        self.assertEqual(self.procs.web.poll(), None, "nurbsd-web still runs")
 
 
 if __name__ == "__main__":

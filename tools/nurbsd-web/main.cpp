@@ -89,7 +89,12 @@ int main(int argc, char** argv) {
     nurbsd::web::StatusHub hub;
     nurbsd::hal::DdsDomain dds(domain < 0 ? DDS_DOMAIN_DEFAULT : static_cast<dds_domainid_t>(domain));
     nurbsd::web::DdsBridge bridge(dds, hub, client_name());
-    nurbsd::web::PendantApi api({assets, programs, machine_file, token, {}, {}}, bridge);
+    nurbsd::web::PendantOptions options;
+    options.assets = assets;
+    options.programs = programs;
+    options.machine_file = machine_file;
+    options.token = token;
+    nurbsd::web::PendantApi api(options, bridge);
     nurbsd::web::HttpServer server(bind, static_cast<std::uint16_t>(port), api, hub);
     // The Host headers it answers to: a loopback pendant must not be reachable by DNS rebinding.
     const std::string host_name = bind.find(':') != std::string::npos ? "[" + bind + "]" : bind;

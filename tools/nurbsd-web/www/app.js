@@ -57,7 +57,9 @@ async function showProgram(name) {
     api(`/api/preview?name=${encodeURIComponent(name)}&machine=${encodeURIComponent(selected)}`)]);
   if (shownProgram !== name) return;
   if (text.ok) {
-    $('program-text').replaceChildren(...text.data.text.split('\n').map((line, i) => {
+    const lines = text.data.text.split('\n');
+    if (lines.length > 1 && lines[lines.length - 1] === '') lines.pop();  // the last line's newline
+    $('program-text').replaceChildren(...lines.map((line, i) => {
       const span = document.createElement('span');
       span.className = 'ln';
       span.dataset.line = String(i + 1);
