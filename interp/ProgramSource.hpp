@@ -12,7 +12,7 @@
 
 #include "interp/InterpreterSettings.hpp"
 #include "interp/ProgramCheck.hpp"
-#include "kinematics/KinematicsFactory.hpp"
+#include "kinematics/MachineKinematics.hpp"
 #include "planner/limits/MotionLimits.hpp"
 #include "planner/orientation/OrientationMode.hpp"
 #include "planner/trajectory/PathSource.hpp"

@@ -6,7 +6,6 @@ add_library(nurbsd_kinematics
   JointLimitCheck.cpp
   JointMotionEstimator.cpp
   JointRates.cpp
-  KinematicsFactory.cpp
   OpwGeometry.cpp
   OpwKinematics.cpp
   SerialChain.cpp
@@ -14,7 +13,7 @@ add_library(nurbsd_kinematics
 target_include_directories(nurbsd_kinematics PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(nurbsd_kinematics
   PUBLIC Eigen3::Eigen
-  PRIVATE tomlplusplus::tomlplusplus urdfdom::urdfdom_model)
+  PRIVATE urdfdom::urdfdom_model)
 
 # KUKA Status/Turn (KRL S and T) onto the OPW branches.
 target_sources(nurbsd_kinematics PRIVATE KukaStatusTurn.cpp)

@@ -20,7 +20,7 @@
 #include "hal/CanOpenIds.hpp"
 #include "hal/CspPdo.hpp"
 #include "hal/DriveMapping.hpp"
-#include "kinematics/KinematicsFactory.hpp"
+#include "tools/machine-file/MachineFile.hpp"
 #include "planner/trajectory/BlockInterpolator.hpp"
 #include "planner/geometry/ReferenceCurves.hpp"
 #include "planner/lookahead/SCurveProfile.hpp"
@@ -71,7 +71,7 @@ class FifoScope {
 };
 
 void run_machine(benchmark::State& state, const char* file, const Eigen::Vector3d& centre, double radius) {
-  const kinematics::MachineKinematics mk = kinematics::load_kinematics(machine(file));
+  const kinematics::MachineKinematics mk = machine::load_machine_kinematics(machine(file));
   const kinematics::Kinematics& k = *mk.kinematics;
   const planner::Nurbs curve = circle_at(centre, radius);
   const planner::ArcLengthTable table(curve);

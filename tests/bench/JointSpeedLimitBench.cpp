@@ -6,7 +6,7 @@
 
 #include <numbers>
 
-#include "kinematics/KinematicsFactory.hpp"
+#include "tools/machine-file/MachineFile.hpp"
 #include "planner/limits/CurveSpeedLimit.hpp"
 #include "planner/joints/JointSpeedLimit.hpp"
 #include "planner/geometry/Nurbs.hpp"
@@ -18,7 +18,7 @@ const Eigen::Vector3d kG54(500, 0, 250);
 const Eigen::Quaterniond kDown(Eigen::AngleAxisd(std::numbers::pi, Eigen::Vector3d::UnitY()));
 
 const kinematics::MachineKinematics& kr6() {
-  static const kinematics::MachineKinematics m = kinematics::load_kinematics(std::string(NURBSD_SOURCE_DIR) + "/machines/kr6r900.toml");
+  static const kinematics::MachineKinematics m = machine::load_machine_kinematics(std::string(NURBSD_SOURCE_DIR) + "/machines/kr6r900.toml");
   return m;
 }
 

@@ -18,7 +18,7 @@
 #include "interp/krl/KrlInterpreter.hpp"
 #include "interp/krl/KukaFrame.hpp"
 #include "interp/krl/RobotPath.hpp"
-#include "kinematics/KinematicsFactory.hpp"
+#include "tools/machine-file/MachineFile.hpp"
 #include "kinematics/KukaStatusTurn.hpp"
 #include "kinematics/OpwKinematics.hpp"
 #include "planner/limits/OrientationSpeedLimit.hpp"
@@ -109,7 +109,7 @@ struct Totals {
 };
 
 TEST(KrlOnKr6, EveryMotionPlannedPerCycleWithinItsLimits) {
-  const kinematics::MachineKinematics machine = kinematics::load_kinematics(std::string(NURBSD_SOURCE_DIR) + "/machines/kr6r900.toml");
+  const kinematics::MachineKinematics machine = machine::load_machine_kinematics(std::string(NURBSD_SOURCE_DIR) + "/machines/kr6r900.toml");
   const auto& robot = dynamic_cast<const kinematics::OpwKinematics&>(*machine.kinematics);
   const kinematics::KukaStatusTurn status_turn(robot);
   std::istringstream text(program());

@@ -21,7 +21,7 @@
 #include "interp/ProgramSource.hpp"
 #include "interp/krl/KukaFrame.hpp"
 #include "interp/krl/RobotPath.hpp"
-#include "kinematics/KinematicsFactory.hpp"
+#include "tools/machine-file/MachineFile.hpp"
 #include "kinematics/KukaStatusTurn.hpp"
 #include "kinematics/OpwKinematics.hpp"
 #include "planner/geometry/QuinticBezier.hpp"
@@ -42,7 +42,7 @@ std::string program() {
 }
 
 struct Robot {
-  kinematics::MachineKinematics machine = kinematics::load_kinematics(std::string(NURBSD_SOURCE_DIR) + "/machines/kr6r900.toml");
+  kinematics::MachineKinematics machine = machine::load_machine_kinematics(std::string(NURBSD_SOURCE_DIR) + "/machines/kr6r900.toml");
   planner::MotionLimits limits{1e-3, 0.01, 250.0, 1000.0, 20000.0, {}};  // machines/kr6r900.toml [path]
   InterpreterSettings settings;
   Eigen::Vector3d start{500, 0, 250};
@@ -328,7 +328,7 @@ TEST(KrlTrajectory, BadProgramsSayFileLineColumn) {
 }
 
 TEST(KrlTrajectory, KrlOnAGantryIsRefused) {
-  const kinematics::MachineKinematics gantry = kinematics::load_kinematics(std::string(NURBSD_SOURCE_DIR) + "/machines/gantry-xyz.toml");
+  const kinematics::MachineKinematics gantry = machine::load_machine_kinematics(std::string(NURBSD_SOURCE_DIR) + "/machines/gantry-xyz.toml");
   const InterpreterSettings settings;
   std::istringstream in("DEF t()\nEND\n");
   try {

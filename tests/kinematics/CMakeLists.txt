@@ -4,11 +4,10 @@ add_executable(test_kinematics
   JointLimitCheckTest.cpp
   JointMotionEstimatorTest.cpp
   JointRatesTest.cpp
-  KinematicsFactoryTest.cpp
   OpwKinematicsTest.cpp
   SerialChainTest.cpp
 )
-target_link_libraries(test_kinematics PRIVATE nurbsd_kinematics tomlplusplus::tomlplusplus GTest::gtest_main)
+target_link_libraries(test_kinematics PRIVATE nurbsd_kinematics nurbsd_machine_file GTest::gtest_main)
 target_compile_definitions(test_kinematics PRIVATE NURBSD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(test_kinematics PROPERTIES LABELS unit)
 

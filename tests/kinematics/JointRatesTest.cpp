@@ -4,7 +4,7 @@
 
 #include "KinematicsTestSupport.hpp"
 #include "kinematics/GantryXyz.hpp"
-#include "kinematics/KinematicsFactory.hpp"
+#include "tools/machine-file/MachineFile.hpp"
 
 namespace nurbsd::kinematics {
 namespace {
@@ -50,7 +50,7 @@ TEST(JointRates, AtTheWristSingularityTheRatesAreUnbounded) {
 }
 
 TEST(JointRates, GantryDualMotorsTurnTogether) {
-  const MachineKinematics gantry = load_kinematics(test::machine_path("gantry-xyz.toml"));
+  const MachineKinematics gantry = machine::load_machine_kinematics(test::machine_path("gantry-xyz.toml"));
   Twist v = Twist::Zero();
   v.head<3>() << 10, 20, -5;
   JointVector rates;

@@ -49,7 +49,7 @@ target_sources(planner_tests PRIVATE
 
 # Per-cycle poses of one robot motion mapped to the KR6's joints (planner over kinematics).
 add_executable(planner_robot_tests PoseInterpolatorKr6Test.cpp JointSpeedLimitTest.cpp)
-target_link_libraries(planner_robot_tests PRIVATE nurbsd_planner nurbsd_kinematics GTest::gtest_main)
+target_link_libraries(planner_robot_tests PRIVATE nurbsd_planner nurbsd_kinematics nurbsd_machine_file GTest::gtest_main)
 target_compile_definitions(planner_robot_tests PRIVATE NURBSD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(planner_robot_tests PROPERTIES LABELS unit)
 

@@ -10,7 +10,7 @@
 
 #include "ExpectThrowWith.hpp"
 #include "kinematics/GantryXyz.hpp"
-#include "kinematics/KinematicsFactory.hpp"
+#include "tools/machine-file/MachineFile.hpp"
 #include "planner/geometry/CircularArc.hpp"
 #include "planner/joints/JointSpeedLimit.hpp"
 #include "planner/geometry/Line.hpp"
@@ -31,7 +31,7 @@ kinematics::GantryXyz gantry() {
 }
 
 const kinematics::MachineKinematics& kr6() {
-  static const kinematics::MachineKinematics m = kinematics::load_kinematics(std::string(NURBSD_SOURCE_DIR) + "/machines/kr6r900.toml");
+  static const kinematics::MachineKinematics m = machine::load_machine_kinematics(std::string(NURBSD_SOURCE_DIR) + "/machines/kr6r900.toml");
   return m;
 }
 

@@ -7,7 +7,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "kinematics/KinematicsFactory.hpp"
+#include "tools/machine-file/MachineFile.hpp"
 #include "planner/geometry/InterpolatingSpline.hpp"
 #include "planner/geometry/Line.hpp"
 #include "planner/limits/OrientationSpeedLimit.hpp"
@@ -23,7 +23,7 @@ const Eigen::Vector3d kWork(500, 0, 250);  // the KR6 machine's G54
 const Eigen::Quaterniond kDown(Eigen::AngleAxisd(pi, Eigen::Vector3d::UnitY()));  // tool Z pointing down
 
 const kinematics::MachineKinematics& kr6() {
-  static const kinematics::MachineKinematics m = kinematics::load_kinematics(std::string(NURBSD_SOURCE_DIR) + "/machines/kr6r900.toml");
+  static const kinematics::MachineKinematics m = machine::load_machine_kinematics(std::string(NURBSD_SOURCE_DIR) + "/machines/kr6r900.toml");
   return m;
 }
 

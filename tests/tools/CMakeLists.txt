@@ -49,4 +49,10 @@ nurbs_plan_test(nurbs_plan_krl_tests unit NurbsPlanKrlTest.cpp)
 nurbs_plan_test(nurbs_plan_corpus_tests corpus NurbsPlanCorpusTest.cpp)
 # Dense CAM output (rounded 0.01 mm chords) fitted into curves, measured from nurbs-plan's CSV (issue #4).
 nurbs_plan_test(nurbs_plan_camfit_tests unit NurbsPlanCamFitTest.cpp)
+# A machine file's kinematics read into the typed models of kinematics/, and its errors.
+add_executable(machine_kinematics_tests MachineKinematicsTest.cpp)
+target_link_libraries(machine_kinematics_tests PRIVATE nurbsd_machine_file GTest::gtest_main)
+target_compile_definitions(machine_kinematics_tests PRIVATE NURBSD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(machine_kinematics_tests PROPERTIES LABELS unit)
+
 add_subdirectory(nurbsd)

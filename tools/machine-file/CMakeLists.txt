@@ -1,6 +1,7 @@
-# nurbsd_machine_file: reads machines/NAME.toml once and hands each section to its user.
-add_library(nurbsd_machine_file MachineFile.cpp)
+# nurbsd_machine_file: a machine file (machines/NAME.toml) parsed once into the typed description
+# every tool receives, and the one assembly of the motion pipeline from it (ProgramTrajectory).
+add_library(nurbsd_machine_file KinematicsReader.cpp MachineFile.cpp ProgramTrajectory.cpp)
 target_include_directories(nurbsd_machine_file PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR})
 target_link_libraries(nurbsd_machine_file
-  PUBLIC nurbsd_interp nurbsd_planner nurbsd_kinematics
-  PRIVATE tomlplusplus::tomlplusplus fmt::fmt)
+  PUBLIC nurbsd_interp nurbsd_planner nurbsd_kinematics nurbsd_hal tomlplusplus::tomlplusplus
+  PRIVATE fmt::fmt)

@@ -1,12 +1,15 @@
-#include "MachineFile.hpp"
+#include "tools/machine-file/MachineFile.hpp"
 
 #include <toml++/toml.h>
 
 #include <charconv>
+#include <fstream>
 #include <limits>
+#include <sstream>
 
 #include "kinematics/GantryXyz.hpp"
-#include "kinematics/MachineTableReader.hpp"
+#include "tools/machine-file/KinematicsReader.hpp"
+#include "tools/machine-file/MachineTableReader.hpp"
 
 namespace nurbsd::machine {
 
@@ -15,16 +18,16 @@ namespace {
 const toml::table& section(const std::filesystem::path& file, const toml::table& root, const std::string& key,
                            const std::string& expected) {
   const toml::table* t = root[key].as_table();
-  if (!t) kinematics::MachineTableReader(file, root, "").fail(key, "missing; expected a [" + key + "] table with " + expected);
+  if (!t) MachineTableReader(file, root, "").fail(key, "missing; expected a [" + key + "] table with " + expected);
   return *t;
 }
 
 void read_path(const std::filesystem::path& file, const toml::table& root, MachineFile& m) {
   const toml::table& cycle = section(file, root, "cycle", "hz");
-  m.cycle_hz = kinematics::MachineTableReader(file, cycle, "[cycle]").positive("hz", "the interpolation rate (Hz)");
+  m.cycle_hz = MachineTableReader(file, cycle, "[cycle]").positive("hz", "the interpolation rate (Hz)");
   m.limits.cycle_s = 1.0 / m.cycle_hz;
   const toml::table& path = section(file, root, "path", "tolerance_mm, max_feed_mm_s, max_accel_mm_s2, max_jerk_mm_s3");
-  const kinematics::MachineTableReader r(file, path, "[path]");
+  const MachineTableReader r(file, path, "[path]");
   m.limits.tolerance_mm = r.positive("tolerance_mm", "the chord tolerance (mm)");
   m.limits.max_feed_mm_s = r.positive("max_feed_mm_s", "the path speed limit (mm/s)");
   m.limits.max_accel_mm_s2 = r.positive("max_accel_mm_s2", "the path acceleration limit (mm/s^2)");
@@ -46,7 +49,7 @@ void read_path(const std::filesystem::path& file, const toml::table& root, Machi
 void read_work_offsets(const std::filesystem::path& file, const toml::table& root, MachineFile& m) {
   const toml::table* offsets = root["work_offsets"].as_table();
   if (!offsets) return;  // G54 at the machine origin; others refused by the interpreter
-  const kinematics::MachineTableReader r(file, *offsets, "[work_offsets]");
+  const MachineTableReader r(file, *offsets, "[work_offsets]");
   for (const auto& [key, value] : *offsets) {
     const std::string name(key.str());
     int code = 0;
@@ -60,7 +63,7 @@ void read_work_offsets(const std::filesystem::path& file, const toml::table& roo
 void read_tools(const std::filesystem::path& file, const toml::table& root, MachineFile& m) {
   const toml::table* tools = root["tools"].as_table();
   if (!tools) return;
-  const kinematics::MachineTableReader r(file, *tools, "[tools]");
+  const MachineTableReader r(file, *tools, "[tools]");
   for (const auto& [key, value] : *tools) {
     const std::string name(key.str());
     int number = 0;
@@ -70,7 +73,7 @@ void read_tools(const std::filesystem::path& file, const toml::table& root, Mach
     const toml::table* entry = value.as_table();
     if (!entry) r.fail(name, "expected { length_mm = ... }");
     m.interpreter.tool_lengths_mm[number] =
-        kinematics::MachineTableReader(file, *entry, "[tools]." + name).number("length_mm", "the tool length (mm)");
+        MachineTableReader(file, *entry, "[tools]." + name).number("length_mm", "the tool length (mm)");
   }
 }
 
@@ -93,7 +96,7 @@ void read_axis_limits(MachineFile& m) {
 void read_orientation_mode(const std::filesystem::path& file, const toml::table& root, MachineFile& m) {
   const toml::table* kin = root["kinematics"].as_table();
   if (!kin || !kin->contains("orientation_mode")) return;
-  const kinematics::MachineTableReader r(file, *kin, "[kinematics]");
+  const MachineTableReader r(file, *kin, "[kinematics]");
   const std::string expected = "\"fixed_orient\" or \"x_tangent_pose\"";
   const std::string mode = r.string("orientation_mode", expected);
   if (m.kind != "serial_6r") r.fail("orientation_mode", "only a robot (kind = \"serial_6r\") has a tool orientation");
@@ -102,21 +105,51 @@ void read_orientation_mode(const std::filesystem::path& file, const toml::table&
   else r.fail("orientation_mode", "expected " + expected + ", got \"" + mode + "\"");
 }
 
+// The one place a machine file is parsed; `source` names it in errors.
+toml::table parse(std::string_view text, const std::filesystem::path& source) {
+  try {
+    return toml::parse(text, source.string());
+  } catch (const toml::parse_error& e) {
+    throw MachineFileError(source.string() + ":" + std::to_string(e.source().begin.line) + ":" +
+                           std::to_string(e.source().begin.column) + ": " + std::string(e.description()));
+  }
+}
+
+std::string read_text(const std::filesystem::path& file) {
+  std::ifstream in(file);
+  if (!in) throw MachineFileError(file.string() + ": cannot open the machine file");
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+kinematics::MachineKinematics read_name_kind_kinematics(const std::filesystem::path& file, const toml::table& root,
+                                                        std::string& name, std::string& kind) {
+  const MachineTableReader top(file, root, "");
+  name = top.string("name", "the machine name (a string)");
+  kind = top.string("kind", "\"gantry_xyz\" or \"serial_6r\"");
+  kinematics::MachineKinematics k = read_kinematics(file, root, kind);
+  k.name = name;
+  return k;
+}
+
+// [bus] and [[drives]] are hal's sections: its reader checks them, as MachineFileErrors here.
+void read_bus(const std::filesystem::path& file, const toml::table& root, MachineFile& m) {
+  if (!root.contains("bus") && !root.contains("drives")) return;
+  try {
+    m.bus = hal::read_bus_config(root, file.string());
+  } catch (const std::runtime_error& e) {
+    throw MachineFileError(e.what());
+  }
+}
+
 }  // namespace
 
 MachineFile load_machine_file(const std::filesystem::path& file) {
+  const toml::table root = parse(read_text(file), file);
   MachineFile m;
   m.path = file;
-  toml::table root;
-  try {
-    root = toml::parse_file(file.string());
-  } catch (const toml::parse_error& e) {
-    throw MachineFileError(file.string() + ":" + std::to_string(e.source().begin.line) + ":" +
-                           std::to_string(e.source().begin.column) + ": " + std::string(e.description()));
-  }
-  m.kinematics = kinematics::load_kinematics(file);
-  m.name = m.kinematics.name;
-  m.kind = m.kinematics.kind;
+  m.kinematics = read_name_kind_kinematics(file, root, m.name, m.kind);
   read_path(file, root, m);
   read_work_offsets(file, root, m);
   read_tools(file, root, m);
@@ -124,7 +157,17 @@ MachineFile load_machine_file(const std::filesystem::path& file) {
   read_orientation_mode(file, root, m);
   if (const std::string err = planner::check_limits(m.limits); !err.empty())
     throw MachineFileError(file.string() + ": [path]: " + err);
+  read_bus(file, root, m);
   return m;
+}
+
+kinematics::MachineKinematics parse_machine_kinematics(std::string_view text, const std::filesystem::path& source) {
+  std::string name, kind;
+  return read_name_kind_kinematics(source, parse(text, source), name, kind);
+}
+
+kinematics::MachineKinematics load_machine_kinematics(const std::filesystem::path& file) {
+  return parse_machine_kinematics(read_text(file), file);
 }
 
 }  // namespace nurbsd::machine

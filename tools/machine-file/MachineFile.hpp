@@ -1,26 +1,30 @@
 #pragma once
-// A machine file (machines/NAME.toml) read once and handed out by section: the planner's limits
-// ([cycle], [path], and each axis's speed, acceleration and jerk from [[joints]]), the interpreter's
-// settings ([work_offsets], [tools], [path].start_mm) and the kinematics (kinematics factory).
+// A machine file (machines/NAME.toml), parsed once (toml++) into the one typed description every
+// part of nurbsd receives: the machine's name (also its DDS key) and kind, the planner's limits
+// ([cycle], [path], and each axis's speed, acceleration and jerk from [[joints]]), the
+// interpreter's settings ([work_offsets], [tools], [path].start_mm), the kinematics ([kinematics],
+// [[joints]]) and, where the file has them, the bus and its drives ([bus], [[drives]]).
 // Every error names the file, the line:column and key, and what was expected.
 
 #include <filesystem>
+#include <optional>
 #include <string>
+#include <string_view>
 
+#include "hal/BusConfig.hpp"
 #include "interp/InterpreterSettings.hpp"
-#include "kinematics/KinematicsFactory.hpp"
+#include "kinematics/MachineKinematics.hpp"
 #include "planner/blending/LineRunFitter.hpp"
 #include "planner/limits/MotionLimits.hpp"
 #include "planner/orientation/OrientationMode.hpp"
+#include "tools/machine-file/MachineFileError.hpp"
 
 namespace nurbsd::machine {
 
-using kinematics::MachineFileError;
-
 struct MachineFile {
   std::filesystem::path path;
-  std::string name;
-  std::string kind;
+  std::string name;  // the daemon's DDS key (it checks the characters)
+  std::string kind;  // "gantry_xyz" | "serial_6r"
   double cycle_hz = 1000.0;
   planner::MotionLimits limits;          // cycle from [cycle].hz, the rest from [path] and [[joints]]
   planner::LineRunFitterOptions fit;     // tolerance from [path].fit_tolerance_mm
@@ -28,9 +32,17 @@ struct MachineFile {
   kinematics::MachineKinematics kinematics;
   // A robot's tool orientation along G-code moves ([kinematics] orientation_mode).
   planner::OrientationMode orientation_mode = planner::OrientationMode::fixed_orient;
+  // [bus] and [[drives]] (the daemon needs them; offline planning does not): empty without them.
+  std::optional<hal::BusConfig> bus;
 };
 
 // Throws MachineFileError.
 MachineFile load_machine_file(const std::filesystem::path& file);
+
+// Only `name`, `kind`, [kinematics] and [[joints]], for files that describe a machine's kinematics
+// alone (machines/ur5.toml) and for tests; `source` names the text in errors and anchors the URDF.
+// Throw MachineFileError.
+kinematics::MachineKinematics load_machine_kinematics(const std::filesystem::path& file);
+kinematics::MachineKinematics parse_machine_kinematics(std::string_view text, const std::filesystem::path& source);
 
 }  // namespace nurbsd::machine

@@ -10,7 +10,7 @@
 #include <ostream>
 #include <string>
 
-#include "kinematics/KinematicsFactory.hpp"
+#include "kinematics/MachineKinematics.hpp"
 #include "planner/trajectory/PathInterpolator.hpp"
 
 namespace nurbsd::plan {

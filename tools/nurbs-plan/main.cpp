@@ -12,18 +12,13 @@
 #include <optional>
 
 #include "ChordErrorMeter.hpp"
-#include "MachineFile.hpp"
-#include "MachinePlannerOptions.hpp"
 #include "OperatorSchedule.hpp"
 #include "ProgressBar.hpp"
 #include "SetpointCsv.hpp"
-#include "interp/GcodeInterpreter.hpp"
 #include "interp/ProgramCheck.hpp"
-#include "interp/ProgramPathSource.hpp"
-#include "interp/ProgramSource.hpp"
-#include "planner/blending/LineRunFitter.hpp"
 #include "planner/trajectory/PathError.hpp"
-#include "planner/trajectory/Trajectory.hpp"
+#include "tools/machine-file/MachineFile.hpp"
+#include "tools/machine-file/ProgramTrajectory.hpp"
 
 namespace fs = std::filesystem;
 using namespace nurbsd;
@@ -75,9 +70,9 @@ void apply_overrides(const Arguments& a, machine::MachineFile& m) {
 }
 
 // The next setpoint; a path the machine cannot follow is reported at its program line.
-bool next_setpoint(planner::Trajectory& trajectory, const std::string& program, planner::PathSetpoint& sp) {
+bool next_setpoint(machine::ProgramTrajectory& motion, const std::string& program, planner::PathSetpoint& sp) {
   try {
-    return trajectory.next(sp);
+    return motion.next(sp);
   } catch (const planner::PathError& e) {
     throw interp::ProgramError(interp::SourceLocation{std::make_shared<const std::string>(program), e.line(), 1},
                                e.what());
@@ -87,13 +82,9 @@ bool next_setpoint(planner::Trajectory& trajectory, const std::string& program, 
 // Plans the whole program, writing rows to csv (if any). Throws interp::ProgramError.
 Summary plan(const Arguments& a, const machine::MachineFile& m, plan::OperatorSchedule& actions, std::ostream* csv) {
   std::ifstream in(a.program);
-  const Eigen::Vector3d start = interp::start_position(m.interpreter);
-  interp::ProgramSource source(in, a.program, {&m.interpreter, &m.kinematics, m.limits, {}}, start);
-  machine::set_tool_orientation(source, m);
-  planner::LineRunFitter fitter(source, m.fit);
-  planner::PathPlannerOptions options = machine::planner_options(m);
-  if (a.no_joint_limits) options.kinematics = nullptr;
-  planner::Trajectory trajectory(fitter, options, start);
+  machine::ProgramTrajectory motion(in, a.program, m, machine::ProgramTrajectory::machine_start(m),
+                                    {.joint_limits = !a.no_joint_limits});
+  planner::Trajectory& trajectory = motion.trajectory();
   std::vector<std::string> refused;
   std::optional<plan::SetpointCsv> rows;
   if (csv) rows.emplace(*csv, m.kinematics), rows->write_header();
@@ -110,7 +101,7 @@ Summary plan(const Arguments& a, const machine::MachineFile& m, plan::OperatorSc
       s.duration = trajectory.time();
       break;
     }
-    if (!next_setpoint(trajectory, a.program, sp)) break;
+    if (!next_setpoint(motion, a.program, sp)) break;
     ++s.cycles;
     if (rows) {
       try {
@@ -128,10 +119,10 @@ Summary plan(const Arguments& a, const machine::MachineFile& m, plan::OperatorSc
   progress.finish();
   for (const std::string& r : refused) std::cerr << "nurbs-plan: warning: " << r << '\n';
   if (!actions.done()) std::cerr << "nurbs-plan: warning: the program ended before some operator actions were due\n";
-  s.blocks = source.blocks();
-  s.moves = source.moves();
-  s.lines_fitted = fitter.stats().lines_fitted;
-  s.fitted_curves = fitter.stats().curves;
+  s.blocks = motion.source().blocks();
+  s.moves = motion.source().moves();
+  s.lines_fitted = motion.fitter().stats().lines_fitted;
+  s.fitted_curves = motion.fitter().stats().curves;
   s.length = trajectory.planner().stats().path_length_mm;
   s.chord_error = meter.max_error();
   if (const auto& st = trajectory.planner().stats(); st.failed_replans > 0)

@@ -11,21 +11,22 @@ add_library(nurbsd_daemon STATIC
   ProgramPath.cpp
 )
 target_include_directories(nurbsd_daemon PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(nurbsd_daemon PUBLIC nurbsd_dds spdlog::spdlog fmt::fmt PRIVATE tomlplusplus::tomlplusplus CLI11::CLI11)
+target_link_libraries(nurbsd_daemon PUBLIC nurbsd_dds nurbsd_machine_file spdlog::spdlog fmt::fmt PRIVATE CLI11::CLI11)
 
 # The motion pipeline behind a job: planning thread -> SPSC queue -> real-time loop -> CANopen.
 add_library(nurbsd_motion STATIC
+  DriveBus.cpp
   JobPlanner.cpp
   MotionJobExecutor.cpp
   ProgramDryRun.cpp
   SetpointFollower.cpp
-  SimulatedDrives.cpp
 )
 target_include_directories(nurbsd_motion PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(nurbsd_motion
-  PUBLIC nurbsd_daemon nurbsd_machine_file nurbsd_interp nurbsd_planner nurbsd_kinematics nurbsd_hal nurbsd_drive_sim
-  PRIVATE tomlplusplus::tomlplusplus fmt::fmt spdlog::spdlog)
+  PUBLIC nurbsd_daemon nurbsd_machine_file nurbsd_interp nurbsd_planner nurbsd_kinematics nurbsd_hal
+  PRIVATE fmt::fmt spdlog::spdlog)
 
+# The shipped daemon: SocketCAN only, no drive simulator (`--bus sim` is nurbsd-sim's, tools/nurbsd-sim).
 add_executable(nurbsd main.cpp)
 target_link_libraries(nurbsd PRIVATE nurbsd_motion)
 install(TARGETS nurbsd RUNTIME DESTINATION bin)

@@ -5,6 +5,7 @@
 #include <csignal>
 
 #include <CLI/CLI.hpp>
+#include <fmt/format.h>
 #include <spdlog/spdlog.h>
 
 #include "hal/dds/DdsCommandChannel.hpp"
@@ -67,22 +68,26 @@ int run_daemon(int argc, char** argv, const ExecutorFactory& make_executor) {
   std::signal(SIGINT, request_stop);
   try {
     options.bus = BusSpec::parse(bus);
-    options.machine = read_machine_name(options.machine_file);
+    options.machine = std::make_shared<const machine::MachineFile>(machine::load_machine_file(options.machine_file));
+    const std::string& name = options.machine->name;
+    if (const std::string problem = machine_name_problem(name); !problem.empty())
+      throw std::runtime_error(fmt::format("{}: key 'name': '{}' is not a machine name: expected {}",
+                                           options.machine_file.string(), name, problem));
     options.programs = programs;
     ProgramPath program_path(options.programs);
     const std::string program_directory = program_path.directory().string();
     hal::DdsDomain dds(domain < 0 ? DDS_DOMAIN_DEFAULT : static_cast<dds_domainid_t>(domain));
-    hal::DdsCommandChannel commands(dds, options.machine);
-    hal::DdsStatusPublisher status(dds, options.machine);
+    hal::DdsCommandChannel commands(dds, name);
+    hal::DdsStatusPublisher status(dds, name);
 
     std::string why;
     std::unique_ptr<JobExecutor> executor = make_executor(options, why);
     if (!executor) {
-      spdlog::critical("machine '{}': no job executor: {}", options.machine, why);
+      spdlog::critical("machine '{}': no job executor: {}", name, why);
       return 1;
     }
-    JobDaemon daemon(options.machine, std::move(program_path), *executor);
-    spdlog::info("machine '{}' ({}) on bus {}, programs in {}: ready", options.machine,
+    JobDaemon daemon(name, std::move(program_path), *executor);
+    spdlog::info("machine '{}' ({}) on bus {}, programs in {}: ready", name,
                  options.machine_file.string(), options.bus.to_string(), program_directory);
     int exit_status = 0;
     try {

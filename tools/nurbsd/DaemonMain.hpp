@@ -1,12 +1,14 @@
 #pragma once
-// The nurbsd process: command line, machine file, DDS loop, status at 25 Hz and on every
-// change, SIGTERM/SIGINT -> orderly stop. The executor comes from `make_executor`, so the
-// motion pipeline is plugged in by the program's main().
+// The nurbsd process: command line, machine file (parsed here, once, into the description every
+// part receives), DDS loop, status at 25 Hz and on every change, SIGTERM/SIGINT -> orderly stop.
+// The executor comes from `make_executor`, so the motion pipeline (and, in nurbsd-sim, simulated
+// drives) is plugged in by the program's main().
 #include <filesystem>
 #include <functional>
 #include <memory>
 #include <string>
 
+#include "tools/machine-file/MachineFile.hpp"
 #include "tools/nurbsd/BusSpec.hpp"
 #include "tools/nurbsd/JobExecutor.hpp"
 
@@ -14,7 +16,7 @@ namespace nurbsd::daemon {
 
 struct DaemonOptions {
   std::filesystem::path machine_file;
-  std::string machine;  // its `name`
+  std::shared_ptr<const machine::MachineFile> machine;  // its description; `name` is the DDS key
   BusSpec bus;
   std::filesystem::path programs;
 };

@@ -3,9 +3,6 @@
 #include <chrono>
 #include <stdexcept>
 
-#include <fmt/format.h>
-
-#include "tools/machine-file/MachinePlannerOptions.hpp"
 
 namespace nurbsd::daemon {
 
@@ -23,18 +20,13 @@ JobPlanner::JobPlanner(const ProgramText& program, const machine::MachineFile& m
                        std::function<void()> primed)
     : machine_(machine),
       text_(program.text),
-      source_(text_, program.name, {&machine.interpreter, &machine.kinematics, machine.limits, options.start_joints},
-              start_machine),
-      fitter_(source_, machine.fit),
-      planner_(fitter_, machine::planner_options(machine)),
-      interpolator_(machine.limits.cycle_s, start_machine),
+      motion_(text_, program.name, machine, {start_machine, options.start_joints}),
       queue_(queue),
       options_(options),
       primed_(std::move(primed)) {
-  machine::set_tool_orientation(source_, machine);
   if (options_.lead_cycles < 1 || options_.lead_cycles >= queue.capacity())
     throw std::invalid_argument("job planner: the lead must be shorter than the queue");
-  if (options_.feed_override != 1.0) planner_.set_override(options_.feed_override, 0.0);
+  if (options_.feed_override != 1.0) motion_.trajectory().set_override(options_.feed_override);
   thread_ = std::jthread([this](std::stop_token stop) { run(stop); });
 }
 
@@ -66,14 +58,14 @@ bool JobPlanner::complete() const {
 }
 
 void JobPlanner::apply(const Request& r) {
-  // The interpolator's time: everything up to it is queued and cannot change.
-  const double now = interpolator_.time();
+  // At the interpolator's time: everything up to it is queued and cannot change.
+  planner::Trajectory& trajectory = motion_.trajectory();
   bool ok = false;
   switch (r.action) {
-    case Action::hold: ok = planner_.hold(now); break;
-    case Action::resume: ok = planner_.resume(now); break;
-    case Action::abort: ok = planner_.abort(now); break;
-    case Action::set_override: ok = planner_.set_override(r.factor, now); break;
+    case Action::hold: ok = trajectory.hold(); break;
+    case Action::resume: ok = trajectory.resume(); break;
+    case Action::abort: ok = trajectory.abort(); break;
+    case Action::set_override: ok = trajectory.set_override(r.factor); break;
   }
   std::lock_guard lock(mutex_);
   answered_id_ = r.id;
@@ -82,14 +74,8 @@ void JobPlanner::apply(const Request& r) {
 
 bool JobPlanner::produce() {
   if (!unsent_) {
-    planner_.keep_from(interpolator_.time());
-    planner_.plan_until(interpolator_.time() + interpolator_.cycle());
-    const bool complete = planner_.finished() || planner_.standing();
     planner::PathSetpoint sp;
-    if (!interpolator_.step(planner_.segments(), planner_.pieces(), complete, sp))
-      throw std::logic_error(fmt::format("the planner did not reach t = {:.4f} s", interpolator_.time()));
-    planner_.release(interpolator_.segments_passed(), interpolator_.pieces_passed());
-    interpolator_.forget(interpolator_.segments_passed(), interpolator_.pieces_passed());
+    if (!motion_.next(sp)) throw std::logic_error("the job's motion ended before its last setpoint was queued");
     MotionSetpoint m;
     m.job = options_.job;
     for (int k = 0; k < 3; ++k) m.machine[std::size_t(k)] = sp.machine[k], m.program[std::size_t(k)] = sp.program[k];
@@ -111,7 +97,7 @@ bool JobPlanner::produce() {
       const Eigen::Vector3d p = k.forward(q).translation();
       for (int c = 0; c < 3; ++c) m.machine[std::size_t(c)] = p[c], m.program[std::size_t(c)] = p[c] - (sp.machine[c] - sp.program[c]);
     }
-    m.last = sp.last && planner_.finished();
+    m.last = sp.last;  // an operator stop's rest is no end (Trajectory::next)
     unsent_ = m;
   }
   if (!queue_.push(*unsent_)) return false;

@@ -1,9 +1,10 @@
 #pragma once
-// The planning side of one job, on its own thread: interpreter -> PathPlanner (lookahead) ->
-// PathInterpolator, run a fixed lead ahead of the real-time loop, whose setpoints go through the
-// follower's SPSC queue. Operator actions (feed hold, resume, abort, override) are posted by the
-// daemon thread and applied on the planning thread at the interpolator's time, so they act on the
-// path a lead (a few tens of ms) after the command. The producer of the queue is this thread only.
+// The planning side of one job, on its own thread: the machine's ProgramTrajectory (interpreter ->
+// lookahead -> interpolator, as nurbs-plan and the dry run run it), run a fixed lead ahead of the
+// real-time loop, whose setpoints go through the follower's SPSC queue. Operator actions (feed
+// hold, resume, abort, override) are posted by the daemon thread and applied on the planning thread
+// at the interpolator's time, so they act on the path a lead (a few tens of ms) after the command.
+// The producer of the queue is this thread only.
 #include <condition_variable>
 #include <cstdint>
 #include <functional>
@@ -15,11 +16,8 @@
 #include <thread>
 
 #include "hal/SpscQueue.hpp"
-#include "interp/ProgramSource.hpp"
-#include "planner/blending/LineRunFitter.hpp"
-#include "planner/trajectory/PathInterpolator.hpp"
-#include "planner/trajectory/PathPlanner.hpp"
 #include "tools/machine-file/MachineFile.hpp"
+#include "tools/machine-file/ProgramTrajectory.hpp"
 #include "tools/nurbsd/MotionSetpoint.hpp"
 #include "tools/nurbsd/ProgramPath.hpp"
 
@@ -65,10 +63,7 @@ class JobPlanner {
 
   const machine::MachineFile& machine_;
   std::istringstream text_;
-  interp::ProgramSource source_;
-  planner::LineRunFitter fitter_;  // runs of short lines as curves, between the program and the planner
-  planner::PathPlanner planner_;
-  planner::PathInterpolator interpolator_;
+  machine::ProgramTrajectory motion_;
   hal::SpscQueue<MotionSetpoint>& queue_;
   Options options_;
   std::function<void()> primed_;

@@ -7,9 +7,7 @@
 
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
-#include <toml++/toml.h>
 
-#include "hal/CanBusSpec.hpp"
 #include "hal/DriveStartup.hpp"
 #include "interp/ProgramPathSource.hpp"
 
@@ -21,22 +19,6 @@ namespace {
 // job's setpoints are those nurbs-plan computes for the program.
 constexpr double at_start_mm = 0.01;
 
-// The joints (mm or deg, [[joints]] order) of a machine position, for simulated drives at power-on.
-std::vector<double> joints_at(const machine::MachineFile& machine, const Eigen::Vector3d& position) {
-  const kinematics::Kinematics& k = *machine.kinematics.kinematics;
-  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
-  pose.linear() = machine.kinematics.tool_orientation.toRotationMatrix();
-  pose.translation() = position;
-  kinematics::JointVector q = kinematics::JointVector::Zero(k.joint_count());
-  if (const kinematics::IkResult r = k.inverse(pose, kinematics::JointVector::Zero(k.joint_count()), q); !r)
-    throw std::runtime_error(fmt::format("{}: the start position ({:.3f}, {:.3f}, {:.3f}) mm is out of reach: {}",
-                                         machine.path.string(), position.x(), position.y(), position.z(),
-                                         kinematics::describe(r, k)));
-  std::vector<double> out;
-  for (int j = 0; j < k.joint_count(); ++j) out.push_back(kinematics::to_user_units(k.joints()[std::size_t(j)], q[j]));
-  return out;
-}
-
 void check_joints_match(const machine::MachineFile& machine, const hal::BusConfig& bus) {
   const auto joints = machine.kinematics.kinematics->joints();
   bool same = joints.size() == bus.joints.size();
@@ -46,21 +28,28 @@ void check_joints_match(const machine::MachineFile& machine, const hal::BusConfi
                                          machine.path.string()));
 }
 
+// The daemon drives what [bus] and [[drives]] describe; offline planning needs neither.
+const hal::BusConfig& bus_of(const machine::MachineFile& machine) {
+  if (!machine.bus)
+    throw std::runtime_error(fmt::format("{}: no [bus] and [[drives]]: the daemon needs them to drive the machine",
+                                         machine.path.string()));
+  return *machine.bus;
+}
+
 }  // namespace
 
-MotionJobExecutor::MotionJobExecutor(const std::filesystem::path& machine_file, const BusSpec& bus, Options options)
-    : machine_(machine::load_machine_file(machine_file)),
-      bus_config_(hal::read_bus_config(toml::parse_file(machine_file.string()), machine_file.string())),
+MotionJobExecutor::MotionJobExecutor(std::shared_ptr<const machine::MachineFile> machine, const BusSpec& bus,
+                                     const DriveBusOpener& open_bus, Options options)
+    : machine_file_(std::move(machine)),
+      machine_(*machine_file_),
+      bus_config_(bus_of(machine_)),
       options_(options) {
   check_joints_match(machine_, bus_config_);
   const Eigen::Vector3d start = interp::start_position(machine_.interpreter);
   offset_mm_ = start - machine_.interpreter.start_mm;
-  if (bus.kind == BusSpec::Kind::sim) {
-    sim_ = std::make_unique<SimulatedDrives>(bus_config_, joints_at(machine_, start));
-    bus_ = sim_->master_end();
-  } else {
-    bus_ = hal::open_can_bus("socketcan:" + bus.interface).bus;
-  }
+  DriveBus opened = open_bus(machine_, bus);
+  drives_ = std::move(opened.drives);
+  bus_ = std::move(opened.bus);
   spdlog::info("bringing up {} drive(s) on {}", bus_config_.drives.size(), bus_->name());
   const std::vector<hal::CanFrame> heartbeats = hal::bring_up_drives(*bus_, bus_config_);
   master_ = std::make_unique<hal::CanOpenMaster>(*bus_, bus_config_);
@@ -237,6 +226,17 @@ void MotionJobExecutor::shutdown() {
   std::this_thread::sleep_for(std::chrono::milliseconds(std::lround(20 + 5000.0 / bus_config_.cycle_hz)));
   loop_->stop();
   spdlog::info("drives disabled, real-time loop stopped");
+}
+
+ExecutorFactory motion_executor_factory(DriveBusOpener open_bus) {
+  return [open_bus = std::move(open_bus)](const DaemonOptions& options, std::string& error) -> std::unique_ptr<JobExecutor> {
+    try {
+      return std::make_unique<MotionJobExecutor>(options.machine, options.bus, open_bus);
+    } catch (const std::exception& e) {
+      error = e.what();
+      return nullptr;
+    }
+  };
 }
 
 }  // namespace nurbsd::daemon

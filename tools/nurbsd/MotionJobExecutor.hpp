@@ -1,7 +1,8 @@
 #pragma once
-// The real job executor: the machine file's drives brought up over CANopen (SocketCAN, or simulated
-// drives on the in-process bus for `--bus sim`), the real-time loop running the CANopen master with
-// the SetpointFollower as its cycle callback, and one JobPlanner thread per started job feeding it.
+// The real job executor: the machine's drives brought up over CANopen on the bus its DriveBusOpener
+// opens (SocketCAN in nurbsd; simulated drives on an in-process bus in nurbsd-sim's `--bus sim`),
+// the real-time loop running the CANopen master with the SetpointFollower as its cycle callback, and
+// one JobPlanner thread per started job feeding it.
 //
 //   daemon thread ── load: dry run (interpreter, limits, kinematics) ── start: JobPlanner thread
 //   JobPlanner ── SpscQueue<MotionSetpoint> ──> RealtimeLoop: follower (IK) -> Cia402Master -> RPDOs
@@ -19,11 +20,12 @@
 #include "hal/RealtimeLoop.hpp"
 #include "tools/machine-file/MachineFile.hpp"
 #include "tools/nurbsd/BusSpec.hpp"
+#include "tools/nurbsd/DaemonMain.hpp"
+#include "tools/nurbsd/DriveBus.hpp"
 #include "tools/nurbsd/JobExecutor.hpp"
 #include "tools/nurbsd/JobPlanner.hpp"
 #include "tools/nurbsd/ProgramDryRun.hpp"
 #include "tools/nurbsd/SetpointFollower.hpp"
-#include "tools/nurbsd/SimulatedDrives.hpp"
 
 namespace nurbsd::daemon {
 
@@ -35,11 +37,13 @@ class MotionJobExecutor final : public JobExecutor {
     double lead_s = 0.04;                             // how far the planner runs ahead of the loop
   };
 
-  // Loads the machine file, opens the bus, brings up and enables the drives, starts the loop.
-  // Throws (std::runtime_error and kin) with what failed.
-  MotionJobExecutor(const std::filesystem::path& machine_file, const BusSpec& bus, Options options);
-  MotionJobExecutor(const std::filesystem::path& machine_file, const BusSpec& bus)
-      : MotionJobExecutor(machine_file, bus, Options{}) {}
+  // Opens the bus, brings up and enables the machine's drives, starts the loop. Throws
+  // std::runtime_error with what failed (a machine without [bus] and [[drives]] among them).
+  MotionJobExecutor(std::shared_ptr<const machine::MachineFile> machine, const BusSpec& bus,
+                    const DriveBusOpener& open_bus, Options options);
+  MotionJobExecutor(std::shared_ptr<const machine::MachineFile> machine, const BusSpec& bus,
+                    const DriveBusOpener& open_bus)
+      : MotionJobExecutor(std::move(machine), bus, open_bus, Options{}) {}
   ~MotionJobExecutor() override;
 
   ExecutorResult load(const ProgramText& program) override;
@@ -56,7 +60,6 @@ class MotionJobExecutor final : public JobExecutor {
   const machine::MachineFile& machine() const { return machine_; }
   hal::RealtimeLoop::Stats loop_stats() const { return loop_->stats(); }
   std::uint64_t starved_cycles() const { return follower_->starved_cycles(); }
-  SimulatedDrives* simulated_drives() { return sim_.get(); }
 
  private:
   struct Loaded {
@@ -73,10 +76,11 @@ class MotionJobExecutor final : public JobExecutor {
   ExecutorResult act(JobPlanner::Action action, double factor = 1.0);
   bool wait_enabled(std::chrono::milliseconds timeout) const;
 
-  machine::MachineFile machine_;
-  hal::BusConfig bus_config_;
+  std::shared_ptr<const machine::MachineFile> machine_file_;
+  const machine::MachineFile& machine_;
+  const hal::BusConfig& bus_config_;
   Options options_;
-  std::unique_ptr<SimulatedDrives> sim_;
+  std::shared_ptr<void> drives_;  // the bus's far end, if in-process: outlives the master
   std::shared_ptr<hal::CanBus> bus_;
   std::unique_ptr<hal::CanOpenMaster> master_;
   std::unique_ptr<SetpointFollower> follower_;
@@ -91,5 +95,8 @@ class MotionJobExecutor final : public JobExecutor {
   std::string fault_;
   bool shut_down_ = false;
 };
+
+// The daemon's executor factory for main(): a MotionJobExecutor on the buses `open_bus` opens.
+ExecutorFactory motion_executor_factory(DriveBusOpener open_bus);
 
 }  // namespace nurbsd::daemon

@@ -4,12 +4,9 @@
 
 #include <fmt/format.h>
 
-#include "interp/ProgramSource.hpp"
-#include "planner/blending/LineRunFitter.hpp"
-#include "planner/trajectory/PathError.hpp"
 #include "planner/joints/SetpointJoints.hpp"
-#include "planner/trajectory/Trajectory.hpp"
-#include "tools/machine-file/MachinePlannerOptions.hpp"
+#include "planner/trajectory/PathError.hpp"
+#include "tools/machine-file/ProgramTrajectory.hpp"
 
 namespace nurbsd::daemon {
 
@@ -26,19 +23,14 @@ DryRun dry_run(const ProgramText& program, const machine::MachineFile& machine, 
     }
   }
   std::istringstream text(program.text);
-  const planner::PathPlannerOptions options = machine::planner_options(machine);
   const kinematics::Kinematics& k = *machine.kinematics.kinematics;
   kinematics::JointVector q = kinematics::JointVector::Zero(k.joint_count()), solved = q;
   std::size_t blocks = 0, moves = 0;
   try {
-    interp::ProgramSource source(text, program.name, {&machine.interpreter, &machine.kinematics, machine.limits, start_joints},
-                                 start_machine);
-    machine::set_tool_orientation(source, machine);
-    planner::LineRunFitter fitter(source, machine.fit);  // as the job will run it
-    planner::Trajectory trajectory(fitter, options, start_machine);
+    machine::ProgramTrajectory motion(text, program.name, machine, {start_machine, start_joints});  // as the job runs it
     planner::PathSetpoint sp;
     bool seeded = false;
-    while (trajectory.next(sp)) {
+    while (motion.next(sp)) {
       ++result.cycles;
       // The first point is solved from the zero seed; then each from the last, as the loop does.
       const kinematics::IkResult r =
@@ -50,9 +42,9 @@ DryRun dry_run(const ProgramText& program, const machine::MachineFile& machine, 
       seeded = true;
       if (sp.last) result.duration_s = sp.t;
     }
-    result.length_mm = trajectory.planner().stats().path_length_mm;
-    blocks = source.blocks();
-    moves = source.moves();
+    result.length_mm = motion.trajectory().planner().stats().path_length_mm;
+    blocks = motion.source().blocks();
+    moves = motion.source().moves();
   } catch (const planner::PathError& e) {
     // Found while planning, before any setpoint of that move: the move's line.
     result.error = fmt::format("{}:{}:1: {}", program.name, e.line(), e.what());

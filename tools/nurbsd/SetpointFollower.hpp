@@ -11,7 +11,7 @@
 
 #include "hal/CycleInterface.hpp"
 #include "hal/SpscQueue.hpp"
-#include "kinematics/KinematicsFactory.hpp"
+#include "kinematics/MachineKinematics.hpp"
 #include "tools/nurbsd/MotionSetpoint.hpp"
 
 namespace nurbsd::daemon {

@@ -1,21 +1,10 @@
 // nurbsd as shipped: the daemon frame with the motion pipeline (interpreter -> lookahead ->
-// interpolator -> kinematics -> CANopen) as its job executor.
-#include <spdlog/spdlog.h>
-
+// interpolator -> kinematics -> CANopen) as its job executor, on SocketCAN. It links no drive
+// simulator: `--bus sim` is nurbsd-sim's (tools/nurbsd-sim).
 #include "tools/nurbsd/DaemonMain.hpp"
 #include "tools/nurbsd/MotionJobExecutor.hpp"
 
-namespace {
-
-std::unique_ptr<nurbsd::daemon::JobExecutor> make_motion_executor(const nurbsd::daemon::DaemonOptions& options, std::string& error) {
-  try {
-    return std::make_unique<nurbsd::daemon::MotionJobExecutor>(options.machine_file, options.bus);
-  } catch (const std::exception& e) {
-    error = e.what();
-    return nullptr;
-  }
+int main(int argc, char** argv) {
+  using namespace nurbsd::daemon;
+  return run_daemon(argc, argv, motion_executor_factory(open_socketcan_bus));
 }
-
-}  // namespace
-
-int main(int argc, char** argv) { return nurbsd::daemon::run_daemon(argc, argv, make_motion_executor); }

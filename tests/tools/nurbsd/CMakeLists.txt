@@ -11,7 +11,7 @@ gtest_discover_tests(test_daemon_frame PROPERTIES LABELS unit)
 
 # The motion pipeline in-process: gantry-xyz, simulated drives on the loopback bus, the real-time loop.
 add_executable(motion_executor_tests MotionExecutorTest.cpp)
-target_link_libraries(motion_executor_tests PRIVATE nurbsd_motion GTest::gtest_main)
+target_link_libraries(motion_executor_tests PRIVATE nurbsd_simulated_drives GTest::gtest_main)
 target_compile_definitions(motion_executor_tests PRIVATE NURBSD_GANTRY_TOML="${PROJECT_SOURCE_DIR}/machines/gantry-xyz.toml")
 gtest_discover_tests(motion_executor_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 30)
 

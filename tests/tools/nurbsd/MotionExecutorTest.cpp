@@ -1,5 +1,5 @@
 // MotionJobExecutor in-process: the gantry machine file, simulated drives on the loopback bus, the
-// real-time loop and the planning thread, as `nurbsd --bus sim` runs them.
+// real-time loop and the planning thread, as `nurbsd-sim --bus sim` runs them.
 #include "tools/nurbsd/MotionJobExecutor.hpp"
 
 #include <gtest/gtest.h>
@@ -8,12 +8,15 @@
 #include <cmath>
 #include <thread>
 
+#include "tools/nurbsd-sim/SimulatedDrives.hpp"
+
 namespace {
 
 using namespace std::chrono_literals;
 using nurbsd::daemon::ExecutorSnapshot;
 using nurbsd::daemon::MotionJobExecutor;
 using nurbsd::daemon::ProgramText;
+using nurbsd::daemon::SimulatedDrives;
 
 // The gantry's G54 = (300, 300, -75) mm; Y2 = 600 - Y and Z = -z (sign -1 in the machine file).
 std::array<double, 4> gantry_joints(double x, double y, double z) {
@@ -25,11 +28,19 @@ ProgramText program(std::string name, std::string text) { return {std::move(name
 class MotionExecutor : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    executor_ = new MotionJobExecutor(NURBSD_GANTRY_TOML, nurbsd::daemon::BusSpec::parse("sim"));
+    const auto machine =
+        std::make_shared<const nurbsd::machine::MachineFile>(nurbsd::machine::load_machine_file(NURBSD_GANTRY_TOML));
+    // nurbsd-sim's bus, keeping hold of the drives so that a test can attach a peer to their bus.
+    const auto open = [](const nurbsd::machine::MachineFile& m, const nurbsd::daemon::BusSpec&) {
+      drives_ = std::make_shared<SimulatedDrives>(*m.bus, nurbsd::daemon::power_on_joints(m));
+      return nurbsd::daemon::DriveBus{drives_->master_end(), drives_};
+    };
+    executor_ = new MotionJobExecutor(machine, nurbsd::daemon::BusSpec::parse("sim"), open);
   }
   static void TearDownTestSuite() {
     delete executor_;
     executor_ = nullptr;
+    drives_.reset();
   }
   void SetUp() override {
     // Each test starts from a clean, enabled machine, wherever the last one left it.
@@ -61,9 +72,11 @@ class MotionExecutor : public ::testing::Test {
   }
 
   static MotionJobExecutor* executor_;
+  static std::shared_ptr<SimulatedDrives> drives_;
 };
 
 MotionJobExecutor* MotionExecutor::executor_ = nullptr;
+std::shared_ptr<SimulatedDrives> MotionExecutor::drives_;
 
 const char* const square = "G21 G90 G17 G54 G64\nG1 X20 Y0 F3000\nG3 X40 Y20 I0 J20\nG1 Y40\nG1 X20\nM2\n";
 
@@ -142,7 +155,7 @@ TEST_F(MotionExecutor, ADriveFaultMidJobEndsInFaultWithTheErrorAndResetRecovers)
   ASSERT_TRUE(executor_->start().ok);
   poll_until([](const ExecutorSnapshot& x) { return x.progress > 0.3; });
   // An independent node writes the drive's fault-injection object 0x2002 (EMCY code) over SDO.
-  auto peer = executor_->simulated_drives()->attach();
+  auto peer = drives_->attach();
   nurbsd::hal::CanFrame sdo;
   sdo.id = 0x600 + 2;
   sdo.dlc = 8;

@@ -14,7 +14,7 @@ using nurbsd::daemon::MotionSetpoint;
 using nurbsd::daemon::SetpointFollower;
 
 struct Kr6Follower : ::testing::Test {
-  const nurbsd::kinematics::MachineKinematics machine = nurbsd::kinematics::load_kinematics(NURBSD_KR6_TOML);
+  const nurbsd::kinematics::MachineKinematics machine = nurbsd::machine::load_machine_kinematics(NURBSD_KR6_TOML);
   SetpointFollower follower{machine, 16};
   std::array<double, 6> actual{}, target{};
   nurbsd::hal::JointIo io{actual, target, true, false};

@@ -1,4 +1,4 @@
-#include "tools/nurbsd/SimulatedDrives.hpp"
+#include "tools/nurbsd-sim/SimulatedDrives.hpp"
 
 #include <stdexcept>
 

@@ -1,14 +1,24 @@
-#include "kinematics/KinematicsFactory.hpp"
+#include "tools/machine-file/KinematicsReader.hpp"
 
-#include <fstream>
-#include <sstream>
+#include <cmath>
 
 #include "kinematics/DampedLeastSquaresIk.hpp"
 #include "kinematics/GantryXyz.hpp"
-#include "kinematics/MachineTableReader.hpp"
 #include "kinematics/OpwKinematics.hpp"
+#include "kinematics/SerialChain.hpp"
+#include "tools/machine-file/MachineTableReader.hpp"
 
-namespace nurbsd::kinematics {
+namespace nurbsd::machine {
+
+using kinematics::DampedLeastSquaresIk;
+using kinematics::GantryMotor;
+using kinematics::GantryXyz;
+using kinematics::JointLimit;
+using kinematics::JointType;
+using kinematics::Kinematics;
+using kinematics::OpwKinematics;
+using kinematics::SerialChain;
+
 namespace {
 
 constexpr double kRadPerDeg = M_PI / 180.0;
@@ -136,36 +146,18 @@ std::unique_ptr<Kinematics> make_serial(const std::filesystem::path& file, const
 
 }  // namespace
 
-MachineKinematics parse_kinematics(std::string_view toml_text, const std::filesystem::path& source) {
-  toml::table root;
-  try {
-    root = toml::parse(toml_text, source.string());
-  } catch (const toml::parse_error& e) {
-    std::ostringstream msg;
-    msg << source.string() << ':' << e.source().begin.line << ':' << e.source().begin.column << ": "
-        << e.description();
-    throw MachineFileError(msg.str());
-  }
-  MachineTableReader top(source, root, "");
-  MachineKinematics machine;
-  machine.name = top.string("name", "the machine name (a string)");
-  machine.kind = top.string("kind", "\"gantry_xyz\" or \"serial_6r\"");
-  if (machine.kind == "gantry_xyz") {
-    machine.kinematics = make_gantry(source, root);
-  } else if (machine.kind == "serial_6r") {
-    machine.kinematics = make_serial(source, root, machine.tool_orientation);
+kinematics::MachineKinematics read_kinematics(const std::filesystem::path& file, const toml::table& root,
+                                              const std::string& kind) {
+  kinematics::MachineKinematics machine;
+  machine.kind = kind;
+  if (kind == "gantry_xyz") {
+    machine.kinematics = make_gantry(file, root);
+  } else if (kind == "serial_6r") {
+    machine.kinematics = make_serial(file, root, machine.tool_orientation);
   } else {
-    top.fail("kind", "expected \"gantry_xyz\" or \"serial_6r\", got \"" + machine.kind + "\"");
+    MachineTableReader(file, root, "").fail("kind", "expected \"gantry_xyz\" or \"serial_6r\", got \"" + kind + "\"");
   }
   return machine;
 }
 
-MachineKinematics load_kinematics(const std::filesystem::path& machine_file) {
-  std::ifstream in(machine_file);
-  if (!in) throw MachineFileError(machine_file.string() + ": cannot open the machine file");
-  std::stringstream text;
-  text << in.rdbuf();
-  return parse_kinematics(text.str(), machine_file);
-}
-
-}  // namespace nurbsd::kinematics
+}  // namespace nurbsd::machine

@@ -1,6 +1,6 @@
 #pragma once
 // Typed reads of one table of a machine file (toml++), every complaint naming the file, the
-// line:column, the table and the key, and what was expected. Private to the kinematics factory.
+// line:column, the table and the key, and what was expected.
 #include <toml++/toml.h>
 
 #include <Eigen/Core>
@@ -9,9 +9,9 @@
 #include <sstream>
 #include <string>
 
-#include "kinematics/KinematicsFactory.hpp"
+#include "tools/machine-file/MachineFileError.hpp"
 
-namespace nurbsd::kinematics {
+namespace nurbsd::machine {
 
 class MachineTableReader {
  public:
@@ -71,4 +71,4 @@ class MachineTableReader {
   std::string where_;
 };
 
-}  // namespace nurbsd::kinematics
+}  // namespace nurbsd::machine

@@ -1,18 +1,25 @@
-#include "kinematics/KinematicsFactory.hpp"
-
+// A machine file's kinematics (tools/machine-file/KinematicsReader): the shipped machines, and
+// every error naming the file, the key and what was expected.
 #include <gtest/gtest.h>
 
 #include <toml++/toml.h>
 
-#include "KinematicsTestSupport.hpp"
 #include "kinematics/DampedLeastSquaresIk.hpp"
 #include "kinematics/GantryXyz.hpp"
 #include "kinematics/OpwKinematics.hpp"
+#include "tests/kinematics/KinematicsTestSupport.hpp"
+#include "tools/machine-file/MachineFile.hpp"
 
 namespace nurbsd::kinematics {
 namespace {
 
+using machine::MachineFileError;
 using test::machine_path;
+
+MachineKinematics load_kinematics(const std::string& file) { return machine::load_machine_kinematics(file); }
+MachineKinematics parse_kinematics(const std::string& text, const std::string& source) {
+  return machine::parse_machine_kinematics(text, source);
+}
 
 Eigen::Vector3d g54_of(const std::string& file) {
   const toml::table t = toml::parse_file(machine_path(file));
@@ -20,7 +27,7 @@ Eigen::Vector3d g54_of(const std::string& file) {
   return {*g[0].value<double>(), *g[1].value<double>(), *g[2].value<double>()};
 }
 
-TEST(KinematicsFactory, LoadsTheShippedMachines) {
+TEST(MachineKinematics, LoadsTheShippedMachines) {
   const MachineKinematics kr6 = load_kinematics(machine_path("kr6r900.toml"));
   EXPECT_EQ(kr6.name, "kr6r900");
   ASSERT_NE(dynamic_cast<const OpwKinematics*>(kr6.kinematics.get()), nullptr);
@@ -38,7 +45,7 @@ TEST(KinematicsFactory, LoadsTheShippedMachines) {
 }
 
 // X, Y -250..+250 and Z -50..+50 mm in G54 coordinates fit the gantry's travel.
-TEST(KinematicsFactory, GantryWorkVolumeFitsTheTravel) {
+TEST(MachineKinematics, GantryWorkVolumeFitsTheTravel) {
   const MachineKinematics gantry = load_kinematics(machine_path("gantry-xyz.toml"));
   const Eigen::Vector3d g54 = g54_of("gantry-xyz.toml");
   for (const double x : {-250.0, 250.0})
@@ -55,7 +62,7 @@ TEST(KinematicsFactory, GantryWorkVolumeFitsTheTravel) {
 
 // A program within 150 mm of the KR6's G54 in X and Y and 100 mm in Z, tool pointing down, is
 // reachable: a serpentine over the box, each point seeded by the last, never fails.
-TEST(KinematicsFactory, Kr6WorkBoxIsReachableWithTheToolDown) {
+TEST(MachineKinematics, Kr6WorkBoxIsReachableWithTheToolDown) {
   const MachineKinematics kr6 = load_kinematics(machine_path("kr6r900.toml"));
   const Eigen::Vector3d g54 = g54_of("kr6r900.toml");
   EXPECT_TRUE((kr6.tool_orientation * Eigen::Vector3d::UnitZ()).isApprox(-Eigen::Vector3d::UnitZ()));
@@ -133,7 +140,7 @@ void expect_has(const std::string& message, const std::string& needle) {
   EXPECT_NE(message.find(needle), std::string::npos) << "message: " << message << "\nwanted: " << needle;
 }
 
-TEST(KinematicsFactory, ErrorsNameTheFileAndTheKey) {
+TEST(MachineKinematics, ErrorsNameTheFileAndTheKey) {
   EXPECT_EQ(error_of(gantry("Z", "max_accel = 100")), "no error");
   expect_has(error_of(gantry("Z", "")), "test-machine.toml:");
   expect_has(error_of(gantry("Z", "")), "[[joints]][2].max_accel: missing; expected the acceleration limit (mm/s^2)");
@@ -165,7 +172,7 @@ TEST(KinematicsFactory, ErrorsNameTheFileAndTheKey) {
 
 // A tool 100 mm out along the flange's z (forward at q = 0) and 30 mm off it along the flange's x
 // (down at q = 0), turned 90 deg about z.
-TEST(KinematicsFactory, ToolFrameIsAppendedToTheFlange) {
+TEST(MachineKinematics, ToolFrameIsAppendedToTheFlange) {
   const MachineKinematics m =
       parse_kinematics(kr6_with(kKr6Kinematics + "\ntool_xyz_mm = [30, 0, 100]\ntool_rpy_deg = [0, 0, 90]",
                                 "name = \"joint_a1\"\nmax_accel = 1000"),
@@ -181,7 +188,7 @@ TEST(KinematicsFactory, ToolFrameIsAppendedToTheFlange) {
   EXPECT_LT((got - q).cwiseAbs().maxCoeff(), 1e-9);
 }
 
-TEST(KinematicsFactory, OpwOnANonOpwRobotNamesTheJoint) {
+TEST(MachineKinematics, OpwOnANonOpwRobotNamesTheJoint) {
   std::string ur5 = "name = \"u\"\nkind = \"serial_6r\"\n[kinematics]\nurdf = \"ur5.urdf\"\nbase_link = \"world\"\n"
                     "tool_link = \"tool0\"\nsolver = \"opw\"\n";
   for (const char* name : {"shoulder_pan_joint", "shoulder_lift_joint", "elbow_joint", "wrist_1_joint",
@@ -190,7 +197,7 @@ TEST(KinematicsFactory, OpwOnANonOpwRobotNamesTheJoint) {
   expect_has(error_of(ur5), "[kinematics].solver: joint 'wrist_3_joint' does not fit the OPW form");
 }
 
-TEST(KinematicsFactory, MissingFileIsAnError) {
+TEST(MachineKinematics, MissingFileIsAnError) {
   EXPECT_THROW(load_kinematics(machine_path("no-such-machine.toml")), MachineFileError);
 }
 
