@@ -1,6 +1,8 @@
 #pragma once
 // The CiA 402 (IEC 61800-7-201) power drive state machine as the statusword shows it, and the
-// controlword commands that move it.
+// controlword commands that move it: the master's reading of the standard. The drive simulator
+// (tools/nurbs-drive-sim/Cia402StateMachine) has its own, written apart on purpose: it is the
+// independent peer the master is tested against, so a wrong bit or state here is not copied there.
 #include <cstdint>
 
 namespace nurbsd::hal {

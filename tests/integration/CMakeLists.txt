@@ -17,7 +17,7 @@ foreach(case commands two_daemons status_rate shutdown nurbsctl krl)
   add_test(NAME daemon_${case}
     COMMAND ${python} ${CMAKE_CURRENT_SOURCE_DIR}/test_daemon_${case}.py
       --daemon $<TARGET_FILE:nurbsd-scripted> --nurbsctl $<TARGET_FILE:nurbsctl> --nurbsd $<TARGET_FILE:nurbsd>
-      --domain ${dds_domain})
+      --nurbsd-sim $<TARGET_FILE:nurbsd-sim> --domain ${dds_domain})
   set_tests_properties(daemon_${case} PROPERTIES LABELS integration TIMEOUT 120
     ENVIRONMENT "CYCLONEDDS_URI=${NURBSD_DDS_LOOPBACK};PYTHONDONTWRITEBYTECODE=1")
   math(EXPR dds_domain "${dds_domain} + 1")
@@ -25,18 +25,18 @@ endforeach()
 
 # tools/run-job (what the main job runs once the motion pipeline is wired), on the stand-in.
 add_test(NAME run_job_script
-  COMMAND ${PROJECT_SOURCE_DIR}/tools/run-job ${CMAKE_CURRENT_SOURCE_DIR}/jobs/frame-only.toml
+  COMMAND ${PROJECT_SOURCE_DIR}/tools/run-job ${PROJECT_SOURCE_DIR}/machines/gantry-xyz.toml
     ${CMAKE_CURRENT_SOURCE_DIR}/jobs/square.ngc)
 set_tests_properties(run_job_script PROPERTIES LABELS integration TIMEOUT 60
   ENVIRONMENT "NURBSD_DAEMON=$<TARGET_FILE:nurbsd-scripted>;NURBSD_CTL=$<TARGET_FILE:nurbsctl>;NURBSD_SCRIPTED_LINE_MS=20"
-  PASS_REGULAR_EXPRESSION "run-job-test square.ngc: done after [0-9.]+ s, 100.0 % of the path, last line 4")
+  PASS_REGULAR_EXPRESSION "gantry-xyz square.ngc: done after [0-9.]+ s, 100.0 % of the path, last line 4")
 
-# A sample program through the shipped nurbsd --bus sim and nurbsctl run, as README gives the main job.
+# A sample program through nurbsd-sim --bus sim and nurbsctl run, as README gives the main job.
 function(run_job_test name machine program expected)
   add_test(NAME ${name} COMMAND ${PROJECT_SOURCE_DIR}/tools/run-job ${PROJECT_SOURCE_DIR}/machines/${machine}.toml
     ${PROJECT_SOURCE_DIR}/machines/samples/${program})
   set_tests_properties(${name} PROPERTIES LABELS integration TIMEOUT 90
-    ENVIRONMENT "NURBSD_DAEMON=$<TARGET_FILE:nurbsd>;NURBSD_CTL=$<TARGET_FILE:nurbsctl>"
+    ENVIRONMENT "NURBSD_DAEMON=$<TARGET_FILE:nurbsd-sim>;NURBSD_CTL=$<TARGET_FILE:nurbsctl>"
     PASS_REGULAR_EXPRESSION "${machine} ${program}: done after [0-9.]+ s, 100.0 % of the path, ${expected}.*nurbsd real-time loop: [0-9]+ cycles, [0-9]+ overruns, [0-9]+ starved")
 endfunction()
 run_job_test(run_job_simulated_drives gantry-xyz sample-mix.ngc "last line 21")

@@ -6,6 +6,7 @@ from nurbsd's code: if they stop matching what the daemon speaks, these tests fa
 import argparse
 import os
 import random
+import re
 import signal
 import subprocess
 import tempfile
@@ -73,11 +74,12 @@ class Status(IdlStruct, typename="nurbsd::Status"):
 
 
 def test_arguments():
-    """The command line ctest passes: --daemon --nurbsctl --nurbsd --domain; the rest goes to unittest."""
+    """The command line ctest passes: --daemon --nurbsctl --nurbsd --nurbsd-sim --domain; the rest goes to unittest."""
     parser = argparse.ArgumentParser()
     parser.add_argument("--daemon", required=True, help="nurbsd-scripted")
     parser.add_argument("--nurbsctl", required=True)
     parser.add_argument("--nurbsd", required=True, help="the shipped nurbsd")
+    parser.add_argument("--nurbsd-sim", required=True, help="nurbsd with --bus sim (simulated drives)")
     parser.add_argument("--domain", type=int, required=True)
     return parser.parse_known_args()
 
@@ -169,6 +171,17 @@ class Client:
         raise AssertionError(f"{machine} did not reach {states} within {timeout} s (state {state})")
 
 
+GANTRY = Path(__file__).resolve().parents[2] / "machines" / "gantry-xyz.toml"
+
+
+def machine_file_named(name):
+    """The shipped gantry's machine file under another name: the daemon reads a whole machine file,
+    even when a stand-in executor runs its jobs."""
+    text, count = re.subn(r'^name = "[^"]*"', f'name = "{name}"', GANTRY.read_text(), count=1, flags=re.M)
+    assert count == 1, f"{GANTRY} has no name line"
+    return text
+
+
 class Daemon:
     """nurbsd-scripted for one machine, in a temp folder with its own program directory."""
 
@@ -176,7 +189,7 @@ class Daemon:
         self.folder = tempfile.TemporaryDirectory(prefix=f"nurbsd-{machine}-")
         folder = Path(self.folder.name)
         self.machine_file = folder / f"{machine}.toml"
-        self.machine_file.write_text(f'name = "{machine}"\nkind = "gantry_xyz"\n')
+        self.machine_file.write_text(machine_file_named(machine))
         self.log_path = folder / "daemon.log"
         env = dict(os.environ, NURBSD_SCRIPTED_LINE_MS=str(line_ms), **(env or {}))
         with open(self.log_path, "wb") as log:

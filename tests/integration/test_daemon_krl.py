@@ -1,4 +1,4 @@
-"""A KRL job (.src) on the shipped nurbsd with simulated drives, driven by the independent DDS client:
+"""A KRL job (.src) on nurbsd-sim (the shipped daemon with simulated drives), driven by the independent DDS client:
 a bad program is refused at LOAD with file:line:col, the sample loads, runs to done and ends on its
 last PTP's joints."""
 import shutil
@@ -29,7 +29,7 @@ class KrlJob(unittest.TestCase):
         cls.log_path = Path(cls.root.name) / "nurbsd.log"
         with open(cls.log_path, "wb") as log:
             cls.daemon = subprocess.Popen(
-                [ARGS.nurbsd, "--machine", str(MACHINE_FILE), "--programs", str(programs), "--domain", str(ARGS.domain),
+                [ARGS.nurbsd_sim, "--machine", str(MACHINE_FILE), "--programs", str(programs), "--domain", str(ARGS.domain),
                  "--bus", "sim"], stdout=log, stderr=subprocess.STDOUT)
         cls.client = Client(ARGS.domain)
         cls.client.wait_for([MACHINE])
@@ -40,7 +40,7 @@ class KrlJob(unittest.TestCase):
         code = cls.daemon.wait(20)
         log = cls.log_path.read_text(errors="replace")
         cls.root.cleanup()
-        assert code == 0, f"nurbsd exit status {code}:\n{log}"
+        assert code == 0, f"nurbsd-sim exit status {code}:\n{log}"
 
     def test_bad_programs_are_refused_at_their_source(self):
         reply = self.client.request(MACHINE, "load", "bad.src", timeout=20)

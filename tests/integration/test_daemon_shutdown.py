@@ -5,7 +5,7 @@ import tempfile
 import unittest
 from pathlib import Path
 
-from nurbsd_dds import Client, Daemon, make_programs, test_arguments
+from nurbsd_dds import GANTRY, Client, Daemon, machine_file_named, make_programs, test_arguments
 
 ARGS, UNITTEST_ARGV = test_arguments()
 
@@ -61,13 +61,13 @@ class Shutdown(unittest.TestCase):
         machine = Path(self.root.name) / "m.toml"
         machine.write_text('name = "m"\n')
         bad_name = Path(self.root.name) / "bad.toml"
-        bad_name.write_text('name = "two words"\n')
+        bad_name.write_text(machine_file_named("two words"))
         no_name = Path(self.root.name) / "none.toml"
         no_name.write_text('kind = "gantry_xyz"\n')
         cases = [
             (["--machine", str(machine), "--programs", str(self.programs), "--bus", "can0"], "expected 'sim' or 'socketcan:IFACE'"),
             (["--machine", str(bad_name), "--programs", str(self.programs)], "key 'name': 'two words' is not a machine name"),
-            (["--machine", str(no_name), "--programs", str(self.programs)], "key 'name': expected a string"),
+            (["--machine", str(no_name), "--programs", str(self.programs)], f"{no_name}:1:1: name: missing; expected the machine name"),
             (["--machine", str(machine), "--programs", str(Path(self.root.name) / "absent")], "--programs"),
             (["--programs", str(self.programs)], "--machine is required"),
         ]
@@ -82,8 +82,15 @@ class Shutdown(unittest.TestCase):
         result = self.run_daemon(ARGS.nurbsd, "--machine", str(machine), "--programs", str(self.programs),
                                  "--domain", str(ARGS.domain))
         self.assertEqual(result.returncode, 1)
-        self.assertIn("no job executor", result.stdout)
         self.assertIn(f"{machine}:1:1: kind: missing", result.stdout)
+
+    def test_shipped_nurbsd_has_no_simulated_drives(self):
+        # The production daemon links no drive simulator: `--bus sim` is nurbsd-sim's.
+        result = self.run_daemon(ARGS.nurbsd, "--machine", str(GANTRY), "--programs", str(self.programs),
+                                 "--domain", str(ARGS.domain), "--bus", "sim")
+        self.assertEqual(result.returncode, 1)
+        self.assertIn("machine 'gantry-xyz': no job executor: --bus sim:", result.stdout)
+        self.assertIn("nurbsd-sim", result.stdout)
 
 
 if __name__ == "__main__":

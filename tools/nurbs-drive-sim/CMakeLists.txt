@@ -1,4 +1,5 @@
-# The simulated CiA 402 drive: a library (embedded by the daemon's `--bus sim`) and its executable.
+# The simulated CiA 402 drive: a library (embedded by nurbsd-sim's `--bus sim`; the shipped nurbsd
+# links none of it) and its executable.
 add_library(nurbsd_drive_sim
   Cia402StateMachine.cpp
   DriveDictionary.cpp

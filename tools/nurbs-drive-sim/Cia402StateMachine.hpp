@@ -1,7 +1,10 @@
 #pragma once
 // The drive state machine of CiA 402-2 §8.1 (IEC 61800-7-201): states, the device control
 // commands decoded from the controlword 0x6040, the numbered transitions 0..16, and the
-// state bits of the statusword 0x6041.
+// state bits of the statusword 0x6041. Apart from the master's hal/Cia402State on purpose, though
+// the states and their names are the same: the simulated drive is the independent peer the master
+// is tested against (tests/vcan master_vs_drive_sim, the daemon's --bus sim), and a table shared by
+// both would let one wrong bit pass on both sides.
 #include <cstdint>
 
 namespace nurbsd::drive_sim {

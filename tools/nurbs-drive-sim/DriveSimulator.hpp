@@ -1,6 +1,6 @@
 #pragma once
-// A set of simulated drives sharing one CAN bus, as the nurbs-drive-sim executable and the
-// daemon's `--bus sim` run them: every frame from the bus goes to every drive, and the drives'
+// A set of simulated drives sharing one CAN bus, as the nurbs-drive-sim executable and
+// nurbsd-sim's `--bus sim` run them: every frame from the bus goes to every drive, and the drives'
 // timers run between frames.
 #include <atomic>
 #include <cstdint>
