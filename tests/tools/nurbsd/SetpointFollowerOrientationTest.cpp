@@ -8,6 +8,8 @@
 #include <array>
 #include <numbers>
 
+#include "tools/machine-file/MachineFile.hpp"
+
 namespace {
 
 using nurbsd::daemon::MotionSetpoint;
