@@ -45,10 +45,10 @@ run_job_test(run_job_krl_kr6 kr6r900-can kr6-sample.src "last line 23")
 
 
 # nurbsd-web in Debian's headless Chromium, driven by Selenium, against the shipped nurbsd on
-# simulated drives; screenshots of the running job land in web-pendant/ of this build folder.
+# simulated drives (nurbsd-sim); screenshots of the running job land in web-pendant/ of this build folder.
 add_test(NAME web_pendant_browser
   COMMAND ${python} ${CMAKE_CURRENT_SOURCE_DIR}/test_web_pendant.py
-    --nurbsd $<TARGET_FILE:nurbsd> --web $<TARGET_FILE:nurbsd-web> --source ${PROJECT_SOURCE_DIR}
+    --nurbsd $<TARGET_FILE:nurbsd-sim> --web $<TARGET_FILE:nurbsd-web> --source ${PROJECT_SOURCE_DIR}
     --artifacts ${CMAKE_CURRENT_BINARY_DIR}/web-pendant --domain 90)
 set_tests_properties(web_pendant_browser PROPERTIES LABELS "integration;browser" TIMEOUT 400
   ENVIRONMENT "CYCLONEDDS_URI=${NURBSD_DDS_LOOPBACK};PYTHONDONTWRITEBYTECODE=1")

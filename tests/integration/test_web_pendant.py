@@ -1,5 +1,5 @@
 """nurbsd-web in a real browser: Debian's headless Chromium, driven by Selenium, against the
-shipped `nurbsd --bus sim`. What the page shows is checked against what an independent DDS
+shipped `nurbsd-sim --bus sim`. What the page shows is checked against what an independent DDS
 client (the Python Cyclone binding, nurbsd_dds.Client) sees the daemon do.
 
 Runs nurbsd-web with --insecure: DDS Security (issue #16) has no identity flags yet, and this test
@@ -34,7 +34,7 @@ MACHINE = "gantry-xyz"
 
 def parse_arguments():
     parser = argparse.ArgumentParser()
-    parser.add_argument("--nurbsd", required=True)
+    parser.add_argument("--nurbsd", required=True, help="nurbsd-sim: the daemon with simulated drives")
     parser.add_argument("--web", required=True)
     parser.add_argument("--source", required=True, help="the repository")
     parser.add_argument("--artifacts", required=True, help="where screenshots go")

@@ -8,7 +8,7 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
-#include "interp/ProgramPathSource.hpp"
+#include "tools/machine-file/ProgramTrajectory.hpp"
 #include "tools/nurbsd-web/ToolpathPreview.hpp"
 
 namespace nurbsd::web {
@@ -240,7 +240,7 @@ HttpResponse PendantApi::preview(const std::map<std::string, std::string>& query
   const daemon::ProgramRead read = program_path_.read(name->second);
   if (!read.error.empty()) return error(400, read.error);
   // From where the machine is now, as the daemon's dry run plans it; from the start position otherwise.
-  Eigen::Vector3d start = interp::start_position(machine_.interpreter);
+  Eigen::Vector3d start = machine::ProgramTrajectory::machine_start(machine_).machine;
   if (const auto m = query.find("machine"); m != query.end()) {
     if (const auto status = bridge_.status(m->second))
       start = Eigen::Vector3d(status->position[0], status->position[1], status->position[2]);

@@ -4,11 +4,8 @@
 
 #include <fmt/format.h>
 
-#include "interp/ProgramSource.hpp"
-#include "planner/blending/LineRunFitter.hpp"
 #include "planner/trajectory/PathError.hpp"
-#include "planner/trajectory/Trajectory.hpp"
-#include "tools/machine-file/MachinePlannerOptions.hpp"
+#include "tools/machine-file/ProgramTrajectory.hpp"
 
 namespace nurbsd::web {
 
@@ -34,18 +31,13 @@ ToolpathPreview plan_preview(const daemon::ProgramText& program, const machine::
   std::vector<PreviewPoint> all;
   try {
     std::istringstream text(program.text);
-    interp::ProgramSource source(text, program.name,
-                                 {&machine.interpreter, &machine.kinematics, machine.limits, std::nullopt},
-                                 start_machine);
-    machine::set_tool_orientation(source, machine);
-    planner::LineRunFitter fitter(source, machine.fit);
-    planner::Trajectory trajectory(fitter, machine::planner_options(machine), start_machine);
+    machine::ProgramTrajectory motion(text, program.name, machine, {start_machine, std::nullopt});
     planner::PathSetpoint sp;
-    while (trajectory.next(sp)) {
+    while (motion.next(sp)) {
       all.push_back({sp.machine, sp.program, sp.line, sp.path.s});
       if (sp.last) preview.duration_s = sp.t;
     }
-    preview.length_mm = trajectory.planner().stats().path_length_mm;
+    preview.length_mm = motion.trajectory().planner().stats().path_length_mm;
   } catch (const planner::PathError& e) {
     preview.error = fmt::format("{}:{}:1: {}", program.name, e.line(), e.what());
     return preview;

@@ -1,6 +1,6 @@
 #pragma once
-// The toolpath a program will follow, for the page to draw before and while it runs: the same
-// interpreter, fitter and planner as the daemon's dry run, sampled cycle by cycle and thinned
+// The toolpath a program will follow, for the page to draw before and while it runs: the one
+// pipeline of the daemon's dry run and jobs (machine::ProgramTrajectory), sampled cycle by cycle and thinned
 // to at most `max_points` (every segment's start and the last point kept, so corners stay).
 #include <cstddef>
 #include <string>
