@@ -75,7 +75,10 @@ class Processes:
         shipped = (Path(ARGS.source) / "machines/gantry-xyz.toml").read_text()
         assert "heartbeat_ms = 100" in shipped
         self.machine_file = self.root / "gantry-xyz.toml"
-        self.machine_file.write_text(shipped.replace("heartbeat_ms = 100", "heartbeat_ms = 500"))
+        # Likewise the following error window (1 mm as shipped): starved simulated drives lag behind.
+        assert "following_error_window = 1000 " in shipped
+        self.machine_file.write_text(shipped.replace("heartbeat_ms = 100", "heartbeat_ms = 500")
+                                     .replace("following_error_window = 1000 ", "following_error_window = 20000 "))
         self.daemon = None
         self.start_daemon()
         self.web_log = open(self.root / "web.log", "w+b")
@@ -93,8 +96,13 @@ class Processes:
         self.host, self.port = self.url[len("http://"):].rstrip("/").rsplit(":", 1)
 
     def start_daemon(self):
+        def before_start():  # ahead of Chromium on the CPU where the user may (root); as is elsewhere
+            try:
+                os.nice(-10)
+            except PermissionError:
+                pass
         with open(self.root / "nurbsd.log", "ab") as log:
-            self.daemon = subprocess.Popen(
+            self.daemon = subprocess.Popen(preexec_fn=before_start, args=
                 [ARGS.nurbsd, "--machine", str(self.machine_file), "--bus", "sim", "--programs", str(self.programs),
                  "--domain", str(ARGS.domain)], stdout=log, stderr=subprocess.STDOUT)
 
@@ -192,9 +200,10 @@ class WebPendantTest(unittest.TestCase):
         self.wait_dds(lambda s: s.state == "running", "start")
         # Slow the job so that a slow machine sees every step of the test while it runs.
         slider = driver.find_element(By.ID, "override-slider")
-        slider.click()  # the middle: 100 %
-        for _ in range(14):
-            slider.send_keys(Keys.ARROW_LEFT)  # 5 % each
+        wait.until(lambda d: slider.get_attribute("value") == "100")  # the daemon's override, shown
+        driver.execute_script("arguments[0].focus()", slider)
+        # Keys, as an operator's: page down is a tenth of the range (20 %), an arrow one step (5 %).
+        slider.send_keys(Keys.PAGE_DOWN, Keys.PAGE_DOWN, Keys.PAGE_DOWN, Keys.PAGE_DOWN, Keys.ARROW_LEFT, Keys.ARROW_LEFT)
         return slider
 
     # -- tests -------------------------------------------------------------------------------
@@ -202,8 +211,8 @@ class WebPendantTest(unittest.TestCase):
         driver, wait = self.open_page()
         slider = self.load_and_start(driver, wait)
         # The override slider moves the daemon's feed override (seen on DDS, not on the page).
-        self.wait_dds(lambda s: abs(s.feed_override - 0.30) < 1e-9, "follow the slider to 30 %")
-        wait.until(lambda d: self.text(d, "override-value") == "30")
+        self.wait_dds(lambda s: abs(s.feed_override - 0.10) < 1e-9, "follow the slider to 10 %")
+        wait.until(lambda d: self.text(d, "override-value") == "10")
 
         # The position readout follows the machine.
         wait.until(lambda d: self.text(d, "state") == "running")

@@ -188,12 +188,22 @@ for (const verb of ['start', 'pause', 'resume', 'abort', 'reset'])
 // nurbsd has no E-stop verb yet: this button aborts the job along the path, as its label says.
 $('btn-estop').addEventListener('click', () => send('abort'));
 const slider = $('override-slider');
-let overrideTimer = null;
+// One override command in flight at a time, then the newest value: they reach the daemon in order.
+let overrideSending = false, overrideWanted = null;
+async function sendOverride() {
+  if (overrideSending || overrideWanted === null) return;
+  overrideSending = true;
+  const factor = overrideWanted;
+  overrideWanted = null;
+  await send('override', factor);
+  overrideSending = false;
+  sendOverride();
+}
 slider.addEventListener('input', () => {
   sliderHeldUntil = Date.now() + 1500;
   $('override-slider-value').textContent = `${slider.value} %`;
-  clearTimeout(overrideTimer);
-  overrideTimer = setTimeout(() => send('override', (slider.value / 100).toFixed(2)), 120);
+  overrideWanted = (slider.value / 100).toFixed(2);
+  sendOverride();
 });
 $('login').addEventListener('submit', async e => {
   e.preventDefault();
