@@ -216,10 +216,13 @@ class WebPendantTest(unittest.TestCase):
 
         # The position readout follows the machine.
         wait.until(lambda d: self.text(d, "state") == "running")
-        first = [self.text(driver, f"pos-m{a}") for a in "xyz"]
-        wait.until(lambda d: [self.text(d, f"pos-m{a}") for a in "xyz"] != first)
-        program_x = self.text(driver, "pos-px")
-        self.assertNotEqual(program_x, "–", "program coordinates from the dry run's work offset")
+        first = [self.text(driver, f"pos-p{a}") for a in "xyz"]
+        wait.until(lambda d: [self.text(d, f"pos-p{a}") for a in "xyz"] != first)
+        # The daemon's program coordinates, and machine ones from the dry run's work offset (G54 here).
+        shown = [float(self.text(driver, f"pos-p{a}")) for a in "xyz"]
+        machine = [float(self.text(driver, f"pos-m{a}")) for a in "xyz"]
+        self.assertLess(max(abs(a - b) for a, b in zip(shown, self.dds_status().position)), 10.0)  # what moved between the two reads, at 10 %
+        self.assertNotEqual(machine, shown)
         # The highlight is on the daemon's line, and moves.
         line = wait.until(lambda d: self.current_line(d))
         self.assertGreater(line, 1)
@@ -261,8 +264,8 @@ class WebPendantTest(unittest.TestCase):
         for driver, wait in ((first, first_wait), (second, second_wait)):
             wait.until(lambda d: self.text(d, "state") == "running")
             wait.until(lambda d: self.current_line(d) is not None)
-        before = self.text(second, "pos-mx")
-        second_wait.until(lambda d: self.text(d, "pos-mx") != before)
+        before = self.text(second, "pos-px")
+        second_wait.until(lambda d: self.text(d, "pos-px") != before)
         time.sleep(1.0)
         first.save_screenshot(str(self.artifacts / "web-pendant-browser-1.png"))
         second.save_screenshot(str(self.artifacts / "web-pendant-browser-2.png"))

@@ -112,10 +112,14 @@ function render() {
   if (!s) { state.textContent = 'no machine'; state.className = 'state'; return; }
   state.textContent = s.state;
   state.className = `state ${s.state.replace(' ', '-')}`;
+  // The daemon reports program coordinates; machine ones add the work offset the dry run planned for this line.
   const pos = s.present ? s.position : null;
-  ['x', 'y', 'z'].forEach((axis, k) => { $(`pos-m${axis}`).textContent = pos ? fixed(pos[k]) : '–'; });
   const offset = pos ? views.offsetAt(s.line) : null;
-  ['x', 'y', 'z'].forEach((axis, k) => { $(`pos-p${axis}`).textContent = offset ? fixed(pos[k] - offset[k]) : '–'; });
+  const machinePos = offset ? pos.map((v, k) => v + offset[k]) : null;
+  ['x', 'y', 'z'].forEach((axis, k) => {
+    $(`pos-p${axis}`).textContent = pos ? fixed(pos[k]) : '–';
+    $(`pos-m${axis}`).textContent = machinePos ? fixed(machinePos[k]) : '–';
+  });
   $('joints-row').hidden = !(s.joints && s.joints.length);
   $('joints').textContent = (s.joints || []).map(q => fixed(q, 4)).join('  ');
   $('feed').textContent = fixed(s.feed_mm_s * 60, 0);
@@ -135,7 +139,7 @@ function render() {
   $('error').textContent = s.error;
   if (s.program !== shownProgram && s.present) showProgram(s.program);
   if (s.line > 0) highlight(s.line);
-  views.draw(pos, s.progress * views.lengthMm);
+  views.draw(machinePos, s.progress * views.lengthMm);
   feedPlot.draw();
 }
 
