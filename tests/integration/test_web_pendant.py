@@ -196,22 +196,23 @@ class WebPendantTest(unittest.TestCase):
         # The dry run's toolpath arrives with the program text.
         wait.until(lambda d: "mm planned" in self.text(d, "preview-info"))
         wait.until(lambda d: len(d.find_elements(By.CSS_SELECTOR, "#program-text .ln")) == 22)
-        self.click(driver, "start")
-        self.wait_dds(lambda s: s.state == "running", "start")
-        # Slow the job so that a slow machine sees every step of the test while it runs.
+        # Slow the job (before it starts: a loaded machine may take seconds per browser step) so that
+        # every step of the test sees it running.
         slider = driver.find_element(By.ID, "override-slider")
         wait.until(lambda d: slider.get_attribute("value") == "100")  # the daemon's override, shown
         driver.execute_script("arguments[0].focus()", slider)
         # Keys, as an operator's: page down is a tenth of the range (20 %), an arrow one step (5 %).
         slider.send_keys(Keys.PAGE_DOWN, Keys.PAGE_DOWN, Keys.PAGE_DOWN, Keys.PAGE_DOWN, Keys.ARROW_LEFT, Keys.ARROW_LEFT)
+        # The override slider moves the daemon's feed override (seen on DDS, not on the page).
+        self.wait_dds(lambda s: abs(s.feed_override - 0.10) < 1e-9, "follow the slider to 10 %")
+        self.click(driver, "start")
+        self.wait_dds(lambda s: s.state == "running", "start")
         return slider
 
     # -- tests -------------------------------------------------------------------------------
     def test_job_from_the_browser(self):
         driver, wait = self.open_page()
-        slider = self.load_and_start(driver, wait)
-        # The override slider moves the daemon's feed override (seen on DDS, not on the page).
-        self.wait_dds(lambda s: abs(s.feed_override - 0.10) < 1e-9, "follow the slider to 10 %")
+        self.load_and_start(driver, wait)
         wait.until(lambda d: self.text(d, "override-value") == "10")
 
         # The position readout follows the machine.
