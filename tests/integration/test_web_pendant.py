@@ -171,8 +171,12 @@ class WebPendantTest(unittest.TestCase):
         return int(lines[0].get_attribute("data-line")) if lines else None
 
     def dds_status(self):
-        self.dds.poll()
-        return self.dds.latest[MACHINE]
+        # poll() takes at most 1000 samples (40 s at 25 Hz): take the whole backlog, to the newest.
+        while True:
+            before = len(self.dds.status_log)
+            self.dds.poll()
+            if len(self.dds.status_log) - before < 1000:
+                return self.dds.latest[MACHINE]
 
     def wait_dds(self, predicate, what, timeout=20.0):
         deadline = time.monotonic() + timeout
