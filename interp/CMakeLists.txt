@@ -2,11 +2,21 @@
 add_library(nurbsd_interp
   ArcCentre.cpp
   CodeTable.cpp
+  CommentCommand.cpp
+  ControlFlow.cpp
   CurveBuilder.cpp
   DecodedBlock.cpp
+  GcodeCannedCycles.cpp
   GcodeInterpreter.cpp
+  GcodeNurbsBlocks.cpp
+  GcodeOffsets.cpp
+  LineExpression.cpp
   LineLexer.cpp
   MotionBlock.cpp
+  ParameterFile.cpp
+  ParameterTable.cpp
+  ProgramReader.cpp
+  WorkCoordinates.cpp
   NurbsCurveAssembler.cpp
   ProgramCheck.cpp
   ProgramError.cpp

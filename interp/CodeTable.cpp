@@ -17,11 +17,13 @@ const char* to_string(CodeGroup group) {
     case CodeGroup::tool_length: return "tool length offset";
     case CodeGroup::work_offset: return "work offset";
     case CodeGroup::path_control: return "path control";
+    case CodeGroup::retract_mode: return "canned cycle return mode";
     case CodeGroup::spindle_mode: return "spindle speed mode";
     case CodeGroup::stop: return "stopping";
     case CodeGroup::tool_change: return "tool change";
     case CodeGroup::spindle: return "spindle";
     case CodeGroup::coolant: return "coolant";
+    case CodeGroup::subprogram: return "subprogram";
     case CodeGroup::count: break;
   }
   return "?";
@@ -35,42 +37,43 @@ CodeLookup lookup_g(int key) {
   using G = CodeGroup;
   switch (key) {
     case 0: case 10: case 20: case 30: case 52: case 62: case 800: return {G::motion, {}};
+    case 730: case 810: case 820: case 830: case 850: case 890: return {G::motion, {}};
     case 40: case 53: return {G::non_modal, {}};
+    case 100: case 280: case 281: case 300: case 301: case 520: case 530: return {G::non_modal, {}};
+    case 920: case 921: case 922: case 923: return {G::non_modal, {}};
     case 170: case 180: case 190: return {G::plane, {}};
     case 200: case 210: return {G::units, {}};
     case 400: return {G::cutter_comp, {}};
-    case 430: case 490: return {G::tool_length, {}};
-    case 540: case 550: case 560: case 570: case 580: case 590: return {G::work_offset, {}};
-    case 610: case 640: return {G::path_control, {}};
+    case 430: case 431: case 490: return {G::tool_length, {}};
+    case 540: case 550: case 560: case 570: case 580: case 590: case 591: case 592: case 593:
+      return {G::work_offset, {}};
+    case 610: case 611: case 640: return {G::path_control, {}};
     case 900: case 910: return {G::distance, {}};
     case 901: case 911: return {G::arc_distance, {}};
     case 940: return {G::feed_mode, {}};
     case 960: case 970: return {G::spindle_mode, {}};
+    case 980: case 990: return {G::retract_mode, {}};
 
     case 50: case 51:
       return {{}, fmt::format("{} (spline) is not supported: use G5.2/G5.3 or G6.2 NURBS", g_name(key))};
     case 70: case 80: return {{}, fmt::format("{} (lathe diameter mode) is not supported", g_name(key))};
-    case 100: return {{}, "G10 (setting offsets from the program) is not supported: offsets come from the machine file"};
-    case 280: case 281: case 300: case 301:
-      return {{}, fmt::format("{} (home positions) is not supported", g_name(key))};
     case 330: case 331: case 760: return {{}, fmt::format("{} (threading) is not supported", g_name(key))};
     case 382: case 383: case 384: case 385:
       return {{}, fmt::format("{} (probing) is not supported", g_name(key))};
     case 410: case 411: case 420: case 421:
       return {{}, fmt::format("{} (cutter radius compensation) is not supported: the CAM must write "
                               "the compensated path; G40 is accepted", g_name(key))};
-    case 431: case 432:
-      return {{}, fmt::format("{} (dynamic tool length offset) is not supported: use G43 H", g_name(key))};
-    case 530: return {{}, "G53 (move in machine coordinates) is not supported"};
-    case 591: case 592: case 593:
-      return {{}, fmt::format("{} is not supported: work offsets are G54 to G59", g_name(key))};
-    case 611: return {{}, "G61.1 is not supported: use G61 (exact stop) or G64 P (blend)"};
-    case 730: case 810: case 820: case 830: case 840: case 841: case 850: case 860: case 870:
-    case 880: case 890: case 980: case 990:
-      return {{}, fmt::format("{} (canned cycle) is not supported; G80 is accepted", g_name(key))};
-    case 920: case 921: case 922: case 923:
-      return {{}, fmt::format("{} (coordinate system offset) is not supported: offsets come from "
-                              "the machine file", g_name(key))};
+    case 432:
+      return {{}, "G43.2 (additional tool length offset) is not supported: use G43 H or G43.1"};
+    case 740: case 840:
+      return {{}, fmt::format("{} (tapping cycle) needs a spindle synchronised with the feed, which this "
+                              "machine does not have", g_name(key))};
+    case 841: return {{}, "G84.1 is not a canned cycle of LinuxCNC"};
+    case 860: case 870: case 880:
+      return {{}, fmt::format("{} (boring cycle) stops, orients or restarts the spindle, which this machine "
+                              "does not have: use G85 or G89", g_name(key))};
+    case 700: case 710: case 720: case 711: case 721:
+      return {{}, fmt::format("{} (lathe cycle) is not supported on a milling machine", g_name(key))};
     case 930: return {{}, "G93 (inverse time feed) is not supported: only G94 (feed per minute)"};
     case 950: return {{}, "G95 (feed per revolution) is not supported: only G94 (feed per minute)"};
     default: break;
@@ -92,7 +95,7 @@ CodeLookup lookup_m(int number) {
       return {{}, fmt::format("M{} (digital and analog outputs) is not supported", number)};
     case 70: case 71: case 72: case 73:
       return {{}, fmt::format("M{} (saving modal state) is not supported", number)};
-    case 98: case 99: return {{}, fmt::format("M{} (subprograms) is not supported", number)};
+    case 98: case 99: return {G::subprogram, {}};
     default: break;
   }
   if (number >= 100 && number <= 199)

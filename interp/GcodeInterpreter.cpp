@@ -7,30 +7,58 @@
 #include <memory>
 
 #include "interp/ArcCentre.hpp"
+#include "interp/CommentCommand.hpp"
 
 namespace nurbsd::interp {
 
 namespace {
 
 constexpr std::size_t max_line_length = 65536;
-constexpr double same_point_mm = 1e-4;  // "the first control point is the current position"
 constexpr const char* axis_letters = "XYZ";
 constexpr const char* offset_letters = "IJK";
 
-std::string format_point(const Eigen::Vector3d& p) {
-  return fmt::format("X{:.4f} Y{:.4f} Z{:.4f}", p.x(), p.y(), p.z());
-}
-
-std::string format_at(const SourceLocation& at) { return fmt::format("{}:{}", at.line, at.column); }
+int system_of(int work_offset_code) { return work_offset_code <= 59 ? work_offset_code - 53 : work_offset_code - 584; }
 
 }  // namespace
 
-GcodeInterpreter::GcodeInterpreter(std::istream& program, std::string file_name,
-                                   InterpreterSettings settings)
-    : in_(program), settings_(std::move(settings)), position_(settings_.start_mm) {
+GcodeInterpreter::GcodeInterpreter(std::istream& program, std::string file_name, InterpreterSettings settings)
+    : in_(program),
+      settings_(std::move(settings)),
+      reader_(in_),
+      flow_(reader_, parameters_, settings_.limits),
+      coords_(parameters_, settings_.parameter_unit_mm),
+      tools_(settings_.tools) {
   line_at_.file = std::make_shared<const std::string>(std::move(file_name));
-  auto g54 = settings_.work_offsets.find(54);
-  if (g54 != settings_.work_offsets.end()) modal_.work_offset_mm = g54->second;
+  // The machine file's offsets and homes, then what the parameter file kept from the last job.
+  for (const auto& [code, origin] : settings_.work_offsets) {
+    coords_.set_origin(system_of(code), origin);
+    system_defined_[static_cast<std::size_t>(system_of(code))] = true;
+  }
+  for (int i = 0; i < 3; ++i) {
+    parameters_.set(parameter::g28_home + i, settings_.g28_home_mm[i] / settings_.parameter_unit_mm);
+    parameters_.set(parameter::g30_home + i, settings_.g30_home_mm[i] / settings_.parameter_unit_mm);
+  }
+  for (const auto& [index, value] : settings_.parameters) {
+    if (!ParameterTable::valid(index)) continue;
+    parameters_.set(index, value);
+    const int system = (index - parameter::first_system) / 20 + 1;
+    if (index >= parameter::first_system && system <= parameter::systems)
+      system_defined_[static_cast<std::size_t>(system)] = true;
+  }
+  coords_.select(1);  // every program starts in G54
+  parameters_.set_named("_VALUE", 0.0);
+  parameters_.set_named("_VALUE_RETURNED", 0.0);
+  offsets_changed();
+  set_program_position(settings_.start_mm);
+}
+
+std::map<int, double> GcodeInterpreter::persistent_parameters() const {
+  // LinuxCNC's var file: the G28 and G30 homes, G92, the selected system and the nine systems.
+  static constexpr std::pair<int, int> kept_ranges[] = {{5161, 5166}, {5181, 5186}, {5210, 5216}, {5220, 5390}};
+  std::map<int, double> kept;
+  for (const auto& [first, last] : kept_ranges)
+    for (int i = first; i <= last; ++i) kept[i] = parameters_.get(i);
+  return kept;
 }
 
 std::optional<MotionBlock> GcodeInterpreter::next_block() {
@@ -54,11 +82,18 @@ std::optional<MotionBlock> GcodeInterpreter::next_block() {
 }
 
 bool GcodeInterpreter::read_line() {
-  if (!std::getline(in_, line_)) return false;
-  ++line_at_.line;
+  if (!reader_.next(line_)) return false;
+  line_at_.line = reader_.line();
   line_at_.column = 1;
   if (line_.size() > max_line_length)
     throw ProgramError(line_at_, fmt::format("line is longer than {} characters", max_line_length));
+  if (flow_.skipping()) {
+    lexer_.lex(line_, line_at_, parameters_, settings_.block_delete, lexed_, LineLexer::Mode::ControlOnly);
+    SourceLocation at = line_at_;
+    if (lexed_.oword) at.column = lexed_.oword->column;
+    // Only an O-word that ends the skip and must run (elseif, else, a loop's end) goes on.
+    if (!flow_.skip(lexed_, lexer_.saw_m99(), at)) return true;
+  }
   lexer_.lex(line_, line_at_, parameters_, settings_.block_delete, lexed_);
   execute_line();
   return true;
@@ -73,6 +108,7 @@ void GcodeInterpreter::check_end_of_program() {
   if (uniform_nurbs_.active())
     throw ProgramError(uniform_nurbs_.started_at(),
                        "the program ends inside this G5.2 spline: expected G5.3 to end it");
+  flow_.end_of_stream(line_at_);
 }
 
 void GcodeInterpreter::execute_line() {
@@ -85,8 +121,23 @@ void GcodeInterpreter::execute_line() {
     seen_content_ = true;
     return;
   }
-  if (lexed_.block_deleted || lexed_.empty()) return;
+  if (lexed_.block_deleted) return;
+  parameters_.set_named("_LINE", line_at_.line);
+  execute_comments();
+  if (lexed_.empty()) return;
   seen_content_ = true;
+  if (lexed_.oword) {
+    SourceLocation at = line_at_;
+    at.column = lexed_.oword->column;
+    if (nurbs_.active() || uniform_nurbs_.active())
+      throw ProgramError(at, "an O-word inside a NURBS curve: end the curve first");
+    // O1000 or O<name> alone before anything else names the main program (Fanuc).
+    bool program_name = lexed_.oword->keyword == OwordKeyword::program_number && !executed_;
+    executed_ = true;
+    if (!program_name) flow_.execute(*lexed_.oword, at);
+    return;
+  }
+  executed_ = true;
   if (!lexed_.words.empty()) {
     block_.decode(lexed_, line_at_);
     if (nurbs_.active())
@@ -99,7 +150,28 @@ void GcodeInterpreter::execute_line() {
       throw ProgramError(block_.at(*unused),
                          fmt::format("{} is not used by any code on this line", unused->text));
   }
-  for (const ParameterAssignment& a : lexed_.assignments) parameters_.set(a.index, a.value);
+  for (const ParameterAssignment& a : lexed_.assignments) {
+    if (a.target.name.empty())
+      parameters_.set(a.target.index, a.value);
+    else
+      parameters_.set_named(a.target.name, a.value);
+  }
+}
+
+void GcodeInterpreter::execute_comments() {
+  for (const Comment& c : lexed_.comments) {
+    CommentCommand command = read_comment(c.text);
+    SourceLocation at = line_at_;
+    at.column = c.column;
+    switch (command.kind) {
+      case CommentKind::plain:
+      case CommentKind::print: break;  // PRINT goes to the controller's log, not the operator
+      case CommentKind::message: emit(OperatorMessage{command.text, false}, at); break;
+      case CommentKind::debug: emit(OperatorMessage{with_parameter_values(command.text, parameters_), true}, at); break;
+      case CommentKind::abort_program:
+        throw ProgramError(at, fmt::format("the program aborts: {}", with_parameter_values(command.text, parameters_)));
+    }
+  }
 }
 
 int GcodeInterpreter::integer_word(const Word& w, int min, int max, const char* what) const {
@@ -125,6 +197,31 @@ void GcodeInterpreter::require_feed(const SourceLocation& at, const char* name) 
                                        name));
 }
 
+// #5400 and #5401.. #5410: the tool in the spindle and its table entry, as LinuxCNC shows them.
+void GcodeInterpreter::loaded_tool_changed() {
+  const Tool tool = tools_.find(modal_.loaded_tool).value_or(Tool{});
+  parameters_.set(parameter::tool_number, modal_.loaded_tool);
+  for (int i = 0; i < 3; ++i) parameters_.set(parameter::tool_offset + i, tool.offset_mm[i] / settings_.parameter_unit_mm);
+  parameters_.set(parameter::tool_diameter, tool.diameter_mm / settings_.parameter_unit_mm);
+}
+
+void GcodeInterpreter::set_machine(const Eigen::Vector3d& machine) {
+  machine_ = machine;
+  position_ = coords_.to_program(machine);
+  const double unit = modal_.mm_per_unit();
+  for (int i = 0; i < 3; ++i) {
+    parameters_.set(parameter::position + i, position_[i] / unit);
+    parameters_.set(5021 + i, machine_[i] / unit);  // LinuxCNC's absolute position, #<_abs_x> ...
+  }
+}
+
+// An offset, the rotation or the units changed: the machine stays, its program coordinates move.
+void GcodeInterpreter::offsets_changed() {
+  modal_.work_offset_mm = coords_.translation();
+  modal_.tool_offset_mm = coords_.tool_offset();
+  set_machine(machine_);
+}
+
 Eigen::Vector3d GcodeInterpreter::target_from(const Eigen::Vector3d& base, const char* user) {
   Eigen::Vector3d target = base;
   for (int i = 0; i < 3; ++i) {
@@ -134,6 +231,19 @@ Eigen::Vector3d GcodeInterpreter::target_from(const Eigen::Vector3d& base, const
     }
   }
   return target;
+}
+
+void GcodeInterpreter::move_to_machine(const Eigen::Vector3d& machine_target, bool rapid, const SourceLocation& at) {
+  const Eigen::Vector3d end = machine_target - modal_.work_offset_mm - modal_.tool_offset_mm;
+  if (rapid)
+    emit(RapidMove{end}, at);
+  else
+    emit(LinearMove{end}, at);
+  set_machine(machine_target);
+}
+
+void GcodeInterpreter::move_to(const Eigen::Vector3d& program_target, bool rapid, const SourceLocation& at) {
+  move_to_machine(coords_.to_machine(program_target), rapid, at);
 }
 
 // The RS274/NGC order of execution within a line.
@@ -156,6 +266,7 @@ void GcodeInterpreter::execute_ordinary() {
   }
   if (const CodeWord& c = block_.code(G::tool_change)) {
     modal_.loaded_tool = modal_.selected_tool;
+    loaded_tool_changed();
     emit_event(EventKind::tool_change, modal_.loaded_tool, *c.word);
   }
   if (const CodeWord& c = block_.code(G::spindle)) {
@@ -180,13 +291,17 @@ void GcodeInterpreter::execute_ordinary() {
   }
   if (const CodeWord& c = block_.code(G::plane))
     modal_.plane = c.key == 170 ? Plane::xy : c.key == 180 ? Plane::zx : Plane::yz;
-  if (const CodeWord& c = block_.code(G::units)) modal_.inches = c.key == 200;
+  if (const CodeWord& c = block_.code(G::units)) {
+    modal_.inches = c.key == 200;
+    offsets_changed();  // #5420.. are in program units
+  }
   // G40: cutter compensation is never active, so there is nothing to cancel.
-  if (const CodeWord& c = block_.code(G::tool_length)) set_tool_length(c);
+  const CodeWord& tool_length = block_.code(G::tool_length);
+  if (tool_length) set_tool_length(tool_length);
   if (const CodeWord& c = block_.code(G::work_offset)) set_work_offset(c);
   if (const CodeWord& c = block_.code(G::path_control)) {
     modal_.blend_tolerance_mm.reset();
-    if (c.key == 610) {
+    if (c.key == 610 || c.key == 611) {  // G61 exact path, G61.1 exact stop: both stop at every corner
       modal_.path_mode = PathMode::exact_stop;
     } else {
       modal_.path_mode = PathMode::blend;
@@ -199,9 +314,24 @@ void GcodeInterpreter::execute_ordinary() {
   }
   if (const CodeWord& c = block_.code(G::distance)) modal_.absolute = c.key == 900;
   if (const CodeWord& c = block_.code(G::arc_distance)) modal_.arc_centre_absolute = c.key == 901;
+  if (const CodeWord& c = block_.code(G::retract_mode)) modal_.retract_to_r = c.key == 990;
   if (non_modal && non_modal.key == 53)
     throw ProgramError(block_.at(*non_modal.word), "G5.3 without a G5.2 spline to end");
-  execute_motion(block_.code(G::motion));
+  // G10, G28, G30, G52, G92 and G43.1 take the line's axis words: no motion goes with them.
+  bool axes_taken = non_modal && execute_non_modal(non_modal);
+  const CodeWord& axes_user = axes_taken ? non_modal : tool_length;
+  axes_taken = axes_taken || (tool_length && tool_length.key == 431);
+  const CodeWord& motion = block_.code(G::motion);
+  if (axes_taken) {
+    if (motion && block_.has_axis())
+      throw ProgramError(block_.at(*motion.word), fmt::format("{} and {} both want this line's axis words: put them "
+                                                              "on separate lines",
+                                                              motion.word->text, axes_user.word->text));
+    if (motion) execute_motion(motion, false);
+  } else {
+    execute_motion(motion, non_modal && non_modal.key == 530);
+  }
+  if (const CodeWord& c = block_.code(G::subprogram)) execute_subprogram(c);
   if (const CodeWord& c = block_.code(G::stop)) {
     EventKind kind = c.key == 0 ? EventKind::pause : c.key == 1 ? EventKind::optional_pause
                                                                 : EventKind::program_end;
@@ -210,35 +340,21 @@ void GcodeInterpreter::execute_ordinary() {
   }
 }
 
-void GcodeInterpreter::set_tool_length(const CodeWord& code) {
-  Eigen::Vector3d offset = Eigen::Vector3d::Zero();
-  if (code.key == 430) {
-    const Word* h = block_.take('H', "G43");
-    int tool = h ? integer_word(*h, 0, 99999, "tool number") : modal_.loaded_tool;
-    if (tool != 0) {
-      auto found = settings_.tool_lengths_mm.find(tool);
-      if (found == settings_.tool_lengths_mm.end())
-        throw ProgramError(block_.at(h ? *h : *code.word),
-                           fmt::format("tool {} is not in the machine file's tool table", tool));
-      offset.z() = found->second;
-    }
+void GcodeInterpreter::execute_subprogram(const CodeWord& code) {
+  SourceLocation at = block_.at(*code.word);
+  if (code.key == 99) {
+    flow_.fanuc_return(at);
+    return;
   }
-  // The machine does not move: the same machine position has new program coordinates.
-  position_ += modal_.tool_offset_mm - offset;
-  modal_.tool_offset_mm = offset;
+  const Word* p = block_.take('P', "M98");
+  if (!p) throw ProgramError(at, "M98 needs P, the number of the subprogram to call (O<number>)");
+  int number = integer_word(*p, 0, 99999999, "subprogram number");
+  int repeats = 1;
+  if (const Word* l = block_.take('L', "M98")) repeats = integer_word(*l, 0, 1000000, "M98 repeat count L");
+  if (repeats > 0) flow_.call_fanuc(std::to_string(number), repeats, at);
 }
 
-void GcodeInterpreter::set_work_offset(const CodeWord& code) {
-  auto found = settings_.work_offsets.find(code.key / 10);
-  if (found == settings_.work_offsets.end())
-    throw ProgramError(block_.at(*code.word),
-                       fmt::format("work offset {} is not defined in the machine file", code.word->text));
-  position_ += modal_.work_offset_mm - found->second;
-  modal_.work_offset_mm = found->second;
-  modal_.work_offset_code = code.key / 10;
-}
-
-void GcodeInterpreter::execute_motion(const CodeWord& code) {
+void GcodeInterpreter::execute_motion(const CodeWord& code, bool machine_coordinates) {
   if (code) {
     switch (code.key) {
       case 0: modal_.motion = MotionMode::rapid; break;
@@ -252,9 +368,25 @@ void GcodeInterpreter::execute_motion(const CodeWord& code) {
         if (block_.has_axis())
           throw ProgramError(block_.at(*code.word), "G80 cancels motion: axis words cannot go with it");
         return;
+      default: break;  // a canned cycle
     }
   }
   SourceLocation at = code ? block_.at(*code.word) : block_.at_start();
+  bool new_cycle = code && code.key >= 730 && code.key != 800;
+  if (new_cycle) {
+    // A cycle begun afresh needs its R and depth again; the same cycle block after block keeps them.
+    if (modal_.motion != MotionMode::canned_cycle || modal_.cycle.code != code.key) {
+      std::optional<double> level;
+      if (modal_.motion == MotionMode::canned_cycle) level = modal_.cycle.initial_level;
+      modal_.cycle = CycleState{};
+      modal_.cycle.code = code.key;
+      modal_.cycle.initial_level = level;
+    }
+    modal_.motion = MotionMode::canned_cycle;
+  }
+  if (machine_coordinates && modal_.motion != MotionMode::rapid && modal_.motion != MotionMode::linear)
+    throw ProgramError(block_.at(*block_.code(CodeGroup::non_modal).word),
+                       "G53 moves in machine coordinates with G0 or G1 only");
   bool arc_words = block_.peek('I') || block_.peek('J') || block_.peek('K') || block_.peek('R');
   switch (modal_.motion) {
     case MotionMode::none:
@@ -270,21 +402,39 @@ void GcodeInterpreter::execute_motion(const CodeWord& code) {
       if (!block_.has_axis()) return;
       bool rapid = modal_.motion == MotionMode::rapid;
       if (!rapid) require_feed(at, "G1");
-      Eigen::Vector3d end = target_from(position_, rapid ? "G0" : "G1");
-      if (rapid)
-        emit(RapidMove{end}, at);
-      else
-        emit(LinearMove{end}, at);
-      position_ = end;
+      if (machine_coordinates) {
+        execute_machine_move(rapid, at);
+        return;
+      }
+      move_to(target_from(position_, rapid ? "G0" : "G1"), rapid, at);
       return;
     }
     case MotionMode::arc_clockwise:
-    case MotionMode::arc_counter_clockwise:
+    case MotionMode::arc_counter_clockwise: {
       if (!block_.has_axis() && !arc_words) return;
       bool clockwise = modal_.motion == MotionMode::arc_clockwise;
       execute_arc(clockwise, at, clockwise ? "G2" : "G3");
       return;
+    }
+    case MotionMode::canned_cycle:
+      if (!block_.has_axis()) {
+        if (new_cycle) throw ProgramError(at, fmt::format("{} needs axis words: where to drill", g_name(modal_.cycle.code)));
+        return;
+      }
+      execute_cycle(at);
+      return;
   }
+}
+
+// G53 G0/G1: the named axes go to machine coordinates, the others stay where they are.
+void GcodeInterpreter::execute_machine_move(bool rapid, const SourceLocation& at) {
+  const CodeWord& g53 = block_.code(CodeGroup::non_modal);
+  if (!modal_.absolute)
+    throw ProgramError(block_.at(*g53.word), "G53 takes absolute machine coordinates: it cannot be used in G91");
+  Eigen::Vector3d target = machine_;
+  for (int i = 0; i < 3; ++i)
+    if (const Word* w = block_.take(axis_letters[i], "G53")) target[i] = w->value * modal_.mm_per_unit();
+  move_to_machine(target, rapid, at);
 }
 
 void GcodeInterpreter::execute_arc(bool clockwise, const SourceLocation& at, const char* name) {
@@ -321,136 +471,21 @@ void GcodeInterpreter::execute_arc(bool clockwise, const SourceLocation& at, con
     centre2 = modal_.arc_centre_absolute ? offset : Eigen::Vector2d(start2 + offset);
     check_centre(start2, end2, centre2, tol, at);
   }
+  Eigen::Vector3d centre = start;
+  centre[axes.first] = centre2.x();
+  centre[axes.second] = centre2.y();
+  // The arc as the machine runs it: offsets and the XY rotation applied to its points and axis.
+  const Eigen::Vector3d shift = modal_.work_offset_mm + modal_.tool_offset_mm;
+  const Eigen::Vector3d machine_end = coords_.to_machine(end);
   ArcMove arc;
-  arc.start = start;
-  arc.end = end;
-  arc.centre = start;
-  arc.centre[axes.first] = centre2.x();
-  arc.centre[axes.second] = centre2.y();
-  arc.normal = Eigen::Vector3d::Unit(axes.normal);
+  arc.start = machine_ - shift;
+  arc.end = machine_end - shift;
+  arc.centre = coords_.to_machine(centre) - shift;
+  arc.normal = coords_.to_machine_direction(Eigen::Vector3d::Unit(axes.normal));
   arc.direction = clockwise ? ArcDirection::clockwise : ArcDirection::counter_clockwise;
   arc.extra_turns = turns - 1;
   emit(std::move(arc), at);
-  position_ = end;
-}
-
-const Word* GcodeInterpreter::foreign_word(std::string_view letters,
-                                           std::initializer_list<int> g_keys) const {
-  for (const Word& w : lexed_.words) {
-    if (w.letter == 'G') {
-      // decode() has checked that every G word is a known code.
-      int key = static_cast<int>(std::lround(w.value * 10.0));
-      if (std::find(g_keys.begin(), g_keys.end(), key) == g_keys.end()) return &w;
-    } else if (w.letter == 'M' || letters.find(w.letter) == std::string_view::npos) {
-      return &w;
-    }
-  }
-  return nullptr;
-}
-
-void GcodeInterpreter::begin_nurbs(const CodeWord& code) {
-  SourceLocation at = block_.at(*code.word);
-  int order = 4;
-  if (const Word* p = block_.take('P', "G6.2"))
-    order = settings_.nurbs_p_is_degree ? integer_word(*p, 1, 5, "NURBS degree (P is read as the degree)") + 1
-                                        : integer_word(*p, 2, 6, "NURBS order");
-  if (const Word* q = block_.take('Q', "G6.2")) emit_event(EventKind::nurbs_method, q->value, *q);
-  require_feed(at, "G6.2");
-  const Word* k = block_.take('K', "G6.2");
-  if (!k) throw ProgramError(at, "G6.2 needs a knot K on every control point block");
-  const Word* first_axis = block_.first_axis();
-  Eigen::Vector3d point = target_from(position_, "G6.2");
-  if ((point - position_).norm() > same_point_mm)
-    throw ProgramError(block_.at(*first_axis),
-                       fmt::format("the first NURBS control point ({}) must be the current position "
-                                   "({})",
-                                   format_point(point), format_point(position_)));
-  const Word* r = block_.take('R', "G6.2");
-  curve_modal_ = modal_.snapshot();
-  nurbs_.begin(order, at);
-  nurbs_.add_control_point(point, r ? r->value : 1.0, r ? block_.at(*r) : at, k->value, block_.at(*k));
-}
-
-void GcodeInterpreter::continue_nurbs() {
-  const SourceLocation& started = nurbs_.started_at();
-  if (const Word* w = foreign_word("KXYZR", {62})) {
-    if (w == block_.code(CodeGroup::motion).word)
-      throw ProgramError(block_.at(*w),
-                         fmt::format("{} before the end of the G6.2 curve started at {}: it needs {} "
-                                     "knot-only K blocks to end, {} given",
-                                     w->text, format_at(started), nurbs_.order(), nurbs_.end_knots()));
-    throw ProgramError(block_.at(*w),
-                       fmt::format("{} inside the G6.2 curve started at {}: only K X Y Z R (and G6.2) "
-                                   "may stand on its blocks",
-                                   w->text, format_at(started)));
-  }
-  const Word* k = block_.take('K', "G6.2");
-  const Word* r = block_.peek('R');
-  if (block_.has_axis() || r) {
-    if (nurbs_.ending())
-      throw ProgramError(block_.at_start(),
-                         fmt::format("control point after the end knots of the G6.2 curve started "
-                                     "at {}: only K blocks may follow",
-                                     format_at(started)));
-    if (!k) throw ProgramError(block_.at_start(), "every NURBS control point needs its knot K");
-    Eigen::Vector3d point = target_from(nurbs_.last_point(), "G6.2");
-    block_.take('R', "G6.2");
-    nurbs_.add_control_point(point, r ? r->value : 1.0, r ? block_.at(*r) : block_.at_start(),
-                             k->value, block_.at(*k));
-    return;
-  }
-  if (!k)
-    throw ProgramError(block_.at_start(), fmt::format("a block inside the G6.2 curve started at {} "
-                                                      "needs K (and X Y Z R for a control point)",
-                                                      format_at(started)));
-  if (nurbs_.add_end_knot(k->value, block_.at(*k))) {
-    position_ = nurbs_.last_point();
-    pending_.push_back(MotionBlock{nurbs_.take(), started, curve_modal_});
-    modal_.motion = MotionMode::none;
-  }
-}
-
-void GcodeInterpreter::begin_uniform_nurbs(const CodeWord& code) {
-  SourceLocation at = block_.at(*code.word);
-  int order = 3;
-  if (const Word* l = block_.take('L', "G5.2")) order = integer_word(*l, 2, 6, "G5.2 order L");
-  require_feed(at, "G5.2");
-  const Word* p = block_.take('P', "G5.2");
-  double weight = p ? p->value : 1.0;
-  SourceLocation weight_at = p ? block_.at(*p) : at;
-  curve_modal_ = modal_.snapshot();
-  if (!block_.has_axis()) {
-    uniform_nurbs_.begin(order, position_, weight, weight_at);
-  } else {
-    uniform_nurbs_.begin(order, position_, 1.0, at);
-    uniform_nurbs_.add_control_point(target_from(position_, "G5.2"), weight, weight_at);
-  }
-}
-
-void GcodeInterpreter::continue_uniform_nurbs() {
-  const SourceLocation& started = uniform_nurbs_.started_at();
-  const CodeWord& end = block_.code(CodeGroup::non_modal);
-  if (const Word* w = foreign_word("XYZP", {52, 53}))
-    throw ProgramError(block_.at(*w),
-                       fmt::format("{} inside the G5.2 spline started at {}: expected control points "
-                                   "X Y Z P, or G5.3 to end it",
-                                   w->text, format_at(started)));
-  if (end) {
-    for (const Word& w : lexed_.words)
-      if (&w != end.word)
-        throw ProgramError(block_.at(w), fmt::format("{} on the G5.3 line: G5.3 stands alone", w.text));
-    Eigen::Vector3d last = uniform_nurbs_.last_point();
-    pending_.push_back(MotionBlock{uniform_nurbs_.finish(block_.at(*end.word)), started, curve_modal_});
-    position_ = last;
-    modal_.motion = MotionMode::none;  // as after G6.2 (and in LinuxCNC): the next move names its code
-    return;
-  }
-  const Word* p = block_.take('P', "G5.2");
-  if (!block_.has_axis())
-    throw ProgramError(p ? block_.at(*p) : block_.at_start(),
-                       "a G5.2 weight P needs a control point (X Y Z) on the same line");
-  Eigen::Vector3d point = target_from(uniform_nurbs_.last_point(), "G5.2");
-  uniform_nurbs_.add_control_point(point, p ? p->value : 1.0, p ? block_.at(*p) : block_.at_start());
+  set_machine(machine_end);
 }
 
 }  // namespace nurbsd::interp

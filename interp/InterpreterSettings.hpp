@@ -1,18 +1,28 @@
 #pragma once
 // What the interpreter needs to know about the machine, filled from the machine file by the
-// tool that runs it: work offsets, tool lengths, where the program starts.
+// tool that runs it: work offsets, the tool table, the stored home positions, the parameters a
+// previous job left, where the program starts, and the limits that stop a program that would not end.
 
 #include <Eigen/Core>
 #include <map>
 
+#include "interp/ControlFlow.hpp"
+#include "interp/ToolTable.hpp"
+
 namespace nurbsd::interp {
 
 struct InterpreterSettings {
-  // G54..G59 origins in machine coordinates (mm), keyed 54..59. Selecting one that is not
-  // here is an error; G54 is active at the start.
+  // G54..G59 origins in machine coordinates (mm), keyed 54..59 (and 591..593 for G59.1..G59.3).
+  // G54 is active at the start. Parameters below, where given, take precedence (G10 L2 of a
+  // previous job).
   std::map<int, Eigen::Vector3d> work_offsets{{54, Eigen::Vector3d::Zero()}};
-  // Tool number -> tool length (mm) for G43 H; tool 0 is "no tool" and always has length 0.
-  std::map<int, double> tool_lengths_mm;
+  ToolTable tools;
+  // G28 and G30's stored positions (machine coordinates, mm) until G28.1/G30.1 stores others.
+  Eigen::Vector3d g28_home_mm = Eigen::Vector3d::Zero();
+  Eigen::Vector3d g30_home_mm = Eigen::Vector3d::Zero();
+  // Numbered parameters kept from the previous job (the daemon's parameter file): they override
+  // the machine-file values above for the offsets and homes they hold.
+  std::map<int, double> parameters;
   // G64 without P (and the start of a program, which is in G64): corners are blended within this,
   // mm; 0 passes them unblended, at the junction's speed limit. The machine file's
   // [path].blend_tolerance_mm for G64 without P; by default 0: corners passed at the speed the
@@ -24,6 +34,10 @@ struct InterpreterSettings {
   bool nurbs_p_is_degree = false;
   // Block delete switch: lines starting with `/` are skipped when set.
   bool block_delete = true;
+  ControlLimits limits;
+  // The unit of the numbered parameters that hold lengths (offsets, homes, the tool in the
+  // spindle): the machine's, mm. LinuxCNC's standalone interpreter keeps them in inches (25.4).
+  double parameter_unit_mm = 1.0;
 };
 
 }  // namespace nurbsd::interp

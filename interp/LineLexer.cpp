@@ -2,9 +2,7 @@
 
 #include <fmt/format.h>
 
-#include <charconv>
 #include <cmath>
-#include <numbers>
 
 #include "interp/ProgramError.hpp"
 
@@ -12,14 +10,31 @@ namespace nurbsd::interp {
 
 namespace {
 
-constexpr int max_depth = 64;  // brackets, signs and parameter indirections nested in one value
-
 bool is_letter(char c) { return c >= 'A' && c <= 'Z'; }
 bool is_digit(char c) { return c >= '0' && c <= '9'; }
 
-double degrees_to_radians(double deg) { return deg * std::numbers::pi / 180.0; }
+struct KeywordName {
+  std::string_view name;
+  OwordKeyword keyword;
+};
+constexpr KeywordName keywords[] = {
+    {"SUB", OwordKeyword::sub},         {"ENDSUB", OwordKeyword::endsub},
+    {"CALL", OwordKeyword::call},       {"RETURN", OwordKeyword::return_from},
+    {"DO", OwordKeyword::do_loop},           {"WHILE", OwordKeyword::while_loop},
+    {"ENDWHILE", OwordKeyword::endwhile}, {"BREAK", OwordKeyword::break_loop},
+    {"CONTINUE", OwordKeyword::continue_loop}, {"IF", OwordKeyword::if_branch},
+    {"ELSEIF", OwordKeyword::elseif_branch},   {"ELSE", OwordKeyword::else_branch},
+    {"ENDIF", OwordKeyword::endif},     {"REPEAT", OwordKeyword::repeat},
+    {"ENDREPEAT", OwordKeyword::endrepeat},
+};
 
 }  // namespace
+
+const char* to_string(OwordKeyword keyword) {
+  for (const KeywordName& k : keywords)
+    if (k.keyword == keyword) return k.name.data();
+  return "(program number)";
+}
 
 void LineLexer::fail(std::size_t at, const std::string& message) const {
   int column = at < columns_.size() ? columns_[at] : (columns_.empty() ? 1 : columns_.back() + 1);
@@ -32,7 +47,7 @@ void LineLexer::fail_at_column(int column, const std::string& message) const {
   throw ProgramError(std::move(here), message);
 }
 
-void LineLexer::compact(std::string_view line) {
+void LineLexer::compact(std::string_view line, LexedLine* comments_out) {
   text_.clear();
   columns_.clear();
   for (std::size_t i = 0; i < line.size(); ++i) {
@@ -48,6 +63,8 @@ void LineLexer::compact(std::string_view line) {
       }
       if (close == line.size())
         fail_at_column(static_cast<int>(i + 1), "comment is not closed: expected ')' on this line");
+      if (comments_out)
+        comments_out->comments.push_back({std::string(line.substr(i + 1, close - i - 1)), static_cast<int>(i + 1)});
       i = close;
       continue;
     }
@@ -58,12 +75,44 @@ void LineLexer::compact(std::string_view line) {
   }
 }
 
-void LineLexer::lex(std::string_view line, const SourceLocation& where,
-                    const ParameterTable& parameters, bool block_delete, LexedLine& out) {
+// Past a parameter reference or a bracketed expression without evaluating it.
+void LineLexer::skip_value() {
+  int depth = 0;
+  while (pos_ < text_.size()) {
+    char c = text_[pos_];
+    if (c == '[') ++depth;
+    else if (c == ']') --depth;
+    else if (c == '<') {
+      std::size_t close = text_.find('>', pos_);
+      pos_ = close == std::string::npos ? text_.size() : close;
+    } else if (depth == 0 && c != '#' && !is_digit(c) && c != '.') {
+      return;
+    }
+    ++pos_;
+    if (depth == 0 && c == ']') return;
+  }
+}
+
+bool LineLexer::scan_m99() const {
+  for (std::size_t i = 0; i + 2 < text_.size(); ++i) {
+    if (text_[i] != 'M' || (i > 0 && is_letter(text_[i - 1]) && text_[i - 1] != 'E')) continue;
+    std::size_t j = i + 1;
+    while (j < text_.size() && text_[j] == '0') ++j;
+    if (j + 1 < text_.size() && text_[j] == '9' && text_[j + 1] == '9' &&
+        (j + 2 == text_.size() || !(is_digit(text_[j + 2]) || text_[j + 2] == '.')))
+      return true;
+  }
+  return false;
+}
+
+void LineLexer::lex(std::string_view line, const SourceLocation& where, const ParameterTable& parameters,
+                    bool block_delete, LexedLine& out, Mode mode) {
   out.clear();
   where_ = &where;
   parameters_ = &parameters;
-  compact(line);
+  saw_m99_ = false;
+  const bool evaluate = mode == Mode::Execute;
+  compact(line, evaluate ? &out : nullptr);
   pos_ = 0;
   if (!text_.empty() && text_[0] == '/') {
     if (block_delete) {
@@ -76,6 +125,21 @@ void LineLexer::lex(std::string_view line, const SourceLocation& where,
     out.percent = true;
     return;
   }
+  // A line number may stand before an O-word: N10 O100 WHILE ...
+  std::size_t after_number = pos_;
+  if (after_number < text_.size() && text_[after_number] == 'N') {
+    ++after_number;
+    while (after_number < text_.size() && (is_digit(text_[after_number]) || text_[after_number] == '.')) ++after_number;
+  }
+  if (after_number < text_.size() && text_[after_number] == 'O') {
+    pos_ = after_number;
+    lex_oword(out, evaluate);
+    return;
+  }
+  if (!evaluate) {
+    saw_m99_ = scan_m99();
+    return;
+  }
   while (pos_ < text_.size()) {
     char c = text_[pos_];
     depth_ = 0;
@@ -83,15 +147,14 @@ void LineLexer::lex(std::string_view line, const SourceLocation& where,
       std::size_t start = pos_++;
       ParameterAssignment assignment;
       assignment.column = columns_[start];
-      assignment.index = parameter_index();
-      if (pos_ >= text_.size() || text_[pos_] != '=')
-        fail(pos_, fmt::format("expected '=' after #{}: a parameter is set with #n=value and read "
-                               "only inside a word's value",
-                               assignment.index));
-      ++pos_;
       word_start_ = start;
+      assignment.target = parameter_ref();
+      if (pos_ >= text_.size() || text_[pos_] != '=')
+        fail(pos_, "expected '=' after the parameter: a parameter is set with #n=value (or #<name>=value) "
+                   "and read only inside a word's value");
+      ++pos_;
       assignment.value = real_value();
-      out.assignments.push_back(assignment);
+      out.assignments.push_back(std::move(assignment));
       continue;
     }
     if (!is_letter(c)) {
@@ -100,8 +163,7 @@ void LineLexer::lex(std::string_view line, const SourceLocation& where,
                              "parameter setting #n=value",
                              c));
     }
-    if (c == 'O')
-      fail(pos_, "O-words (subroutines, loops and conditionals) are not supported");
+    if (c == 'O') fail(pos_, "an O-word must be the first word on its line");
     word_start_ = pos_++;
     Word word;
     word.letter = c;
@@ -119,135 +181,71 @@ void LineLexer::lex(std::string_view line, const SourceLocation& where,
   }
 }
 
-double LineLexer::real_value() {
-  if (++depth_ > max_depth) fail(pos_, "value nested too deeply");
-  if (pos_ >= text_.size())
-    fail(pos_, fmt::format("{} has no value: expected a number, #parameter or [expression]",
-                           text_[word_start_]));
-  char c = text_[pos_];
-  double value = 0;
-  if (c == '[') {
-    value = bracketed();
-  } else if (c == '#') {
-    ++pos_;
-    value = parameters_->get(parameter_index());
-  } else if (c == '-' || c == '+') {
-    ++pos_;
-    value = c == '-' ? -real_value() : real_value();
-  } else if (is_digit(c) || c == '.') {
-    value = number();
-  } else if (is_letter(c)) {
-    value = function_call();
-  } else {
-    fail(pos_, fmt::format("unexpected '{}': expected a number, #parameter or [expression]", c));
-  }
-  --depth_;
-  return value;
-}
-
-double LineLexer::number() {
-  std::size_t start = pos_;
-  bool dot = false;
-  while (pos_ < text_.size() && (is_digit(text_[pos_]) || (text_[pos_] == '.' && !dot))) {
-    dot = dot || text_[pos_] == '.';
-    ++pos_;
-  }
-  double value = 0;
-  const char* first = text_.data() + start;
-  const char* last = text_.data() + pos_;
-  auto [end, ec] = std::from_chars(first, last, value);
-  if (ec != std::errc() || end != last)
-    fail(start, fmt::format("'{}' is not a number", std::string_view(first, last - first)));
-  return value;
-}
-
-int LineLexer::parameter_index() {
-  std::size_t start = pos_;
-  if (pos_ < text_.size() && text_[pos_] == '<')
-    fail(pos_, "named parameters #<...> are not supported: use numbered parameters #1 to #5399");
-  if (pos_ >= text_.size()) fail(pos_, "'#' needs a parameter number");
-  double raw = real_value();
-  if (!(raw >= ParameterTable::first - 1e-9 && raw <= ParameterTable::last + 1e-9) ||
-      std::abs(raw - std::round(raw)) > 1e-9)
-    fail(start, fmt::format("parameter number #{} does not exist: expected an integer from {} to {}",
-                            raw, ParameterTable::first, ParameterTable::last));
-  return static_cast<int>(std::lround(raw));
-}
-
-double LineLexer::bracketed() {
-  std::size_t open = pos_++;
-  double value = expression();
-  if (pos_ >= text_.size() || text_[pos_] != ']')
-    fail(pos_, fmt::format("expected ']' to close the '[' at column {}", columns_[open]));
-  ++pos_;
-  return value;
-}
-
-double LineLexer::expression() {
-  double value = term();
-  while (pos_ < text_.size() && (text_[pos_] == '+' || text_[pos_] == '-')) {
-    char op = text_[pos_++];
-    double rhs = term();
-    value = op == '+' ? value + rhs : value - rhs;
-  }
-  if (pos_ < text_.size() && is_letter(text_[pos_])) {
+void LineLexer::lex_oword(LexedLine& out, bool evaluate) {
+  OwordStatement s;
+  std::size_t o_at = pos_++;
+  s.column = columns_[o_at];
+  word_start_ = o_at;
+  depth_ = 0;
+  if (pos_ < text_.size() && text_[pos_] == '<') {
+    std::size_t close = text_.find('>', pos_);
+    if (close == std::string::npos) fail(pos_, "expected '>' to close the O-word name");
+    if (close == pos_ + 1) fail(pos_, "the O-word name is empty");
+    s.label = text_.substr(pos_, close + 1 - pos_);
+    pos_ = close + 1;
+  } else if (pos_ < text_.size() && is_digit(text_[pos_])) {
     std::size_t start = pos_;
-    while (pos_ < text_.size() && is_letter(text_[pos_])) ++pos_;
-    fail(start, fmt::format("operator {} is not supported: expected + - * / or ']'",
-                            std::string_view(text_).substr(start, pos_ - start)));
+    while (pos_ < text_.size() && is_digit(text_[pos_])) ++pos_;
+    // O0100 and O100 are one label (M98 P100 calls either).
+    std::size_t first = start;
+    while (first + 1 < pos_ && text_[first] == '0') ++first;
+    s.label = text_.substr(first, pos_ - first);
+  } else if (pos_ < text_.size() && (text_[pos_] == '[' || text_[pos_] == '#')) {
+    // A computed label, O[expression] or O#<name>: found only when executing.
+    if (!evaluate) {
+      s.label = "[]";
+      skip_value();
+    } else {
+      std::size_t at = pos_;
+      double v = real_value();
+      if (!(v >= 0 && v < 1e9) || v != std::floor(v))
+        fail(at, fmt::format("the O-word number {} is not a whole number from 0", v));
+      s.label = fmt::format("{}", static_cast<long>(v));
+    }
+  } else {
+    fail(pos_, "O needs a number or a <name>: O100, O<name>, O[expression] or O#parameter");
   }
-  return value;
-}
-
-double LineLexer::term() {
-  double value = real_value();
-  while (pos_ < text_.size() && (text_[pos_] == '*' || text_[pos_] == '/')) {
-    std::size_t at = pos_;
-    char op = text_[pos_++];
-    if (op == '*' && pos_ < text_.size() && text_[pos_] == '*')
-      fail(at, "operator ** is not supported: expected + - * / or ']'");
-    double rhs = real_value();
-    if (op == '/' && rhs == 0.0) fail(at, "division by zero");
-    value = op == '*' ? value * rhs : value / rhs;
-  }
-  return value;
-}
-
-double LineLexer::function_call() {
-  std::size_t start = pos_;
+  std::size_t kw_start = pos_;
   while (pos_ < text_.size() && is_letter(text_[pos_])) ++pos_;
-  std::string_view name = std::string_view(text_).substr(start, pos_ - start);
-  static constexpr std::string_view supported[] = {"SIN", "COS", "TAN", "ATAN", "SQRT", "ABS"};
-  static constexpr std::string_view refused[] = {"ACOS", "ASIN", "EXP", "LN",
-                                                 "FIX",  "FUP",  "ROUND", "EXISTS"};
-  bool known = false;
-  for (auto s : supported) known = known || s == name;
-  if (!known) {
-    for (auto r : refused)
-      if (r == name)
-        fail(start, fmt::format("function {} is not supported: expected one of SIN COS TAN ATAN "
-                                "SQRT ABS",
-                                name));
-    fail(word_start_, fmt::format("{} has no value: expected a number, #parameter or "
-                                  "[expression] after it",
-                                  text_[word_start_]));
+  std::string_view kw = std::string_view(text_).substr(kw_start, pos_ - kw_start);
+  if (!kw.empty()) {
+    s.keyword_column = columns_[kw_start];
+    bool known = false;
+    for (const KeywordName& k : keywords)
+      if (k.name == kw) {
+        s.keyword = k.keyword;
+        known = true;
+      }
+    if (!known)
+      fail(kw_start, fmt::format("{} is not an O-word keyword: expected sub endsub call return do while "
+                                 "endwhile break continue if elseif else endif repeat endrepeat",
+                                 kw));
+  } else if (pos_ < text_.size()) {
+    fail(pos_, fmt::format("O{} needs a keyword (sub, call, while, if, ...)", s.label));
   }
-  if (pos_ >= text_.size() || text_[pos_] != '[')
-    fail(pos_, fmt::format("expected '[' after {}", name));
-  double arg = bracketed();
-  if (name == "ATAN") {
-    if (pos_ + 1 >= text_.size() || text_[pos_] != '/' || text_[pos_ + 1] != '[')
-      fail(pos_, "ATAN is written ATAN[y]/[x]: expected '/[' here");
-    ++pos_;
-    double x = bracketed();
-    return std::atan2(arg, x) * 180.0 / std::numbers::pi;
+  if (!evaluate) {
+    out.oword = std::move(s);
+    return;
   }
-  if (name == "SIN") return std::sin(degrees_to_radians(arg));
-  if (name == "COS") return std::cos(degrees_to_radians(arg));
-  if (name == "TAN") return std::tan(degrees_to_radians(arg));
-  if (name == "ABS") return std::abs(arg);
-  if (arg < 0) fail(start, fmt::format("SQRT of a negative number ({})", arg));
-  return std::sqrt(arg);
+  while (pos_ < text_.size() && text_[pos_] == '[') {
+    depth_ = 0;
+    s.arguments.push_back(bracketed());
+  }
+  if (pos_ < text_.size())
+    fail(pos_, fmt::format("unexpected '{}' after O{} {}: its values are [expressions]", text_[pos_], s.label,
+                           to_string(s.keyword)));
+  s.evaluated = true;
+  out.oword = std::move(s);
 }
 
 }  // namespace nurbsd::interp

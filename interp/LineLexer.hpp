@@ -1,7 +1,8 @@
 #pragma once
 // RS274/NGC lexing of one line: case-insensitive, spaces anywhere outside comments, ( ) and ;
-// comments, / block delete, N line numbers, % delimiters, numbered parameters and bracketed
-// expressions wherever a number may stand. Buffers are reused from line to line.
+// comments, / block delete, N line numbers, % delimiters, numbered and named parameters,
+// bracketed expressions (LinuxCNC's operators and functions) wherever a number may stand, and
+// O-word statements. Buffers are reused from line to line.
 
 #include <cstddef>
 #include <string>
@@ -16,19 +17,30 @@ namespace nurbsd::interp {
 
 class LineLexer {
  public:
+  enum class Mode {
+    Execute,      // evaluate everything
+    ControlOnly,  // code being skipped: find an O-word statement (unevaluated) or an M99, nothing else
+  };
+
   // `where` names the file and line (its column is ignored). Throws ProgramError.
   void lex(std::string_view line, const SourceLocation& where, const ParameterTable& parameters,
-           bool block_delete, LexedLine& out);
+           bool block_delete, LexedLine& out, Mode mode = Mode::Execute);
+
+  // Whether the last ControlOnly lex saw an M99 (the end of a Fanuc subprogram).
+  bool saw_m99() const { return saw_m99_; }
 
  private:
-  void compact(std::string_view line);
+  void compact(std::string_view line, LexedLine* comments_out);
+  void lex_oword(LexedLine& out, bool evaluate);
+  bool scan_m99() const;
+  void skip_value();
   double real_value();
   double bracketed();
-  double expression();
-  double term();
+  double expression(int min_precedence);
   double number();
   double function_call();
-  int parameter_index();
+  double read_parameter();
+  ParameterRef parameter_ref();
   [[noreturn]] void fail(std::size_t at, const std::string& message) const;
   [[noreturn]] void fail_at_column(int column, const std::string& message) const;
 
@@ -37,6 +49,7 @@ class LineLexer {
   std::size_t pos_ = 0;
   int depth_ = 0;
   std::size_t word_start_ = 0;
+  bool saw_m99_ = false;
   const ParameterTable* parameters_ = nullptr;
   const SourceLocation* where_ = nullptr;
 };

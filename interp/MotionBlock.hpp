@@ -3,11 +3,13 @@
 // machine event, in program order. No geometry is evaluated here; the planner's builder turns
 // these into curves.
 //
-// Positions are program (work) coordinates in mm; the machine position of a point p is
-// p + modal.work_offset_mm + modal.tool_offset_mm.
+// Positions are in mm; the machine position of a point p is p + modal.work_offset_mm +
+// modal.tool_offset_mm. With no XY rotation (G10 L2 R) in force p is the program's own coordinates;
+// under a rotation the interpreter has rotated the move already, and p is only machine minus offsets.
 
 #include <Eigen/Core>
 #include <optional>
+#include <string>
 #include <variant>
 #include <vector>
 
@@ -27,8 +29,8 @@ struct MotionModal {
   std::optional<double> blend_tolerance_mm;  // G64 P; empty: blend without a stated tolerance
   Plane plane = Plane::xy;
   bool program_in_inches = false;          // G20: the program's numbers were inches (all here is mm)
-  int work_offset_code = 54;               // G54..G59
-  Eigen::Vector3d work_offset_mm = Eigen::Vector3d::Zero();
+  int work_offset_code = 54;               // G54..G59 (591..593 for G59.1..G59.3)
+  Eigen::Vector3d work_offset_mm = Eigen::Vector3d::Zero();  // the work origin plus G92/G52's offset
   Eigen::Vector3d tool_offset_mm = Eigen::Vector3d::Zero();  // G43 H: (0, 0, tool length)
 };
 
@@ -89,12 +91,18 @@ enum class EventKind {
   nurbs_method,           // LinuxCNC G6.2 Q: value = Q, reported before its curve
 };
 
+// (MSG,...) and (DEBUG,...) comments: text for the operator, in program order; no motion.
+struct OperatorMessage {
+  std::string text;
+  bool debug = false;  // (DEBUG,...): with its parameters' values
+};
+
 struct MachineEvent {
   EventKind kind = EventKind::program_end;
   double value = 0.0;
 };
 
-using MotionPayload = std::variant<RapidMove, LinearMove, ArcMove, NurbsMove, Dwell, MachineEvent>;
+using MotionPayload = std::variant<RapidMove, LinearMove, ArcMove, NurbsMove, Dwell, MachineEvent, OperatorMessage>;
 
 struct MotionBlock {
   MotionPayload payload;

@@ -4,6 +4,7 @@
 #include <string>
 
 #include "interp/ProgramError.hpp"
+#include "interp/WorkCoordinates.hpp"
 #include "planner/orientation/RotationalInterpolation.hpp"
 
 namespace nurbsd::interp {
@@ -58,7 +59,12 @@ std::optional<planner::PathItem> ProgramPathSource::next() {
 
 Eigen::Vector3d start_position(const InterpreterSettings& settings) {
   const auto g54 = settings.work_offsets.find(54);
-  return settings.start_mm + (g54 != settings.work_offsets.end() ? g54->second : Eigen::Vector3d::Zero());
+  Eigen::Vector3d origin = g54 != settings.work_offsets.end() ? g54->second : Eigen::Vector3d::Zero();
+  // G54 as the last job left it (the parameter file), where it says.
+  for (int i = 0; i < 3; ++i)
+    if (auto kept = settings.parameters.find(parameter::system_base(1) + i); kept != settings.parameters.end())
+      origin[i] = kept->second;
+  return settings.start_mm + origin;
 }
 
 }  // namespace nurbsd::interp

@@ -20,6 +20,7 @@ debian_packages=(
   time  # /usr/bin/time -v: peak memory in tools/bench
   qemu-system-x86 busybox-static cpio kmod
   python3 python3-venv python3-dev python3-matplotlib
+  linuxcnc-uspace  # rs274, LinuxCNC's standalone interpreter: the G-code test peer (tests/interp)
 )
 
 missing=()

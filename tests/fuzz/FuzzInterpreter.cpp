@@ -9,10 +9,13 @@
 #include "interp/GcodeInterpreter.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  using namespace nurbsd;
   using namespace nurbsd::interp;
   InterpreterSettings settings;
   settings.work_offsets[55] = Eigen::Vector3d(10, 20, 30);
-  settings.tool_lengths_mm[1] = 50;
+  settings.tools.set(1, interp::Tool{Eigen::Vector3d(0, 0, 50), 6.0});
+  // A loop that never ends stops at the iteration limit: keep it small so one input stays fast.
+  settings.limits.max_iterations = 10000;
   // The first byte picks the P-is-degree switch and block delete, so both paths are reached.
   if (size > 0) {
     settings.nurbs_p_is_degree = (data[0] & 1) != 0;

@@ -1,8 +1,12 @@
 add_executable(interp_tests
   ArcTest.cpp
+  CannedCycleTest.cpp
+  ControlFlowTest.cpp
   GcodeInterpreterTest.cpp
   LineLexerTest.cpp
   NurbsBlocksTest.cpp
+  OffsetsTest.cpp
+  ParameterFileTest.cpp
   ProgramErrorTest.cpp
   StreamingTest.cpp
   ProgramPathSourceTest.cpp
@@ -16,6 +20,22 @@ add_executable(interp_corpus_tests CorpusTest.cpp)
 target_link_libraries(interp_corpus_tests PRIVATE nurbsd_interp GTest::gtest_main)
 target_compile_definitions(interp_corpus_tests PRIVATE NURBSD_CORPUS_DIR="${NURBSD_CORPUS}")
 gtest_discover_tests(interp_corpus_tests PROPERTIES LABELS corpus)
+
+# LinuxCNC's interpreter test suite (corpus/linuxcnc-interp), its expected canonical calls as the peer.
+add_executable(interp_linuxcnc_tests LinuxCncSuiteTest.cpp CanonTrace.cpp)
+target_link_libraries(interp_linuxcnc_tests PRIVATE nurbsd_interp GTest::gtest_main)
+target_compile_definitions(interp_linuxcnc_tests PRIVATE NURBSD_CORPUS_DIR="${NURBSD_CORPUS}")
+gtest_discover_tests(interp_linuxcnc_tests PROPERTIES LABELS "corpus;peer")
+
+# LinuxCNC's rs274 (Debian linuxcnc-uspace, from tools/install-deps.sh) on random programs.
+find_program(NURBSD_RS274 rs274 PATHS /usr/bin NO_DEFAULT_PATH)
+if(NOT NURBSD_RS274)
+  set(NURBSD_RS274 /usr/bin/rs274)
+endif()
+add_executable(interp_rs274_tests Rs274DifferentialTest.cpp CanonTrace.cpp)
+target_link_libraries(interp_rs274_tests PRIVATE nurbsd_interp GTest::gtest_main)
+target_compile_definitions(interp_rs274_tests PRIVATE NURBSD_RS274="${NURBSD_RS274}")
+gtest_discover_tests(interp_rs274_tests PROPERTIES LABELS peer)
 
 # KUKA KRL subset.
 target_sources(interp_tests PRIVATE KrlInterpreterTest.cpp KrlNurbsMatchesGcodeTest.cpp RobotPathTest.cpp)

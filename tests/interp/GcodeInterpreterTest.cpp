@@ -84,8 +84,8 @@ TEST(GcodeInterpreter, WorkOffsetsKeepTheMachineStill) {
 
 TEST(GcodeInterpreter, ToolLengthOffsetFromTheToolTable) {
   InterpreterSettings s;
-  s.tool_lengths_mm[1] = 50;
-  s.tool_lengths_mm[2] = 20;
+  s.tools.set(1, Tool{Vector3d(0, 0, 50), 6});
+  s.tools.set(2, Tool{Vector3d(0, 0, 20), 3});
   s.start_mm = Vector3d(0, 0, 100);
   auto blocks = run("G43 H1\nG91 G0 Z0\nT2 M6\nG43\nG0 Z0\nG49 G0 Z0\n", s);
   auto moves = only<RapidMove>(blocks);

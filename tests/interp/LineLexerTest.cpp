@@ -118,9 +118,9 @@ TEST_F(LineLexerTest, ParameterSettingsAreCollectedNotApplied) {
   ASSERT_EQ(l.words.size(), 1u);
   EXPECT_EQ(l.words[0].value, 0.0);
   ASSERT_EQ(l.assignments.size(), 2u);
-  EXPECT_EQ(l.assignments[0].index, 1);
+  EXPECT_EQ(l.assignments[0].target.index, 1);
   EXPECT_EQ(l.assignments[0].value, 5.0);
-  EXPECT_EQ(l.assignments[1].index, 2);
+  EXPECT_EQ(l.assignments[1].target.index, 2);
   EXPECT_EQ(l.assignments[1].value, 1.0);  // #1 is still 0 while the line is read
   EXPECT_EQ(l.assignments[1].column, 10);
 }
@@ -149,22 +149,56 @@ TEST_F(LineLexerTest, FunctionsWorkInDegrees) {
   EXPECT_NEAR(value_of("x sin [ 30 ]"), 0.5, 1e-15);
 }
 
+TEST_F(LineLexerTest, LinuxCncOperatorsAndFunctions) {
+  EXPECT_EQ(value_of("X[2**3**2]"), 64.0);  // left to right, as LinuxCNC
+  EXPECT_EQ(value_of("X[1 + 2 GT 2 AND 1]"), 1.0);
+  EXPECT_EQ(value_of("X[3 EQ 3.00001]"), 1.0);  // EQ within LinuxCNC's 1e-4
+  EXPECT_EQ(value_of("X[1 XOR 1]"), 0.0);
+  EXPECT_NEAR(value_of("X[EXP[1]]"), 2.718281828459045, 1e-15);
+  EXPECT_NEAR(value_of("X[LN[EXP[2]]]"), 2.0, 1e-15);
+  EXPECT_NEAR(value_of("XASIN[1]"), 90.0, 1e-13);
+  EXPECT_EQ(value_of("X[FIX[-1.5]]"), -2.0);
+  EXPECT_EQ(value_of("X[FUP[-1.5]]"), -1.0);
+  params_.set_named("DEPTH", 4);
+  EXPECT_EQ(value_of("X#<depth>"), 4.0);
+  EXPECT_EQ(value_of("X#< d e p t h >"), 4.0);  // spaces and case do not count
+  EXPECT_EQ(value_of("X[EXISTS[#<depth>] + EXISTS[#<width>] + EXISTS[#5602] + EXISTS[#5603]]"), 2.0);
+}
+
+TEST_F(LineLexerTest, OwordStatements) {
+  LexedLine l = lex("o<Drill Hole> call [1] [2+3]");
+  ASSERT_TRUE(l.oword);
+  EXPECT_EQ(l.oword->label, "<DRILLHOLE>");
+  EXPECT_EQ(l.oword->keyword, OwordKeyword::call);
+  EXPECT_EQ(l.oword->arguments, (std::vector<double>{1, 5}));
+  l = lex("N20 O0100 WHILE [1 LT 2]");
+  ASSERT_TRUE(l.oword);
+  EXPECT_EQ(l.oword->label, "100");
+  EXPECT_EQ(l.oword->keyword, OwordKeyword::while_loop);
+  EXPECT_EQ(l.oword->arguments, (std::vector<double>{1}));
+  // Skipped code: the statement only, values not evaluated (here one would fail).
+  LexedLine skipped;
+  lexer_.lex("o7 if [1/0]", where_, params_, true, skipped, LineLexer::Mode::ControlOnly);
+  ASSERT_TRUE(skipped.oword);
+  EXPECT_EQ(skipped.oword->keyword, OwordKeyword::if_branch);
+  EXPECT_FALSE(skipped.oword->evaluated);
+}
+
 TEST_F(LineLexerTest, ErrorsPointAtTheOffendingCharacter) {
   expect_error("G1 (open", 4, "comment is not closed");
   expect_error("G1 (a (b) c)", 7, "comments do not nest");
-  expect_error("O100 SUB", 1, "O-words");
-  expect_error("G1 o1 X1", 4, "O-words");
-  expect_error("G1 XACOS[1]", 5, "function ACOS is not supported");
-  expect_error("X[5 MOD 2]", 5, "operator MOD is not supported");
-  expect_error("X[2**2]", 4, "operator ** is not supported");
+  expect_error("O100 SUBB", 6, "SUBB is not an O-word keyword");
+  expect_error("G1 o1 X1", 4, "an O-word must be the first word on its line");
+  expect_error("G1 XACOS[2]", 5, "ACOS of 2: expected a value from -1 to 1");
+  expect_error("X[5 DIV 2]", 5, "DIV is not an operator");
   expect_error("X[1+2", 6, "expected ']'");
   expect_error("X[1/0]", 4, "division by zero");
   expect_error("X SQRT[-4]", 3, "SQRT of a negative number");
   expect_error("X#0", 3, "parameter number #0 does not exist");
-  expect_error("X#5400", 3, "parameter number #5400 does not exist");
+  expect_error("X#5603", 3, "parameter number #5603 does not exist");
   expect_error("X#1.5", 3, "parameter number #1.5 does not exist");
-  expect_error("X#<depth>", 3, "named parameters");
-  expect_error("#1 X5", 4, "expected '=' after #1");
+  expect_error("X#<depth>", 2, "named parameter #<DEPTH> is not defined");
+  expect_error("#1 X5", 4, "expected '=' after the parameter");
   expect_error("G1 $", 4, "unexpected '$'");
   expect_error("G1 %", 4, "'%' must stand alone");
   expect_error("G1 X", 5, "X has no value");

@@ -21,22 +21,22 @@ TEST(ProgramError, RefusedAndUnknownCodes) {
   EXPECT_PROGRAM_ERROR("G93 G1 X1 F1\n", 1, 1, "G93 (inverse time feed) is not supported");
   EXPECT_PROGRAM_ERROR("G1 G95 X1 F1\n", 1, 4, "G95 (feed per revolution) is not supported");
   EXPECT_PROGRAM_ERROR("G42 X1\n", 1, 1, "G42 (cutter radius compensation) is not supported");
-  EXPECT_PROGRAM_ERROR("G0 X0\nG81 X1 Y1 Z-1 R1\n", 2, 1, "G81 (canned cycle) is not supported");
-  EXPECT_PROGRAM_ERROR("G98\n", 1, 1, "G98 (canned cycle) is not supported");
-  EXPECT_PROGRAM_ERROR("G92 X0\n", 1, 1, "G92 (coordinate system offset) is not supported");
-  EXPECT_PROGRAM_ERROR("G10 L2 P1 X0\n", 1, 1, "G10 (setting offsets from the program) is not supported");
-  EXPECT_PROGRAM_ERROR("G28\n", 1, 1, "G28 (home positions) is not supported");
-  EXPECT_PROGRAM_ERROR("G53 G0 X0\n", 1, 1, "G53 (move in machine coordinates) is not supported");
+  EXPECT_PROGRAM_ERROR("G0 X0\nG84 X1 Y1 Z-1 R1\n", 2, 1, "G84 (tapping cycle) needs a spindle");
+  EXPECT_PROGRAM_ERROR("G86 X1 Y1 Z-1 R1 P1\n", 1, 1, "G86 (boring cycle) stops, orients or restarts the spindle");
+  EXPECT_PROGRAM_ERROR("G76 P1 Z-1\n", 1, 1, "G76 (threading) is not supported");
+  EXPECT_PROGRAM_ERROR("G43.2 H1\n", 1, 1, "G43.2 (additional tool length offset) is not supported");
+  EXPECT_PROGRAM_ERROR("G10 L3 P1\n", 1, 5, "G10 L3 does not exist");
+  EXPECT_PROGRAM_ERROR("G92\n", 1, 1, "G92 needs axis words");
   EXPECT_PROGRAM_ERROR("G5 X1 Y1 I1 J1 P1 Q1\n", 1, 1, "G5 (spline) is not supported");
   EXPECT_PROGRAM_ERROR("G0 X0\nG2.2 X1 Y1 P1\n", 2, 1, "G2.2 is not a G code of RS274/NGC, Fanuc or LinuxCNC");
   EXPECT_PROGRAM_ERROR("G1.25 X1\n", 1, 1, "G1.25 is not a G code");
   EXPECT_PROGRAM_ERROR("G-1\n", 1, 1, "G-1 is not a G code");
   EXPECT_PROGRAM_ERROR("M60\n", 1, 1, "M60 (pallet change) is not supported");
-  EXPECT_PROGRAM_ERROR("M98 P100\n", 1, 1, "M98 (subprograms) is not supported");
+  EXPECT_PROGRAM_ERROR("M98\n", 1, 1, "M98 needs P");
   EXPECT_PROGRAM_ERROR("M101\n", 1, 1, "M101 (user-defined M code) is not supported");
   EXPECT_PROGRAM_ERROR("M3.5\n", 1, 1, "M3.5 is not an M code");
   EXPECT_PROGRAM_ERROR("M47\n", 1, 1, "M47 is not a supported M code");
-  EXPECT_PROGRAM_ERROR("o100 if [1]\n", 1, 1, "O-words (subroutines, loops and conditionals) are not supported");
+  EXPECT_PROGRAM_ERROR("G0 X1\no100\n", 2, 1, "subprogram O100 has no M99 to end it");
 }
 
 TEST(ProgramError, WordsThatAreNotOurs) {

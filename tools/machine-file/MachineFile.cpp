@@ -3,6 +3,8 @@
 #include <toml++/toml.h>
 
 #include <charconv>
+#include <cmath>
+#include <string>
 #include <limits>
 
 #include "kinematics/GantryXyz.hpp"
@@ -57,21 +59,36 @@ void read_work_offsets(const std::filesystem::path& file, const toml::table& roo
   }
 }
 
+// [[tools]]: one table per tool, { number, length_mm, diameter_mm } (machines/README.md).
 void read_tools(const std::filesystem::path& file, const toml::table& root, MachineFile& m) {
-  const toml::table* tools = root["tools"].as_table();
-  if (!tools) return;
-  const kinematics::MachineTableReader r(file, *tools, "[tools]");
-  for (const auto& [key, value] : *tools) {
-    const std::string name(key.str());
-    int number = 0;
-    const auto [end, ec] = std::from_chars(name.data(), name.data() + name.size(), number);
-    if (ec != std::errc{} || end != name.data() + name.size() || number < 1)
-      r.fail(name, "expected a tool number (1, 2, ...)");
-    const toml::table* entry = value.as_table();
-    if (!entry) r.fail(name, "expected { length_mm = ... }");
-    m.interpreter.tool_lengths_mm[number] =
-        kinematics::MachineTableReader(file, *entry, "[tools]." + name).number("length_mm", "the tool length (mm)");
+  const toml::node* node = root.get("tools");
+  if (!node) return;
+  const toml::array* tools = node->as_array();
+  if (!tools || !tools->is_array_of_tables())
+    kinematics::MachineTableReader(file, root, "").fail("tools", "expected [[tools]] tables: number, length_mm, diameter_mm");
+  for (std::size_t i = 0; i < tools->size(); ++i) {
+    const toml::table& entry = *(*tools)[i].as_table();
+    const kinematics::MachineTableReader r(file, entry, "[[tools]] #" + std::to_string(i + 1));
+    const double number = r.number("number", "the tool number (1, 2, ...)");
+    if (!(number >= 1 && number <= 99999) || number != std::floor(number))
+      r.fail("number", "expected a whole tool number from 1 to 99999");
+    const int n = static_cast<int>(number);
+    if (m.interpreter.tools.tools().count(n)) r.fail("number", "tool " + std::to_string(n) + " is listed twice");
+    interp::Tool tool;
+    tool.offset_mm.z() = r.number("length_mm", "the tool length offset (mm; G43 H)");
+    tool.diameter_mm = r.number_or("diameter_mm", 0.0, "the tool diameter (mm)");
+    if (tool.diameter_mm < 0.0) r.fail("diameter_mm", "expected the tool diameter (mm) of at least 0");
+    m.interpreter.tools.set(n, tool);
   }
+}
+
+// [homes]: G28's and G30's positions (machine coordinates) until a program stores others.
+void read_homes(const std::filesystem::path& file, const toml::table& root, MachineFile& m) {
+  const toml::table* homes = root["homes"].as_table();
+  if (!homes) return;
+  const kinematics::MachineTableReader r(file, *homes, "[homes]");
+  m.interpreter.g28_home_mm = r.vector3_or("g28_mm", Eigen::Vector3d::Zero());
+  m.interpreter.g30_home_mm = r.vector3_or("g30_mm", Eigen::Vector3d::Zero());
 }
 
 // A gantry's axis limits are its motors' (the slower of two on one axis; jerk infinite unless
@@ -120,6 +137,7 @@ MachineFile load_machine_file(const std::filesystem::path& file) {
   read_path(file, root, m);
   read_work_offsets(file, root, m);
   read_tools(file, root, m);
+  read_homes(file, root, m);
   read_axis_limits(m);
   read_orientation_mode(file, root, m);
   if (const std::string err = planner::check_limits(m.limits); !err.empty())

@@ -1,7 +1,7 @@
 #pragma once
 // A machine file (machines/NAME.toml) read once and handed out by section: the planner's limits
 // ([cycle], [path], and each axis's speed, acceleration and jerk from [[joints]]), the interpreter's
-// settings ([work_offsets], [tools], [path].start_mm) and the kinematics (kinematics factory).
+// settings ([work_offsets], [[tools]], [homes], [path].start_mm) and the kinematics (kinematics factory).
 // Every error names the file, the line:column and key, and what was expected.
 
 #include <filesystem>
