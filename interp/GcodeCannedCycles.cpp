@@ -15,6 +15,9 @@ namespace {
 
 constexpr const char* axis_letters = "XYZ";
 constexpr double peck_clearance_mm = 0.254;  // LinuxCNC's G73/G83 rapid delta: 0.010 inch
+// Heights closer than this are one: the position comes back from machine coordinates with rounding,
+// and a zero-length move to R is no move.
+constexpr double same_height_mm = 1e-9;
 
 }  // namespace
 
@@ -96,7 +99,7 @@ void GcodeInterpreter::execute_cycle(const SourceLocation& at) {
   auto traverse = [&](double cc) { move_to(point(a, b, cc), true, at); };
   auto feed = [&](double cc) { move_to(point(a, b, cc), false, at); };
 
-  if (old_cc < r) {
+  if (old_cc < r - same_height_mm) {
     move_to(point(start[axes.first], start[axes.second], r), true, at);
     old_cc = r;
   }
@@ -105,7 +108,7 @@ void GcodeInterpreter::execute_cycle(const SourceLocation& at) {
     a += da;
     b += db;
     traverse(old_cc);
-    if (old_cc != r) traverse(r);
+    if (std::abs(old_cc - r) > same_height_mm) traverse(r);
     switch (cycle.code) {
       case 730:  // chip break: back by the clearance after every peck
       case 830:  // peck: out to R after every peck, back in to the clearance above the last depth

@@ -39,6 +39,13 @@ struct CanonState {
   int plane = 2;  // normal axis
   double feed = 0;
   Eigen::Vector3d program = Eigen::Vector3d::Zero();  // the last end point, program units
+  // How far the printed offsets may be from the true ones, mm (4 decimals in the unit of their time).
+  double g5x_rounding = 0, g92_rounding = 0, tool_rounding = 0;
+
+  double rounding_mm() const {
+    // The end point's own rounding and G92's go through the rotation, which may mix X and Y.
+    return std::sqrt(2.0) * (print_rounding * unit + g92_rounding) + g5x_rounding + tool_rounding;
+  }
 
   Eigen::Vector3d to_machine(const Eigen::Vector3d& p) const {
     Eigen::Matrix3d r = Eigen::AngleAxisd(rotation_deg * std::numbers::pi / 180.0, Eigen::Vector3d::UnitZ()).toRotationMatrix();
@@ -80,16 +87,20 @@ std::vector<CanonStep> parse_canon(std::istream& in) {
     CanonStep s;
     s.origin_line = number;
     s.unit_mm = st.unit;
+    s.rounding_mm = st.rounding_mm();
     if (name == "USE_LENGTH_UNITS") {
       st.unit = args.find("INCHES") != std::string::npos ? 25.4 : 1.0;
     } else if (name == "SET_G5X_OFFSET" && v.size() >= 4) {
       st.g5x = Eigen::Vector3d(v[1], v[2], v[3]) * st.unit;
+      st.g5x_rounding = print_rounding * st.unit;
     } else if (name == "SET_G92_OFFSET" && v.size() >= 3) {
       st.g92 = Eigen::Vector3d(v[0], v[1], v[2]) * st.unit;
+      st.g92_rounding = print_rounding * st.unit;
     } else if (name == "SET_XY_ROTATION" && !v.empty()) {
       st.rotation_deg = v[0];
     } else if (name == "USE_TOOL_LENGTH_OFFSET" && v.size() >= 3) {
       st.tool = Eigen::Vector3d(v[0], v[1], v[2]) * st.unit;
+      st.tool_rounding = print_rounding * st.unit;
     } else if (name == "SELECT_PLANE") {
       st.plane = args.find("XZ") != std::string::npos ? 1 : args.find("YZ") != std::string::npos ? 0 : 2;
     } else if (name == "SET_FEED_RATE" && !v.empty()) {
@@ -176,14 +187,18 @@ std::optional<std::string> compare_steps(const std::vector<CanonStep>& expected,
                          expected[i].origin_line);
     const CanonStep& e = expected[i];
     const CanonStep& a = actual[i];
-    const double tol_mm = (tolerance + 4 * print_rounding) * e.unit_mm;
+    const double tol_mm = tolerance * e.unit_mm + e.rounding_mm;
     bool same = e.kind == a.kind;
     if (same && e.kind != CanonStep::Kind::message && e.kind != CanonStep::Kind::dwell)
       same = (e.end - a.end).cwiseAbs().maxCoeff() <= tol_mm;
     if (same && (e.kind == CanonStep::Kind::feed || e.kind == CanonStep::Kind::arc))
       same = std::abs(e.feed_mm_min - a.feed_mm_min) <= print_rounding * e.unit_mm + 1e-9 * e.feed_mm_min;
-    if (same && e.kind == CanonStep::Kind::arc)
-      same = (e.centre - a.centre).cwiseAbs().maxCoeff() <= tol_mm && e.turn == a.turn && e.normal_axis == a.normal_axis;
+    if (same && e.kind == CanonStep::Kind::arc) {
+      // The centre in the plane: its height along the normal is a convention of each side.
+      Eigen::Vector3d d = (e.centre - a.centre).cwiseAbs();
+      d[e.normal_axis] = 0.0;
+      same = d.maxCoeff() <= tol_mm && e.turn == a.turn && e.normal_axis == a.normal_axis;
+    }
     if (same && e.kind == CanonStep::Kind::dwell) same = std::abs(e.seconds - a.seconds) <= print_rounding;
     if (same && e.kind == CanonStep::Kind::message) same = e.text == a.text;
     if (!same)

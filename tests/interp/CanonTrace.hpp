@@ -27,6 +27,7 @@ struct CanonStep {
   double seconds = 0;                                // dwell
   std::string text;                                  // message
   double unit_mm = 1;                                // the program's unit there (tolerances are in it)
+  double rounding_mm = 0;                            // how far rs274's printing may put it off
   int origin_line = 0;                               // where it was found (expected file or program)
 };
 
@@ -39,7 +40,7 @@ std::vector<CanonStep> parse_canon(std::istream& in);
 std::optional<CanonStep> canon_step(const MotionBlock& block);
 
 // The first difference, or nothing: end points and centres to `tolerance` program units, plus
-// the 4-decimal rounding of the printed values (5e-5 each, up to 4 summed in a coordinate).
+// the 4-decimal rounding of the printed values and offsets (each in the unit it was printed in).
 std::optional<std::string> compare_steps(const std::vector<CanonStep>& expected, const std::vector<CanonStep>& actual,
                                          double tolerance = 1e-4);
 

@@ -44,7 +44,12 @@ class RandomProgram {
         }
         break;
       }
-      case 3: out_ += fmt::format("G10 L2 P1 X{} Y{} Z{} R{}\n", num(-10, 10), num(-10, 10), num(-3, 3), num(-90, 90)); break;
+      // G92.1 first: LinuxCNC's interpreter moves its idea of the position on a rotation change as if no
+      // G92/G52 offset were in force, while its canonical layer applies the offset rotated; nurbsd
+      // keeps the machine where it is. Not generated, so that a difference here is a real one.
+      case 3:
+        out_ += fmt::format("G92.1\nG10 L2 P1 X{} Y{} Z{} R{}\n", num(-10, 10), num(-10, 10), num(-3, 3), num(-90, 90));
+        break;
       case 4: out_ += fmt::format("G92 X{} Y{}\n", num(-5, 5), num(-5, 5)); break;
       case 5: out_ += pick(2) ? "G92.1\n" : fmt::format("G52 X{} Y{}\n", num(-5, 5), num(-5, 5)); break;
       case 6: out_ += fmt::format("G53 G0 X{} Y{}\n", num(-20, 20), num(-20, 20)); break;

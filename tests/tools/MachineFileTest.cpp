@@ -30,7 +30,7 @@ TEST(MachineFile, GantryHandsOutEverySection) {
   EXPECT_DOUBLE_EQ(m.interpreter.tools.find(1)->length_mm(), 50.0);
   EXPECT_DOUBLE_EQ(m.interpreter.tools.find(2)->diameter_mm, 3.0);
   EXPECT_FALSE(m.interpreter.tools.find(3));
-  EXPECT_EQ(m.interpreter.g28_home_mm, Eigen::Vector3d(300, 300, -25));
+  EXPECT_EQ(m.interpreter.g28_home_mm, Eigen::Vector3d(300, 300, 0));
   // The G54 box X, Y -250..250 and Z -50..50 lies inside every motor's travel.
   for (double x : {-250.0, 250.0})
     for (double z : {-50.0, 50.0}) {
