@@ -49,6 +49,13 @@ class Reader {
     fail(n, name, expected);
   }
 
+  bool boolean_or(const toml::table& t, std::string_view key, std::string_view name, bool fallback) const {
+    const toml::node* n = t.get(key);
+    if (!n) return fallback;
+    if (!n->is_boolean()) fail(n, name, "true or false");
+    return *n->value<bool>();
+  }
+
   std::string text(const toml::table& t, std::string_view key, std::string_view name) const {
     const toml::node* n = t.get(key);
     if (!n || !n->is_string()) fail(n ? n : &t, name, "a string");
@@ -60,6 +67,16 @@ class Reader {
 };
 
 }  // namespace
+
+const char* to_string(AbortConnection reaction) {
+  switch (reaction) {
+    case AbortConnection::none: return "none";
+    case AbortConnection::fault: return "fault";
+    case AbortConnection::disable_voltage: return "disable_voltage";
+    case AbortConnection::quick_stop: return "quick_stop";
+  }
+  return "?";
+}
 
 std::vector<std::uint8_t> BusConfig::nodes() const {
   std::vector<std::uint8_t> out;
@@ -77,6 +94,29 @@ BusConfig read_bus_config(const toml::table& machine, std::string_view source_na
   c.heartbeat_ms = std::uint16_t(r.integer(bus, "heartbeat_ms", "[bus].heartbeat_ms", 1, 65535));
   c.following_error_window =
       std::uint32_t(r.integer(bus, "following_error_window", "[bus].following_error_window", 1, 0x7FFFFFFF));
+  c.master_node = std::uint8_t(r.integer_or(bus, "master_node", "[bus].master_node", 1, 127, c.master_node));
+  c.master_heartbeat_ms = std::uint16_t(
+      r.integer_or(bus, "master_heartbeat_ms", "[bus].master_heartbeat_ms", 1, 65535, c.master_heartbeat_ms));
+  // The consumer must allow at least one late heartbeat: more than one producer period.
+  c.master_heartbeat_timeout_ms =
+      std::uint16_t(r.integer_or(bus, "master_heartbeat_timeout_ms", "[bus].master_heartbeat_timeout_ms",
+                                 c.master_heartbeat_ms + 1, 65535, 3 * std::int64_t(c.master_heartbeat_ms)));
+  if (const toml::node* n = bus.get("abort_connection")) {
+    const std::string v = r.text(bus, "abort_connection", "[bus].abort_connection");
+    bool known = false;
+    for (auto a : {AbortConnection::none, AbortConnection::fault, AbortConnection::disable_voltage,
+                   AbortConnection::quick_stop}) {
+      if (v == to_string(a)) c.abort_connection = a, known = true;
+    }
+    if (!known) r.fail(n, "[bus].abort_connection", "\"quick_stop\", \"disable_voltage\", \"fault\" or \"none\"");
+  }
+  c.quick_stop_option =
+      std::int16_t(r.integer_or(bus, "quick_stop_option", "[bus].quick_stop_option", -32768, 32767, c.quick_stop_option));
+  c.fault_reaction =
+      std::int16_t(r.integer_or(bus, "fault_reaction", "[bus].fault_reaction", -32768, 32767, c.fault_reaction));
+  c.tpdo_timeout_cycles = std::uint16_t(
+      r.integer_or(bus, "tpdo_timeout_cycles", "[bus].tpdo_timeout_cycles", 1, 65535, c.tpdo_timeout_cycles));
+  c.enable_at_start = r.boolean_or(bus, "enable_at_start", "[bus].enable_at_start", false);
 
   const toml::array* joints = machine.get_as<toml::array>("joints");
   if (!joints || joints->empty()) r.fail(&machine, "[[joints]]", "at least one joint (drives name their joint)");
@@ -94,6 +134,8 @@ BusConfig read_bus_config(const toml::table& machine, std::string_view source_na
     if (!d) r.fail(&(*drives)[i], fmt::format("[[drives]][{}]", i), "a table");
     DriveMapping m;
     m.node = std::uint8_t(r.integer(*d, "node", key("node"), 1, 127));
+    if (m.node == c.master_node)
+      r.fail(d->get("node"), key("node"), fmt::format("a node id other than [bus].master_node ({})", c.master_node));
     if (std::any_of(c.drives.begin(), c.drives.end(), [&](const DriveMapping& o) { return o.node == m.node; }))
       r.fail(d->get("node"), key("node"), fmt::format("a node id not used by another drive ({} is)", m.node));
     m.joint = r.text(*d, "joint", key("joint"));

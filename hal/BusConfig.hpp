@@ -11,11 +11,25 @@
 
 namespace nurbsd::hal {
 
+// What a drive does when it loses the master (0x6007 abort connection option code, CiA 402).
+enum class AbortConnection : std::int16_t { none = 0, fault = 1, disable_voltage = 2, quick_stop = 3 };
+const char* to_string(AbortConnection reaction);
+
 struct BusConfig {
   double cycle_hz = 1000;
   std::uint32_t bitrate = 1'000'000;
   std::uint16_t heartbeat_ms = 100;             // producer time written to each drive's 0x1017
   std::uint32_t following_error_window = 1000;  // counts, written to 0x6065 and watched by the master
+  // The master's own heartbeat, which every drive consumes (0x1016): when nurbsd dies or hangs, the
+  // drives stop by themselves after master_heartbeat_timeout_ms, as abort_connection says.
+  std::uint8_t master_node = 127;
+  std::uint16_t master_heartbeat_ms = 50;
+  std::uint16_t master_heartbeat_timeout_ms = 150;
+  AbortConnection abort_connection = AbortConnection::quick_stop;  // 0x6007
+  std::int16_t quick_stop_option = 2;   // 0x605A: 2 = quick-stop ramp, then Switch on disabled
+  std::int16_t fault_reaction = 2;      // 0x605E: 2 = quick-stop ramp
+  std::uint16_t tpdo_timeout_cycles = 3;  // cycles without a drive's TPDO before it faults the job
+  bool enable_at_start = false;         // enable the drives at start-up without an `enable` command
   std::vector<std::string> joints;              // [[joints]] names, in order
   std::vector<DriveMapping> drives;
 
@@ -23,6 +37,10 @@ struct BusConfig {
   std::int64_t cycle_ns() const { return std::int64_t(1e9 / cycle_hz + 0.5); }
   // Heartbeat consumer time: 1.5 producer times, the usual margin for one late heartbeat.
   std::int64_t heartbeat_timeout_ns() const { return std::int64_t(heartbeat_ms) * 1'500'000; }
+  // The consumer entry written to each drive's 0x1016 sub 1: node-ID in bits 16-23, time in ms.
+  std::uint32_t master_consumer_entry() const {
+    return std::uint32_t(master_node) << 16 | master_heartbeat_timeout_ms;
+  }
 };
 
 // Throws std::runtime_error "FILE:LINE:COL: [bus].bitrate: expected ..." for a missing or bad key.

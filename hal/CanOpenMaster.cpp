@@ -16,6 +16,7 @@ CanOpenMaster::CanOpenMaster(CanBus& bus, const BusConfig& config)
       heartbeat_(config.nodes(), config.heartbeat_timeout_ns()),
       emcy_(config.nodes()),
       sync_(bus),
+      heartbeat_out_(config.master_node, std::int64_t(config.master_heartbeat_ms) * 1'000'000),
       // Per cycle each drive sends one TPDO, now and then a heartbeat or EMCY; the rest waits a cycle.
       max_frames_per_cycle_(16 + 4 * config.drives.size()) {}
 
@@ -23,15 +24,18 @@ void CanOpenMaster::seed_heartbeats(std::span<const CanFrame> heartbeats) {
   for (const auto& f : heartbeats) heartbeat_.on_frame(f, f.timestamp_ns);
 }
 
-void CanOpenMaster::raise(const DriveFault& fault) {
+void CanOpenMaster::raise_in_loop(const DriveFault& fault) {
   drives_.raise(fault);
-  publish_fault();
+  sync_fault();
 }
 
-void CanOpenMaster::publish_fault() {
-  if (!drives_.faulted() || has_fault_.load(std::memory_order_relaxed)) return;
-  published_fault_ = drives_.fault();
-  has_fault_.store(true, std::memory_order_release);
+void CanOpenMaster::sync_fault() {
+  if (drives_.faulted()) {
+    latch_.raise(drives_.fault());  // a no-op when this or another fault is latched already
+  } else if (latch_.latched()) {
+    drives_.raise(latch_.get());
+  }
+  stopping_on_path_.store(drives_.stopping_on_path(), std::memory_order_relaxed);
 }
 
 void CanOpenMaster::dispatch(const CanFrame& f, const CycleContext& context) {
@@ -44,15 +48,14 @@ void CanOpenMaster::dispatch(const CanFrame& f, const CycleContext& context) {
   }
   if (heartbeat_.on_frame(f, context.wake_time_ns)) return;
   if (auto e = emcy_.on_frame(f))
-    raise({DriveFault::Kind::emergency, e->node, e->code, e->error_register, 0, context.cycle});
+    raise_in_loop({DriveFault::Kind::emergency, e->node, e->code, e->error_register, 0, context.cycle});
 }
 
 void CanOpenMaster::apply_requests() {
   const int r = requests_.exchange(0, std::memory_order_acq_rel);
   if (r & fault_reset_bit) {
     drives_.reset_faults();
-    has_fault_.store(false, std::memory_order_release);
-    published_fault_ = {};
+    latch_.clear();
     refused_in_a_row_ = 0;
   }
   if (r & disable_bit) drives_.disable();
@@ -69,21 +72,24 @@ void CanOpenMaster::read(const CycleContext& context) noexcept {
   CanFrame frame;
   for (std::size_t n = 0; n < max_frames_per_cycle_ && bus_.receive(frame); ++n) dispatch(frame, context);
 
-  if (bus_.state() == BusState::bus_off) raise({DriveFault::Kind::bus_off, 0, 0, 0, 0, context.cycle});
+  if (bus_.state() == BusState::bus_off) raise_in_loop({DriveFault::Kind::bus_off, 0, 0, 0, 0, context.cycle});
   const auto hb = heartbeat_.check(context.wake_time_ns);
   if (hb.kind == HeartbeatConsumer::Finding::Kind::silent)
-    raise({DriveFault::Kind::heartbeat_lost, hb.node, 0, 0, hb.silent_ns, context.cycle});
+    raise_in_loop({DriveFault::Kind::heartbeat_lost, hb.node, 0, 0, hb.silent_ns, context.cycle});
   else if (hb.kind == HeartbeatConsumer::Finding::Kind::left_operational)
-    raise({DriveFault::Kind::left_operational, hb.node, 0, 0, std::int64_t(hb.state), context.cycle});
+    raise_in_loop({DriveFault::Kind::left_operational, hb.node, 0, 0, std::int64_t(hb.state), context.cycle});
 
+  sync_fault();
   drives_.update(context.cycle);
-  publish_fault();
+  sync_fault();
   enabled_.store(drives_.joints().enabled, std::memory_order_relaxed);
 }
 
 void CanOpenMaster::write(const CycleContext& context) noexcept {
+  sync_fault();  // the controller may have raised one (queue starved, kinematics)
   drives_.finish(context.cycle);
   std::uint64_t refused = sync_.send() ? 0 : 1;
+  if (heartbeat_out_.due(context.wake_time_ns)) refused += bus_.send(heartbeat_out_.frame()) ? 0 : 1;
   for (std::size_t d = 0; d < drives_.drive_count(); ++d) {
     // Until a drive has reported its position there is no target that would not move it.
     if (!drives_.heard(d)) continue;
@@ -91,8 +97,8 @@ void CanOpenMaster::write(const CycleContext& context) noexcept {
   }
   refused_in_a_row_ = refused ? refused_in_a_row_ + 1 : 0;
   if (refused_in_a_row_ >= refused_cycles_limit)
-    raise({DriveFault::Kind::send_failed, 0, 0, 0, std::int64_t(refused), context.cycle});
-  publish_fault();
+    raise_in_loop({DriveFault::Kind::send_failed, 0, 0, 0, std::int64_t(refused), context.cycle});
+  sync_fault();
 }
 
 }  // namespace nurbsd::hal

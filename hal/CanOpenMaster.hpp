@@ -1,8 +1,10 @@
 #pragma once
 // The cyclic CANopen master: the CycleHardware the real-time loop drives. read() takes the frames that
-// arrived (TPDO1 feedback, heartbeats, EMCY, error frames), write() sends SYNC and one RPDO1 per drive.
+// arrived (TPDO1 feedback, heartbeats, EMCY, error frames), write() sends SYNC, one RPDO1 per drive and
+// the master's own heartbeat (which the drives consume: they stop by themselves when it stops).
 // Start-up configuration (SDO, NMT) is done before, by bring_up_drives(). Allocation- and lock-free
-// per cycle on SocketCanBus; requests and reports cross threads through atomics.
+// per cycle on SocketCanBus; requests and reports cross threads through atomics, the first fault
+// through a FaultLatch that any thread may raise.
 #include <atomic>
 #include <cstdint>
 #include <memory>
@@ -14,7 +16,9 @@
 #include "hal/CycleInterface.hpp"
 #include "hal/DriveFault.hpp"
 #include "hal/EmcyConsumer.hpp"
+#include "hal/FaultLatch.hpp"
 #include "hal/HeartbeatConsumer.hpp"
+#include "hal/HeartbeatProducer.hpp"
 #include "hal/SyncProducer.hpp"
 
 namespace nurbsd::hal {
@@ -38,8 +42,13 @@ class CanOpenMaster final : public CycleHardware {
   void request_fault_reset() { requests_.fetch_or(fault_reset_bit); }
 
   // From any thread: true once a fault stopped the machine; fault() is then stable until a reset.
-  bool has_fault() const { return has_fault_.load(std::memory_order_acquire); }
-  DriveFault fault() const { return published_fault_; }
+  bool has_fault() const { return latch_.latched(); }
+  DriveFault fault() const { return latch_.get(); }
+  // From any thread, the real-time one included (lock- and allocation-free): a fault outside the
+  // drives (planner, setpoint queue, kinematics). The loop stops every drive at its next cycle.
+  void raise(const DriveFault& fault) noexcept { latch_.raise(fault); }
+  // A stop along the path after a fault is still running.
+  bool stopping_on_path() const { return stopping_on_path_.load(std::memory_order_relaxed); }
   bool enabled() const { return enabled_.load(std::memory_order_relaxed); }
   // Error warning / passive are reported here; bus off also faults.
   BusState bus_state() const { return bus_.state(); }
@@ -53,9 +62,9 @@ class CanOpenMaster final : public CycleHardware {
   static constexpr int enable_bit = 1, quick_stop_bit = 2, disable_bit = 4, fault_reset_bit = 8;
   void dispatch(const CanFrame& frame, const CycleContext& context);
   void apply_requests();
-  void raise(const DriveFault& fault);
-  // Hands the latched fault to other threads once.
-  void publish_fault();
+  void raise_in_loop(const DriveFault& fault);
+  // The drives' fault and the latch agree: a fault raised elsewhere stops the drives, theirs is published.
+  void sync_fault();
 
   CanBus& bus_;
   BusConfig config_;
@@ -63,14 +72,15 @@ class CanOpenMaster final : public CycleHardware {
   HeartbeatConsumer heartbeat_;
   EmcyConsumer emcy_;
   SyncProducer sync_;
+  HeartbeatProducer heartbeat_out_;
   std::size_t max_frames_per_cycle_;
   bool armed_ = false;
   std::uint64_t frames_received_ = 0;
   std::uint64_t refused_in_a_row_ = 0;
   std::atomic<int> requests_{0};
-  std::atomic<bool> has_fault_{false};
+  FaultLatch latch_;
   std::atomic<bool> enabled_{false};
-  DriveFault published_fault_;
+  std::atomic<bool> stopping_on_path_{false};
 };
 
 }  // namespace nurbsd::hal

@@ -1,5 +1,6 @@
 #include "hal/Cia402Master.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 
@@ -23,10 +24,18 @@ Cia402Master::Cia402Master(const BusConfig& config)
   }
   io_.actual = actual_;
   io_.target = target_;
+  for (std::size_t d = 0; d < config_.drives.size(); ++d) {
+    // Twice the distance at the drive's velocity limit, plus a count of rounding.
+    const double limit = 2.0 * config_.drives[d].max_velocity_counts_s / config_.cycle_hz + 1.0;
+    drives_[d].step_limit = config_.drives[d].max_velocity_counts_s ? std::int32_t(std::min(limit, 2e9)) : 0;
+  }
 }
 
 void Cia402Master::set_goal(Goal goal) {
-  for (auto& d : drives_) d.machine.set_goal(goal);
+  for (auto& d : drives_) {
+    if (d.machine.goal() != goal) d.reached_enabled = false;
+    d.machine.set_goal(goal);
+  }
 }
 
 void Cia402Master::enable() {
@@ -39,6 +48,7 @@ void Cia402Master::disable() { set_goal(Goal::disabled); }
 void Cia402Master::reset_faults() {
   fault_ = DriveFault{};
   io_.faulted = false;
+  io_.stopping_on_path = false;
   set_goal(Goal::disabled);
   for (auto& d : drives_) {
     d.machine.request_fault_reset();
@@ -47,15 +57,56 @@ void Cia402Master::reset_faults() {
 }
 
 void Cia402Master::raise(const DriveFault& fault) {
-  if (faulted()) return;
+  if (faulted()) {
+    // A second fault during a stop along the path: the path cannot be trusted any more.
+    if (io_.stopping_on_path) {
+      io_.stopping_on_path = false;
+      quick_stop();
+    }
+    return;
+  }
   fault_ = fault;
   io_.faulted = true;
   io_.enabled = false;
+  // Two motors on one joint cannot be stopped apart: a fault on one of them stops both at once.
+  const int d = drive_of_node(fault.node);
+  const bool shared_joint = d >= 0 && drives_per_joint_[config_.drives[std::size_t(d)].joint_index] > 1;
+  if (io_.path_stop_possible && planner_can_stop(fault.kind) && !shared_joint) {
+    io_.stopping_on_path = true;
+    io_.path_stopped = false;
+    path_stop_cycles_left_ = std::int64_t(path_stop_timeout_s * config_.cycle_hz);
+    // The drive that failed stops by itself (or on its quick-stop ramp); the others follow the path.
+    if (d >= 0) drives_[std::size_t(d)].machine.set_goal(Goal::quick_stop);
+    return;
+  }
   quick_stop();
+}
+
+void Cia402Master::watch_path_stop(std::int64_t cycle) {
+  if (!io_.stopping_on_path) return;
+  if (io_.path_stopped || --path_stop_cycles_left_ <= 0) {
+    (void)cycle;
+    io_.stopping_on_path = false;
+    quick_stop();  // at rest already: the quick stop only takes the drives out of Operation enabled
+  }
+}
+
+void Cia402Master::watch_feedback(std::size_t i, std::int64_t cycle) {
+  auto& d = drives_[i];
+  d.silent_cycles = d.fresh ? 0 : d.silent_cycles + 1;
+  if (d.silent_cycles > int(config_.tpdo_timeout_cycles))
+    raise({DriveFault::Kind::tpdo_missing, node(i), 0, 0, d.silent_cycles, cycle, config_.tpdo_timeout_cycles});
+  if (d.jump) raise({DriveFault::Kind::position_jump, node(i), 0, 0, d.jump, cycle, d.step_limit});
+  d.jump = 0;
 }
 
 void Cia402Master::on_feedback(std::size_t drive, std::uint16_t statusword, std::int32_t position_actual) {
   auto& d = drives_[drive];
+  if (d.heard && d.step_limit) {
+    // One TPDO per SYNC: since the last one the drive moved at most one cycle per SYNC missed.
+    const std::int64_t change = std::llabs(std::int64_t(position_actual) - d.actual);
+    if (change > std::int64_t(d.step_limit) * (1 + d.silent_cycles) && change > d.jump) d.jump = change;
+  }
   d.statusword = statusword;
   d.actual = position_actual;
   d.heard = true;
@@ -77,7 +128,7 @@ void Cia402Master::watch_following_error(std::size_t i, std::int64_t cycle) {
   const std::int32_t target = d.sent[(d.sends - following_error_lag) % d.sent.size()];
   const std::int64_t error = std::llabs(std::int64_t(d.actual) - target);
   if (error > std::int64_t(config_.following_error_window))
-    raise({DriveFault::Kind::following_error, node(i), 0, 0, error, cycle});
+    raise({DriveFault::Kind::following_error, node(i), 0, 0, error, cycle, config_.following_error_window});
 }
 
 void Cia402Master::watch_gantry_skew(std::int64_t cycle) {
@@ -89,7 +140,7 @@ void Cia402Master::watch_gantry_skew(std::int64_t cycle) {
     const double skew = m.to_joint(drives_[i].actual) - config_.drives[first].to_joint(drives_[first].actual);
     const auto counts = std::int64_t(std::abs(skew) * m.counts_per_unit + 0.5);
     if (counts > std::int64_t(config_.following_error_window))
-      raise({DriveFault::Kind::gantry_skew, node(i), 0, 0, counts, cycle});
+      raise({DriveFault::Kind::gantry_skew, node(i), 0, 0, counts, cycle, config_.following_error_window});
   }
 }
 
@@ -102,17 +153,23 @@ void Cia402Master::update(std::int64_t cycle) {
     const bool in_fault = s == Cia402State::fault || s == Cia402State::fault_reaction_active;
     d.resetting = in_fault && d.resetting > 0 ? d.resetting - 1 : 0;
     if (in_fault && d.resetting == 0) raise({DriveFault::Kind::drive_fault, node(i), 0, 0, d.statusword, cycle});
+    if (d.machine.goal() == Goal::operation_enabled && s == Cia402State::operation_enabled) d.reached_enabled = true;
+    if (d.reached_enabled && d.machine.goal() == Goal::operation_enabled && s != Cia402State::operation_enabled &&
+        !in_fault)
+      raise({DriveFault::Kind::left_operation_enabled, node(i), 0, 0, d.statusword, cycle});
+    watch_feedback(i, cycle);
     watch_following_error(i, cycle);
     d.fresh = false;
   }
   watch_gantry_skew(cycle);
+  watch_path_stop(cycle);
   for (auto& a : actual_) a = 0;
   for (std::size_t i = 0; i < drives_.size(); ++i) {
     const auto& m = config_.drives[i];
     actual_[m.joint_index] += m.to_joint(drives_[i].actual) / drives_per_joint_[m.joint_index];
   }
   io_.enabled = !faulted() && all_enabled();
-  if (!io_.enabled) target_ = actual_;  // same size: copies, no allocation
+  if (!io_.enabled && !io_.stopping_on_path) target_ = actual_;  // same size: copies, no allocation
 }
 
 void Cia402Master::finish(std::int64_t cycle) {
@@ -120,7 +177,9 @@ void Cia402Master::finish(std::int64_t cycle) {
   for (std::size_t i = 0; i < drives_.size(); ++i) {
     auto& d = drives_[i];
     std::int32_t target = d.actual;  // hold
-    if (follow) {
+    const bool on_path = io_.stopping_on_path && d.machine.goal() == Goal::operation_enabled &&
+                         d.machine.state() == Cia402State::operation_enabled;
+    if (follow || on_path) {
       if (auto counts = config_.drives[i].to_counts(target_[config_.drives[i].joint_index])) {
         target = *counts;
       } else {

@@ -1,8 +1,12 @@
 #pragma once
 // Every drive of the machine through its CiA 402 state machine, in joint space: holds target = actual
-// while enabling, maps joint targets to counts once all are enabled, watches the following error and
-// stops every drive with a quick stop on the first fault. No CAN here (CanOpenMaster carries the frames);
-// allocation-free after construction.
+// while enabling, maps joint targets to counts once all are enabled, and watches each drive: following
+// error, gantry skew, a drive leaving Operation enabled (with or without its fault bit), TPDOs that stop
+// coming, a position actual that moves more in one cycle than the drive's velocity limit allows. The
+// first fault latches and stops every drive: along the path when the controller can still give one
+// (the other drives keep following it to rest, then are quick-stopped), else at once on their
+// quick-stop ramps. Nothing is enabled again before reset_faults() and enable(). No CAN here
+// (CanOpenMaster carries the frames); allocation-free after construction.
 #include <array>
 #include <cstdint>
 #include <vector>
@@ -22,6 +26,8 @@ class Cia402Master {
   static constexpr std::size_t following_error_lag = 2;
   // Cycles a drive may stay in Fault after a fault reset before it counts as a new fault.
   static constexpr int fault_reset_grace_cycles = 100;
+  // A stop along the path that has not come to rest after this many seconds becomes a quick stop.
+  static constexpr double path_stop_timeout_s = 5.0;
 
   explicit Cia402Master(const BusConfig& config);
 
@@ -36,8 +42,10 @@ class Cia402Master {
   void update(std::int64_t cycle);
   // After the controller: the controlword and target of every drive for this cycle's RPDOs.
   void finish(std::int64_t cycle);
-  // Latches the first fault and quick-stops every drive; later faults are ignored until reset_faults().
+  // Latches the first fault and stops every drive (along the path when the controller said it can and
+  // the fault leaves the planner running); later faults are ignored until reset_faults().
   void raise(const DriveFault& fault);
+  bool stopping_on_path() const { return io_.stopping_on_path; }
 
   JointIo& joints() { return io_; }
   const DriveFault& fault() const { return fault_; }
@@ -66,8 +74,15 @@ class Cia402Master {
     std::uint64_t sends = 0;
     std::uint64_t enabled_sends = 0;     // targets sent while in Operation enabled, in a row
     int resetting = 0;                   // cycles of fault-reset grace left
+    bool reached_enabled = false;        // in Operation enabled since the goal became operation_enabled
+    int silent_cycles = 0;               // cycles since the last TPDO
+    std::int64_t jump = 0;               // the largest implausible change a TPDO brought this cycle
+    std::int32_t step_limit = 0;         // counts per cycle the drive's velocity limit allows; 0: unchecked
   };
   void set_goal(Cia402StateMachine::Goal goal);
+  void watch_feedback(std::size_t d, std::int64_t cycle);
+  // A stop along the path ends (the controller says the path is at rest, or it took too long).
+  void watch_path_stop(std::int64_t cycle);
   void watch_following_error(std::size_t d, std::int64_t cycle);
   // Two motors of one joint (dual-motor gantry) must stand together within the following error window.
   void watch_gantry_skew(std::int64_t cycle);
@@ -81,6 +96,7 @@ class Cia402Master {
   std::vector<int> first_drive_of_joint_;
   JointIo io_;
   DriveFault fault_;
+  std::int64_t path_stop_cycles_left_ = 0;
 };
 
 }  // namespace nurbsd::hal

@@ -20,8 +20,16 @@ struct JointIo {
   // Every drive is in Operation enabled and follows `target`. While false the hardware holds the
   // drives where they are (target = actual) and the controller should not advance.
   bool enabled = false;
-  // A fault stop is in progress (see the hardware's fault report): targets are ignored.
+  // A fault stop is in progress (see the hardware's fault report): targets are ignored, unless
+  // stopping_on_path.
   bool faulted = false;
+  // Set by the controller each cycle: it follows a path whose planner can still bring it to rest
+  // (the jerk-limited abort). A fault the planner survives then stops the machine along the path.
+  bool path_stop_possible = false;
+  // Set by the hardware: a fault stop along the path runs. The drives still enabled follow `target`;
+  // the controller brings the path to rest and then sets path_stopped.
+  bool stopping_on_path = false;
+  bool path_stopped = false;
 };
 
 class CycleHardware {

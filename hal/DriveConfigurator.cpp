@@ -79,6 +79,13 @@ std::vector<SdoWrite> drive_configuration(std::uint8_t node, const BusConfig& co
   w.push_back({0x60C2, 1, 1, units, false});
   w.push_back({0x60C2, 2, 1, std::uint8_t(exponent), false});
   w.push_back({0x6065, 0, 4, config.following_error_window, false});
+  // What the drive does alone when the master dies (heartbeat lost) or faults it, CiA 301 / CiA 402.
+  w.push_back({0x605A, 0, 2, std::uint16_t(config.quick_stop_option), true, "its quick stop is the drive's default"});
+  w.push_back({0x605E, 0, 2, std::uint16_t(config.fault_reaction), true, "its fault reaction is the drive's default"});
+  w.push_back({0x6007, 0, 2, std::uint16_t(config.abort_connection), true,
+               "the drive takes its default action (often none) when it loses nurbsd"});
+  w.push_back({0x1016, 1, 4, config.master_consumer_entry(), true,
+               "the drive does NOT watch nurbsd's heartbeat: it keeps moving if nurbsd dies"});
   return w;
 }
 
@@ -103,8 +110,15 @@ void DriveConfigurator::check_identity(std::uint8_t node) {
   }
 }
 
-void DriveConfigurator::configure(std::uint8_t node) {
+DriveFacts DriveConfigurator::configure(std::uint8_t node) {
   check_identity(node);
+  DriveFacts facts;
+  try {
+    facts.max_velocity_counts_s = sdo_.upload_value<std::uint32_t>(node, 0x607F, 0);
+  } catch (const SdoError& e) {
+    if (!missing_object(e)) throw;
+    spdlog::warn("node {}: no 0x607F (max profile velocity): its position actual is not checked for jumps", node);
+  }
   for (const auto& w : drive_configuration(node, config_)) {
     try {
       switch (w.size) {
@@ -114,8 +128,10 @@ void DriveConfigurator::configure(std::uint8_t node) {
       }
     } catch (const SdoError& e) {
       if (!(w.optional && missing_object(e))) throw;
+      if (w.missing_means) spdlog::warn("node {}: no 0x{:04X}:{}: {}", node, w.index, w.sub, w.missing_means);
     }
   }
+  return facts;
 }
 
 }  // namespace nurbsd::hal

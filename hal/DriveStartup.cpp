@@ -55,7 +55,7 @@ BusLoad check_bus_load(const BusConfig& config) {
   return load;
 }
 
-std::vector<CanFrame> bring_up_drives(CanBus& bus, const BusConfig& config, const StartupOptions& options) {
+BroughtUp bring_up_drives(CanBus& bus, const BusConfig& config, const StartupOptions& options) {
   check_bus_load(config);
   const auto nodes = config.nodes();
   NmtMaster nmt(bus);
@@ -65,12 +65,16 @@ std::vector<CanFrame> bring_up_drives(CanBus& bus, const BusConfig& config, cons
 
   SdoClient sdo(bus, options.sdo_timeout);
   DriveConfigurator configurator(sdo, config);
-  for (auto node : nodes) {
-    configurator.configure(node);
-    spdlog::info("node {}: configured for CSP at {:g} Hz", node, config.cycle_hz);
+  BroughtUp up{{}, config};
+  for (auto& drive : up.config.drives) {
+    drive.max_velocity_counts_s = configurator.configure(drive.node).max_velocity_counts_s;
+    spdlog::info("node {}: configured for CSP at {:g} Hz; on losing nurbsd's heartbeat (node {}, {} ms): {}",
+                 drive.node, config.cycle_hz, config.master_node, config.master_heartbeat_timeout_ms,
+                 to_string(config.abort_connection));
   }
   nmt.start(0);
-  return wait_operational(bus, config);
+  up.heartbeats = wait_operational(bus, config);
+  return up;
 }
 
 }  // namespace nurbsd::hal

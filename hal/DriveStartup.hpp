@@ -18,9 +18,16 @@ struct StartupOptions {
 // Throws std::runtime_error above 100 % (with the cycle rate or bitrate that fits); logs a warning above 70 %.
 BusLoad check_bus_load(const BusConfig& config);
 
+struct BroughtUp {
+  // Each node's first Operational heartbeat, for CanOpenMaster::seed_heartbeats (so that the heartbeat
+  // deadline counts from it).
+  std::vector<CanFrame> heartbeats;
+  // `config` with what the drives reported (their velocity limits), for the CanOpenMaster.
+  BusConfig config;
+};
+
 // Throws (naming the node and the step) when a drive is missing, refuses its configuration or does not
-// reach NMT Operational. Returns each node's first Operational heartbeat, for
-// CanOpenMaster::seed_heartbeats (so that the heartbeat deadline counts from it).
-std::vector<CanFrame> bring_up_drives(CanBus& bus, const BusConfig& config, const StartupOptions& options = {});
+// reach NMT Operational.
+BroughtUp bring_up_drives(CanBus& bus, const BusConfig& config, const StartupOptions& options = {});
 
 }  // namespace nurbsd::hal

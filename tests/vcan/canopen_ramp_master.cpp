@@ -82,10 +82,10 @@ int main(int argc, char** argv) {
   try {
     const auto config = read_bus_config(toml::parse_file(machine_file), machine_file);
     auto opened = open_can_bus(bus_spec);
-    const auto heartbeats = bring_up_drives(*opened.bus, config);
+    const auto up = bring_up_drives(*opened.bus, config);
 
-    CanOpenMaster master(*opened.bus, config);
-    master.seed_heartbeats(heartbeats);
+    CanOpenMaster master(*opened.bus, up.config);
+    master.seed_heartbeats(up.heartbeats);
     Ramp motion(config.joints.size(), ramp, ramp_cycles, trace_file.empty() ? 0 : std::size_t(cycles));
     master.request_enable();
     RealtimeLoop loop(master, motion, {.hz = config.cycle_hz, .fifo_priority = 80, .cycles = cycles});

@@ -62,9 +62,9 @@ MotionJobExecutor::MotionJobExecutor(const std::filesystem::path& machine_file, 
     bus_ = hal::open_can_bus("socketcan:" + bus.interface).bus;
   }
   spdlog::info("bringing up {} drive(s) on {}", bus_config_.drives.size(), bus_->name());
-  const std::vector<hal::CanFrame> heartbeats = hal::bring_up_drives(*bus_, bus_config_);
-  master_ = std::make_unique<hal::CanOpenMaster>(*bus_, bus_config_);
-  master_->seed_heartbeats(heartbeats);
+  const hal::BroughtUp up = hal::bring_up_drives(*bus_, bus_config_);
+  master_ = std::make_unique<hal::CanOpenMaster>(*bus_, up.config);
+  master_->seed_heartbeats(up.heartbeats);
   const auto lead = std::max<std::size_t>(8, std::size_t(std::lround(options_.lead_s * bus_config_.cycle_hz)));
   follower_ = std::make_unique<SetpointFollower>(machine_.kinematics, 4 * lead);
   loop_ = std::make_unique<hal::RealtimeLoop>(*master_, *follower_, hal::RealtimeLoop::Options{.hz = bus_config_.cycle_hz});
