@@ -4,6 +4,7 @@ add_library(nurbsd_hal
   BusConfig.cpp
   BusLoad.cpp
   CanBusSpec.cpp
+  CanControllerRestart.cpp
   CanErrorFrame.cpp
   CanOpenMaster.cpp
   Cia402Master.cpp
@@ -15,7 +16,9 @@ add_library(nurbsd_hal
   DriveMapping.cpp
   DriveStartup.cpp
   EmcyConsumer.cpp
+  FaultLatch.cpp
   HeartbeatConsumer.cpp
+  HeartbeatProducer.cpp
   LatencyHistogram.cpp
   LoopbackCanBus.cpp
   NmtMaster.cpp
