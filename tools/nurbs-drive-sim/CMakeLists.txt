@@ -5,6 +5,7 @@ add_library(nurbsd_drive_sim
   DriveRecorder.cpp
   DriveSimulator.cpp
   EdsWriter.cpp
+  HeartbeatConsumer.cpp
   MotorModel.cpp
   NmtSlave.cpp
   NodeSet.cpp

@@ -28,6 +28,10 @@ void add_drive_objects(ObjectDictionary& od, const DriveSettings& settings) {
   od.add_text(0x100A, 0, "Manufacturer software version", A::const_, "nurbs-drive-sim 0.1.0");
   od.add_object(o::cob_id_emcy, "COB-ID EMCY", ObjectCode::var);
   od.add_entry(o::cob_id_emcy, 0, "COB-ID EMCY", T::unsigned32, A::rw, 0x80, false, true);
+  od.add_object(o::consumer_heartbeat_time, "Consumer heartbeat time", ObjectCode::array);
+  od.add_entry(o::consumer_heartbeat_time, 0, "Highest sub-index supported", T::unsigned8, A::const_, 4);
+  for (std::uint8_t sub = 1; sub <= 4; ++sub)
+    od.add_entry(o::consumer_heartbeat_time, sub, "Consumer heartbeat time", T::unsigned32, A::rw, 0);
   var(od, o::producer_heartbeat_time, "Producer heartbeat time", T::unsigned16, A::rw, 0);
   od.add_object(o::identity, "Identity object", ObjectCode::record);
   od.add_entry(o::identity, 0, "Highest sub-index supported", T::unsigned8, A::const_, 4);
@@ -36,13 +40,27 @@ void add_drive_objects(ObjectDictionary& od, const DriveSettings& settings) {
   od.add_entry(o::identity, 3, "Revision number", T::unsigned32, A::ro, 0x0001'0000);
   od.add_entry(o::identity, 4, "Serial number", T::unsigned32, A::ro, 0, false, true);  // the node-ID
 
+  od.add_object(o::error_behaviour, "Error behavior", ObjectCode::array);
+  od.add_entry(o::error_behaviour, 0, "Highest sub-index supported", T::unsigned8, A::const_, 1);
+  // 0: Pre-operational (from Operational), 1: no change, 2: Stopped.
+  ObjectEntry& communication_error = od.add_entry(o::error_behaviour, 1, "Communication error", T::unsigned8, A::rw, 0);
+  communication_error.high_limit = 2;
+
   // Fault injection.
   var(od, o::fault_stop_heartbeat, "Fault injection stop heartbeat", T::boolean, A::rw, 0);
   var(od, o::fault_stop_sdo, "Fault injection stop SDO", T::boolean, A::rw, 0);
   var(od, o::fault_emcy_code, "Fault injection EMCY code", T::unsigned16, A::rw, 0);
   var(od, o::fault_following_error, "Fault injection following error", T::integer32, A::rw, 0);
+  var(od, o::fault_quick_stop, "Fault injection quick stop", T::boolean, A::rw, 0);
+  var(od, o::fault_stop_tpdo, "Fault injection stop TPDO", T::boolean, A::rw, 0);
+  var(od, o::fault_position_jump, "Fault injection position jump", T::integer32, A::rw, 0);
+  var(od, o::fault_ignore_sync, "Fault injection ignore SYNC", T::boolean, A::rw, 0);
 
-  // CiA 402.
+  // CiA 402. What the drive does when it loses the master (heartbeat, SYNC, NMT stop or reset).
+  ObjectEntry& abort_connection =
+      var(od, o::abort_connection_option_code, "Abort connection option code", T::integer16, A::rw, 1);
+  abort_connection.low_limit = 0;
+  abort_connection.high_limit = 3;
   var(od, o::error_code, "Error code", T::unsigned16, A::ro, 0, true);
   var(od, o::controlword, "Controlword", T::unsigned16, A::rw, 0, true);
   var(od, o::statusword, "Statusword", T::unsigned16, A::ro, 0, true);

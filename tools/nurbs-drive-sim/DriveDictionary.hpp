@@ -16,14 +16,21 @@ constexpr std::uint16_t error_register = 0x1001;
 constexpr std::uint16_t cob_id_sync = 0x1005;
 constexpr std::uint16_t communication_cycle_period = 0x1006;
 constexpr std::uint16_t cob_id_emcy = 0x1014;
+constexpr std::uint16_t consumer_heartbeat_time = 0x1016;
 constexpr std::uint16_t producer_heartbeat_time = 0x1017;
 constexpr std::uint16_t identity = 0x1018;
+constexpr std::uint16_t error_behaviour = 0x1029;  // sub 1: communication error
 // Manufacturer objects: fault injection for tests.
 constexpr std::uint16_t fault_stop_heartbeat = 0x2000;
 constexpr std::uint16_t fault_stop_sdo = 0x2001;
 constexpr std::uint16_t fault_emcy_code = 0x2002;
 constexpr std::uint16_t fault_following_error = 0x2003;
+constexpr std::uint16_t fault_quick_stop = 0x2004;     // the drive quick-stops by itself (its own input, STO)
+constexpr std::uint16_t fault_stop_tpdo = 0x2005;      // TPDOs stop, the heartbeat goes on
+constexpr std::uint16_t fault_position_jump = 0x2006;  // counts added to the position actual
+constexpr std::uint16_t fault_ignore_sync = 0x2007;    // SYNC is not acted on: no motion step, no TPDO
 // CiA 402.
+constexpr std::uint16_t abort_connection_option_code = 0x6007;
 constexpr std::uint16_t error_code = 0x603F;
 constexpr std::uint16_t controlword = 0x6040;
 constexpr std::uint16_t statusword = 0x6041;
@@ -49,6 +56,9 @@ constexpr std::uint16_t supported_drive_modes = 0x6502;
 // Mode of operation 8, and its bit in 0x6502.
 constexpr std::int8_t kCyclicSynchronousPosition = 8;
 constexpr std::uint32_t kSupportsCyclicSynchronousPosition = 1u << 7;
+
+// 0x6007 values (CiA 402-2).
+enum class AbortConnection : std::int16_t { no_action = 0, fault_signal = 1, disable_voltage = 2, quick_stop = 3 };
 
 void add_drive_objects(ObjectDictionary& dictionary, const DriveSettings& settings);
 

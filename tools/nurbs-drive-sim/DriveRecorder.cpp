@@ -13,13 +13,17 @@ DriveRecorder::DriveRecorder(const std::string& path) : file_(std::fopen(path.c_
   if (!file_) throw std::runtime_error(fmt::format("cannot write {}: {}", path, std::strerror(errno)));
   // A large buffer: one row per drive per cycle must not cost a write(2) each.
   std::setvbuf(file_, nullptr, _IOFBF, 1 << 16);
-  std::fputs("node,sync_count,time_ns,target_position\n", file_);
+  std::fputs("node,sync_count,time_ns,target_position,statusword,position_actual,event,detail\n", file_);
 }
 
 DriveRecorder::~DriveRecorder() { std::fclose(file_); }
 
-void DriveRecorder::record(std::uint8_t node, std::uint64_t sync_count, std::int64_t time_ns, std::int32_t target) {
-  std::fprintf(file_, "%u,%" PRIu64 ",%" PRId64 ",%" PRId32 "\n", unsigned(node), sync_count, time_ns, target);
+void DriveRecorder::record(const DriveSample& s, std::string_view event, std::string_view detail) {
+  std::fprintf(file_, "%u,%" PRIu64 ",%" PRId64 ",%" PRId32 ",0x%04X,%" PRId32 ",%.*s,%.*s\n", unsigned(s.node),
+               s.sync_count, s.time_ns, s.target, unsigned(s.statusword), s.position_actual, int(event.size()),
+               event.data(), int(detail.size()), detail.data());
+  // Events are rare and are what a test asks about after a kill: they reach the file at once.
+  if (event != "target") std::fflush(file_);
 }
 
 void DriveRecorder::flush() { std::fflush(file_); }

@@ -54,10 +54,16 @@ void write_eds(std::ostream& out, const ObjectDictionary& od) {
              "DynamicChannelsSupported=0\nGroupMessaging=0\nNrOfRXPDO={}\nNrOfTXPDO={}\nLSS_Supported=0\n\n"
              "[DummyUsage]\nDummy0001=0\nDummy0002=0\nDummy0003=0\nDummy0004=0\nDummy0005=0\nDummy0006=0\n"
              "Dummy0007=0\n\n"
-             "[Comments]\nLines=3\n"
+             "[Comments]\nLines=9\n"
              "Line1=Positions in encoder counts, velocities in counts/s, accelerations in counts/s^2.\n"
-             "Line2=0x2000..0x2003 inject faults for tests: stop heartbeat, stop SDO, fault with an EMCY code,\n"
-             "Line3=and an extra following error in counts.\n\n",
+             "Line2=Heartbeat consumer (CiA 301 0x1016, 4 producers): monitoring starts with a producer's first\n"
+             "Line3=heartbeat; a gap over its time is EMCY 0x8130, then 0x1029 sub 1 (NMT) and 0x6007 (drive).\n"
+             "Line4=0x6007 abort connection: 0 none, 1 fault (0x605E reaction), 2 disable voltage, 3 quick stop\n"
+             "Line5=(0x605A); also on NMT Stopped or reset communication while Operational, and on SYNC loss\n"
+             "Line6=(EMCY 0x8100) when SYNC monitoring is on (nurbs-drive-sim --sync-loss-cycles).\n"
+             "Line7=A drive braking with no SYNC coming brakes on its own clock.\n"
+             "Line8=0x2000..0x2007 inject faults for tests: stop heartbeat, stop SDO, fault with an EMCY code, extra\n"
+             "Line9=following error, quick stop by itself, stop TPDO, position jump (counts), ignore SYNC.\n\n",
              rpdos, tpdos);
   write_object_list(out, "MandatoryObjects", mandatory);
   write_object_list(out, "OptionalObjects", optional);

@@ -27,6 +27,8 @@ class NmtSlave {
   NmtReset handle(const hal::CanFrame& command);
   // The heartbeat due at now_ns for a producer time of period_ms (0 = off), if any.
   std::optional<hal::CanFrame> heartbeat(std::int64_t now_ns, std::uint16_t period_ms);
+  // The node's own change of state (the error behaviour 0x1029 after a communication error).
+  void enter(NmtState state) { state_ = state; }
   // A changed producer time starts its period afresh (CiA 301: takes effect at once).
   void restart_heartbeat(std::int64_t now_ns) { last_heartbeat_ns_ = now_ns; }
 

@@ -28,6 +28,20 @@ std::int64_t parse_number(std::string_view text, std::string_view whole, const c
 }
 }  // namespace
 
+const char* to_string(FaultKind kind) {
+  switch (kind) {
+    case FaultKind::stop_heartbeat: return "stop heartbeat";
+    case FaultKind::stop_sdo: return "stop SDO";
+    case FaultKind::emcy_fault: return "fault";
+    case FaultKind::following_error: return "following error";
+    case FaultKind::quick_stop: return "quick stop";
+    case FaultKind::stop_tpdo: return "stop TPDO";
+    case FaultKind::position_jump: return "position jump";
+    case FaultKind::ignore_sync: return "ignore SYNC";
+  }
+  return "?";
+}
+
 ScheduledFault parse_scheduled_fault(FaultKind kind, std::string_view text) {
   ScheduledFault fault;
   fault.kind = kind;
@@ -38,7 +52,8 @@ ScheduledFault parse_scheduled_fault(FaultKind kind, std::string_view text) {
     fault.at_sync = std::uint64_t(sync);
     rest = rest.substr(0, at);
   }
-  const bool needs_value = kind == FaultKind::emcy_fault || kind == FaultKind::following_error;
+  const bool needs_value =
+      kind == FaultKind::emcy_fault || kind == FaultKind::following_error || kind == FaultKind::position_jump;
   const auto colon = rest.find(':');
   if (needs_value && colon == std::string_view::npos)
     throw std::invalid_argument(fmt::format("'{}': expected NODE:VALUE[@SYNC]", text));

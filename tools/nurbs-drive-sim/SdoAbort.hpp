@@ -16,6 +16,7 @@ enum class SdoAbort : std::uint32_t {
   object_does_not_exist = 0x0602'0000,
   object_not_mappable = 0x0604'0041,
   pdo_length_exceeded = 0x0604'0042,
+  parameter_incompatibility = 0x0604'0043,
   length_mismatch = 0x0607'0010,
   length_too_high = 0x0607'0012,
   length_too_low = 0x0607'0013,

@@ -3,6 +3,9 @@
 #include <cmath>
 #include <limits>
 #include <span>
+#include <string>
+
+#include <fmt/format.h>
 
 #include "tools/nurbs-drive-sim/DriveDictionary.hpp"
 
@@ -68,6 +71,25 @@ void SimulatedDrive::install_behaviour() {
     return v >= 0 && v <= 2 ? SdoAbort::none : SdoAbort::invalid_value;
   };
   od.find(o::producer_heartbeat_time, 0)->on_written = [this] { nmt_.restart_heartbeat(now_ns_); };
+  for (std::uint8_t sub = 1; sub <= HeartbeatConsumer::kEntries; ++sub) {
+    ObjectEntry* entry = od.find(o::consumer_heartbeat_time, sub);
+    // CiA 301: two entries with a time for the same producer are refused (0x06040043).
+    entry->check = [this, sub](std::int64_t v) {
+      const auto node = HeartbeatConsumer::producer_of(std::uint32_t(v));
+      for (std::uint8_t other = 1; node && other <= HeartbeatConsumer::kEntries; ++other) {
+        if (other != sub && HeartbeatConsumer::producer_of(std::uint32_t(dictionary_.get(o::consumer_heartbeat_time, other))) == node)
+          return SdoAbort::parameter_incompatibility;
+      }
+      return SdoAbort::none;
+    };
+    entry->on_written = [this, sub] {
+      consumer_.configure(sub, std::uint32_t(dictionary_.get(o::consumer_heartbeat_time, sub)));
+    };
+  }
+  od.find(o::fault_quick_stop, 0)->on_written = [this] {
+    if (dictionary_.get(o::fault_quick_stop, 0)) quick_stop_by_itself();
+  };
+  od.find(o::fault_position_jump, 0)->on_written = [this] { publish(); };
   // This drive consumes SYNC (bit 30 = 0) on an 11-bit identifier (bit 29 = 0).
   od.find(o::cob_id_sync, 0)->check = [](std::int64_t v) {
     return (v & 0x6000'0000) || (v & 0x7FF) == 0 ? SdoAbort::invalid_value : SdoAbort::none;
@@ -81,8 +103,10 @@ void SimulatedDrive::install_behaviour() {
   od.find(o::fault_following_error, 0)->on_written = [this] { publish(); };
   od.find(o::target_position, 0)->on_written = [this] {
     // RPDO targets are recorded on reception; this is a target written over SDO.
-    if (recorder_ && !applying_rpdo_)
-      recorder_->record(node_id(), sync_count_, now_ns_, std::int32_t(dictionary_.get(o::target_position, 0)));
+    if (!applying_rpdo_) {
+      last_target_ = std::int32_t(dictionary_.get(o::target_position, 0));
+      record("target");
+    }
   };
 }
 
@@ -90,8 +114,16 @@ void SimulatedDrive::send(const hal::CanFrame& frame) {
   bus_.send(frame);  // a full transmit queue loses the frame, as a real controller would
 }
 
+void SimulatedDrive::record(const char* event, std::string_view detail) {
+  if (!recorder_) return;
+  recorder_->record({node_id(), sync_count_, now_ns_, last_target_, std::uint16_t(dictionary_.get(o::statusword, 0)),
+                     std::int32_t(dictionary_.get(o::position_actual_value, 0))},
+                    event, detail);
+}
+
 void SimulatedDrive::power_on(std::int64_t now_ns) {
   now_ns_ = now_ns;
+  last_motion_ns_ = now_ns;
   machine_.power_on();
   publish();
   send(nmt_.boot(now_ns));
@@ -112,6 +144,8 @@ void SimulatedDrive::reset(NmtReset kind, std::int64_t now_ns) {
   }
   for (auto& pdo : rpdos_) pdo->reload();
   for (auto& pdo : tpdos_) pdo->reload();
+  consumer_.reset();  // 0x1016 is back at its defaults: nothing watched
+  sync_monitored_ = false;
   pending_ = {};
   sdo_.reset();
   publish();
@@ -123,7 +157,20 @@ void SimulatedDrive::handle(const hal::CanFrame& frame, std::int64_t now_ns) {
   now_ns_ = now_ns;
   if (frame.error || frame.extended || frame.remote) return;
   if (frame.id == 0x000) {
-    if (NmtReset reset_kind = nmt_.handle(frame); reset_kind != NmtReset::none) reset(reset_kind, now_ns);
+    const NmtState before = nmt_.state();
+    const NmtReset reset_kind = nmt_.handle(frame);
+    // CiA 402: NMT Stopped or a reset while the drive runs is a connection abort (0x6007).
+    if (before == NmtState::operational && (nmt_.state() == NmtState::stopped || reset_kind == NmtReset::communication)) {
+      record("nmt", reset_kind == NmtReset::communication ? "reset communication" : "stopped");
+      apply_abort_connection(0);
+    }
+    if (reset_kind != NmtReset::none) reset(reset_kind, now_ns);
+    return;
+  }
+  if (frame.dlc == 1 && frame.id > 0x700 && frame.id <= 0x77F) {
+    // Heartbeats are consumed in every NMT state (CiA 301).
+    if (consumer_.on_heartbeat(std::uint8_t(frame.id - 0x700), frame.data[0] & 0x7F, now_ns))
+      record("heartbeat", (frame.data[0] & 0x7F) == 0 ? "boot-up" : "");
     return;
   }
   const NmtState nmt = nmt_.state();
@@ -150,9 +197,14 @@ void SimulatedDrive::on_rpdo(unsigned number, const hal::CanFrame& frame) {
     send_emcy(kEmcyPdoLength, std::uint8_t(dictionary_.get(o::error_register, 0) | 0x10));
     return;
   }
-  if (recorder_) {
-    if (auto target = pdo.mapped_value(o::target_position, 0, data))
-      recorder_->record(node_id(), sync_count_, frame.timestamp_ns, std::int32_t(*target));
+  if (auto target = pdo.mapped_value(o::target_position, 0, data)) {
+    last_target_ = std::int32_t(*target);
+    if (recorder_) {
+      const std::int64_t now = now_ns_;
+      now_ns_ = frame.timestamp_ns ? frame.timestamp_ns : now_ns_;  // the bus's receive time, where it has one
+      record("target");
+      now_ns_ = now;
+    }
   }
   if (pdo.synchronous()) {
     pending_[number] = PendingRpdo{frame.data, frame.dlc, true};
@@ -164,6 +216,9 @@ void SimulatedDrive::on_rpdo(unsigned number, const hal::CanFrame& frame) {
 }
 
 void SimulatedDrive::on_sync(const hal::CanFrame&) {
+  if (dictionary_.get(o::fault_ignore_sync, 0)) return;
+  last_sync_ns_ = now_ns_;
+  if (nmt_.state() == NmtState::operational) sync_monitored_ = true;
   ++sync_count_;
   apply_scheduled_faults();
   if (nmt_.state() == NmtState::operational) {
@@ -189,13 +244,65 @@ void SimulatedDrive::tick(std::int64_t now_ns) {
   const auto period_ms = std::uint16_t(dictionary_.get(o::producer_heartbeat_time, 0));
   if (auto heartbeat = nmt_.heartbeat(now_ns, period_ms); heartbeat && !heartbeat_stopped) send(*heartbeat);
   if (auto timed_out = sdo_.tick(now_ns); timed_out && !dictionary_.get(o::fault_stop_sdo, 0)) send(*timed_out);
+  if (auto producer = consumer_.expired(now_ns)) lose_connection(kEmcyHeartbeat, "heartbeat_lost", *producer);
+  watch_sync(now_ns);
+  // Braking with no SYNC coming (the master is gone): the ramp goes on by the drive's own clock.
+  const Cia402State state = machine_.state();
+  const auto own_period_ns = std::int64_t(2e9 * interpolation_period_s());
+  if ((state == Cia402State::quick_stop_active || state == Cia402State::fault_reaction_active) &&
+      now_ns - last_motion_ns_ >= own_period_ns) {
+    step_motion(double(now_ns - last_motion_ns_) * 1e-9);
+    publish();
+    record("motion");
+  }
   if (nmt_.state() != NmtState::operational) return;
   for (auto& pdo : tpdos_) {
     if (pdo->due_on_tick(now_ns)) send_tpdo(*pdo);
   }
 }
 
+void SimulatedDrive::watch_sync(std::int64_t now_ns) {
+  const auto period_us = dictionary_.get(o::communication_cycle_period, 0);
+  if (!sync_monitored_ || settings_.sync_loss_cycles <= 0 || period_us <= 0) return;
+  if (double(now_ns - last_sync_ns_) > settings_.sync_loss_cycles * double(period_us) * 1e3) {
+    sync_monitored_ = false;  // until the next SYNC
+    lose_connection(kEmcySyncLoss, "sync_lost", 0);
+  }
+}
+
+void SimulatedDrive::lose_connection(std::uint16_t emcy_code, const char* event, std::uint8_t producer) {
+  record(event, producer ? fmt::format("node {}", producer) : std::string());
+  send_emcy(emcy_code, std::uint8_t(dictionary_.get(o::error_register, 0) | 0x11));  // generic + communication
+  switch (dictionary_.get(o::error_behaviour, 1)) {
+    case 0:
+      if (nmt_.state() == NmtState::operational) nmt_.enter(NmtState::pre_operational);
+      break;
+    case 2: nmt_.enter(NmtState::stopped); break;
+    default: break;
+  }
+  apply_abort_connection(emcy_code);
+}
+
+void SimulatedDrive::apply_abort_connection(std::uint16_t emcy_code) {
+  const Cia402State before = machine_.state();
+  const std::int64_t option = dictionary_.get(o::quick_stop_option_code, 0);
+  switch (AbortConnection(dictionary_.get(o::abort_connection_option_code, 0))) {
+    case AbortConnection::no_action: return;
+    case AbortConnection::fault_signal: raise_fault(emcy_code ? emcy_code : kEmcyHeartbeat); return;
+    case AbortConnection::disable_voltage: machine_.command(Cia402Command::disable_voltage, option >= 5); break;
+    case AbortConnection::quick_stop: machine_.command(Cia402Command::quick_stop, option >= 5); break;
+  }
+  if (machine_.state() != before) after_state_change(before);
+}
+
+void SimulatedDrive::quick_stop_by_itself() {
+  const Cia402State before = machine_.state();
+  machine_.command(Cia402Command::quick_stop, dictionary_.get(o::quick_stop_option_code, 0) >= 5);
+  if (machine_.state() != before) after_state_change(before);
+}
+
 void SimulatedDrive::send_tpdo(PdoMapping& pdo) {
+  if (dictionary_.get(o::fault_stop_tpdo, 0)) return;
   hal::CanFrame frame;
   frame.id = pdo.cob_id();
   frame.dlc = pdo.pack(frame.data);
@@ -236,9 +343,11 @@ void SimulatedDrive::after_state_change(Cia402State before) {
   if (before == Cia402State::fault && machine_.state() == Cia402State::switch_on_disabled) clear_fault();
   if (!machine_.drive_enabled()) motor_.hold();
   publish();
+  if (machine_.state() != before) record("state", to_string(machine_.state()));
 }
 
 void SimulatedDrive::step_motion(double dt) {
+  last_motion_ns_ = now_ns_;
   const bool csp = dictionary_.get(o::modes_of_operation_display, 0) == kCyclicSynchronousPosition;
   const Cia402State state = machine_.state();
   const MotorModel::Limits limits{double(dictionary_.get(o::max_profile_velocity, 0)),
@@ -290,6 +399,7 @@ void SimulatedDrive::raise_fault(std::uint16_t emcy_code) {
   dictionary_.set(o::error_code, 0, emcy_code);
   dictionary_.set(o::error_register, 0, error_register);
   send_emcy(emcy_code, error_register);
+  record("emcy", fmt::format("0x{:04X}", emcy_code));
   machine_.fault_detected();
   after_state_change(before);
 }
@@ -325,14 +435,26 @@ void SimulatedDrive::apply_scheduled_faults() {
         raise_fault(std::uint16_t(fault.value));
         break;
       case FaultKind::following_error: dictionary_.set(o::fault_following_error, 0, fault.value); break;
+      case FaultKind::quick_stop:
+        dictionary_.set(o::fault_quick_stop, 0, 1);
+        quick_stop_by_itself();
+        break;
+      case FaultKind::stop_tpdo: dictionary_.set(o::fault_stop_tpdo, 0, 1); break;
+      case FaultKind::position_jump:
+        dictionary_.set(o::fault_position_jump, 0, fault.value);
+        publish();
+        break;
+      case FaultKind::ignore_sync: dictionary_.set(o::fault_ignore_sync, 0, 1); break;
     }
+    record("injected", to_string(fault.kind));
   }
 }
 
 std::int32_t SimulatedDrive::reported_position() const {
   // The injected following error is a lag between motor and encoder that the loop cannot see.
   const double lag = double(dictionary_.get(o::fault_following_error, 0));
-  const double reported = std::round(motor_.position() - lag);
+  const double jump = double(dictionary_.get(o::fault_position_jump, 0));
+  const double reported = std::round(motor_.position() - lag + jump);
   constexpr double lo = std::numeric_limits<std::int32_t>::min();
   constexpr double hi = std::numeric_limits<std::int32_t>::max();
   return std::int32_t(reported < lo ? lo : reported > hi ? hi : reported);  // an int32 encoder wraps; this one saturates

@@ -1,7 +1,13 @@
 #pragma once
-// One simulated CiA 402 servo drive on a CAN bus: NMT slave with heartbeat, SDO server, PDOs on
-// SYNC, the drive state machine, cyclic synchronous position mode on a motor model with
-// following error monitoring, EMCY, and the injectable faults.
+// One simulated CiA 402 servo drive on a CAN bus: NMT slave with heartbeat producer and consumer,
+// SDO server, PDOs on SYNC, the drive state machine, cyclic synchronous position mode on a motor model
+// with following error monitoring, EMCY, SYNC monitoring, the reaction to losing the master (0x6007)
+// and the injectable faults.
+//
+// Losing the master - its heartbeat overdue (0x1016), SYNC overdue (when monitored), NMT Stopped or a
+// reset communication while Operational - is a communication error: EMCY (0x8130 heartbeat, 0x8100
+// SYNC), the NMT error behaviour of 0x1029, and the drive's abort connection option 0x6007 (fault,
+// disable voltage or quick stop). A drive braking with no SYNC coming keeps braking on its own clock.
 //
 // On each SYNC the drive, in this order: takes the synchronous RPDO data received since the
 // last SYNC, runs one interpolation period of the position loop, then sends its synchronous
@@ -9,12 +15,14 @@
 #include <array>
 #include <cstdint>
 #include <memory>
+#include <string_view>
 #include <vector>
 
 #include "hal/CanBus.hpp"
 #include "tools/nurbs-drive-sim/Cia402StateMachine.hpp"
 #include "tools/nurbs-drive-sim/DriveRecorder.hpp"
 #include "tools/nurbs-drive-sim/DriveSettings.hpp"
+#include "tools/nurbs-drive-sim/HeartbeatConsumer.hpp"
 #include "tools/nurbs-drive-sim/MotorModel.hpp"
 #include "tools/nurbs-drive-sim/NmtSlave.hpp"
 #include "tools/nurbs-drive-sim/ObjectDictionary.hpp"
@@ -29,6 +37,8 @@ class SimulatedDrive {
   // EMCY error codes (CiA 301 / CiA 402) the drive raises by itself.
   static constexpr std::uint16_t kEmcyFollowingError = 0x8611;
   static constexpr std::uint16_t kEmcyPdoLength = 0x8210;
+  static constexpr std::uint16_t kEmcyHeartbeat = 0x8130;  // life guard or heartbeat error
+  static constexpr std::uint16_t kEmcySyncLoss = 0x8100;   // communication, generic: SYNC overdue
 
   // recorder may be null. The drive sends on bus; frames reach it through handle().
   SimulatedDrive(const DriveSettings& settings, hal::CanBus& bus, DriveRecorder* recorder);
@@ -73,6 +83,13 @@ class SimulatedDrive {
   double interpolation_period_s() const;
   std::int32_t reported_position() const;
   void send(const hal::CanFrame& frame);
+  // A communication error: EMCY, the NMT error behaviour (0x1029) and the CiA 402 reaction (0x6007).
+  void lose_connection(std::uint16_t emcy_code, const char* event, std::uint8_t producer);
+  void apply_abort_connection(std::uint16_t emcy_code);
+  // The drive leaves Operation enabled by its own quick stop (its input, STO): no fault.
+  void quick_stop_by_itself();
+  void watch_sync(std::int64_t now_ns);
+  void record(const char* event, std::string_view detail = {});
 
   DriveSettings settings_;
   hal::CanBus& bus_;
@@ -85,6 +102,11 @@ class SimulatedDrive {
   NmtSlave nmt_;
   Cia402StateMachine machine_;
   MotorModel motor_;
+  HeartbeatConsumer consumer_;
+  std::int64_t last_sync_ns_ = 0;
+  bool sync_monitored_ = false;  // from the first SYNC in Operational until a SYNC loss or reset
+  std::int64_t last_motion_ns_ = 0;
+  std::int32_t last_target_ = 0;  // for the record
   std::uint16_t previous_controlword_ = 0;
   std::uint64_t sync_count_ = 0;
   std::int64_t now_ns_ = 0;

@@ -40,7 +40,8 @@ int main(int argc, char** argv) {
   std::string eds_path;
   double duration_s = 0;
   DriveSettings defaults;
-  std::vector<std::string> stop_heartbeat, stop_sdo, emcy_fault, following_error;
+  std::vector<std::string> stop_heartbeat, stop_sdo, emcy_fault, following_error, quick_stop, stop_tpdo, jump,
+      ignore_sync;
   app.add_option("--bus", bus_spec, "CAN bus: socketcan:INTERFACE");
   app.add_option("--nodes", nodes_text, "node-IDs to simulate, e.g. 1-6 or 1,3,5")->capture_default_str();
   app.add_option("--record", record_path, "CSV file of every target position received");
@@ -56,6 +57,16 @@ int main(int argc, char** argv) {
   app.add_option("--stop-sdo", stop_sdo, "NODE[@SYNC]: the node stops answering SDO");
   app.add_option("--fault", emcy_fault, "NODE:EMCY_CODE[@SYNC]: the node goes to fault with this EMCY code");
   app.add_option("--following-error", following_error, "NODE:COUNTS[@SYNC]: the node lags by COUNTS more");
+  app.add_option("--quick-stop", quick_stop,
+                 "NODE[@SYNC]: the node quick-stops by itself (its own input, STO): leaves Operation enabled, no fault");
+  app.add_option("--stop-tpdo", stop_tpdo, "NODE[@SYNC]: the node stops sending TPDOs, its heartbeat goes on");
+  app.add_option("--jump-position", jump, "NODE:COUNTS[@SYNC]: the node's position actual jumps by COUNTS");
+  app.add_option("--ignore-sync", ignore_sync,
+                 "NODE[@SYNC]: the node stops acting on SYNC (no motion step, no TPDO), its heartbeat goes on");
+  app.add_option("--sync-loss-cycles", defaults.sync_loss_cycles,
+                 "SYNC monitoring: a gap of more than this many 0x1006 periods is a SYNC loss (0x6007 reaction); "
+                 "0 = off")
+      ->check(CLI::NonNegativeNumber)->capture_default_str();
   CLI11_PARSE(app, argc, argv);
 
   try {
@@ -84,6 +95,10 @@ int main(int argc, char** argv) {
     add_faults(FaultKind::stop_sdo, stop_sdo);
     add_faults(FaultKind::emcy_fault, emcy_fault);
     add_faults(FaultKind::following_error, following_error);
+    add_faults(FaultKind::quick_stop, quick_stop);
+    add_faults(FaultKind::stop_tpdo, stop_tpdo);
+    add_faults(FaultKind::position_jump, jump);
+    add_faults(FaultKind::ignore_sync, ignore_sync);
 
     const std::vector<std::uint8_t> nodes = parse_node_set(nodes_text);
     std::vector<DriveSettings> drives;
