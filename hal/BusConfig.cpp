@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
 
 namespace nurbsd::hal {
@@ -114,8 +115,10 @@ BusConfig read_bus_config(const toml::table& machine, std::string_view source_na
       std::int16_t(r.integer_or(bus, "quick_stop_option", "[bus].quick_stop_option", -32768, 32767, c.quick_stop_option));
   c.fault_reaction =
       std::int16_t(r.integer_or(bus, "fault_reaction", "[bus].fault_reaction", -32768, 32767, c.fault_reaction));
-  c.tpdo_timeout_cycles = std::uint16_t(
-      r.integer_or(bus, "tpdo_timeout_cycles", "[bus].tpdo_timeout_cycles", 1, 65535, c.tpdo_timeout_cycles));
+  // A drive answers every SYNC at once; the default leaves a host under load 20 ms, at least 2 cycles.
+  const auto tpdo_timeout_ms = r.integer_or(bus, "tpdo_timeout_ms", "[bus].tpdo_timeout_ms", 1, 60000, 20);
+  c.tpdo_timeout_cycles =
+      std::uint16_t(std::clamp<double>(std::ceil(double(tpdo_timeout_ms) * c.cycle_hz / 1000.0), 2.0, 65535.0));
   c.enable_at_start = r.boolean_or(bus, "enable_at_start", "[bus].enable_at_start", false);
 
   const toml::array* joints = machine.get_as<toml::array>("joints");

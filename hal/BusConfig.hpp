@@ -28,7 +28,7 @@ struct BusConfig {
   AbortConnection abort_connection = AbortConnection::quick_stop;  // 0x6007
   std::int16_t quick_stop_option = 2;   // 0x605A: 2 = quick-stop ramp, then Switch on disabled
   std::int16_t fault_reaction = 2;      // 0x605E: 2 = quick-stop ramp
-  std::uint16_t tpdo_timeout_cycles = 3;  // cycles without a drive's TPDO before it faults the job
+  std::uint16_t tpdo_timeout_cycles = 20;  // cycles without a drive's TPDO before it faults the job ([bus].tpdo_timeout_ms)
   bool enable_at_start = false;         // enable the drives at start-up without an `enable` command
   std::vector<std::string> joints;              // [[joints]] names, in order
   std::vector<DriveMapping> drives;

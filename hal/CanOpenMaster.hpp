@@ -47,6 +47,7 @@ class CanOpenMaster final : public CycleHardware {
   // From any thread, the real-time one included (lock- and allocation-free): a fault outside the
   // drives (planner, setpoint queue, kinematics). The loop stops every drive at its next cycle.
   void raise(const DriveFault& fault) noexcept { latch_.raise(fault); }
+  FaultLatch& faults() noexcept { return latch_; }
   // A stop along the path after a fault is still running.
   bool stopping_on_path() const { return stopping_on_path_.load(std::memory_order_relaxed); }
   bool enabled() const { return enabled_.load(std::memory_order_relaxed); }

@@ -172,7 +172,9 @@ int main(int argc, char** argv) {
   app.add_subcommand("resume", "continue a paused job");
   app.add_subcommand("abort", "stop the job along the path; it ends");
   app.add_subcommand("override", "feed override factor, 0 to 2")->add_option("X", factor)->required();
-  app.add_subcommand("reset", "leave fault (or a finished job) for idle");
+  app.add_subcommand("reset", "leave fault (or a finished job) for idle; the drives stay disabled");
+  app.add_subcommand("enable", "bring the drives to Operation enabled where they stand (start does it too)");
+  app.add_subcommand("disable", "disable the drives (no job may be moving)");
   app.add_subcommand("status", "show the machine's status")->add_flag("--watch", watch_flag, "follow it until Ctrl-C");
   app.add_subcommand("run", "load, start and follow a program until it ends")->add_option("FILE", file)->required();
   CLI11_PARSE(app, argc, argv);

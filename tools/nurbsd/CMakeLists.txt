@@ -9,6 +9,7 @@ add_library(nurbsd_daemon STATIC
   JournalLog.cpp
   MachineName.cpp
   ProgramPath.cpp
+  RunMarker.cpp
 )
 target_include_directories(nurbsd_daemon PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(nurbsd_daemon PUBLIC nurbsd_dds spdlog::spdlog fmt::fmt PRIVATE tomlplusplus::tomlplusplus CLI11::CLI11)
@@ -16,6 +17,7 @@ target_link_libraries(nurbsd_daemon PUBLIC nurbsd_dds spdlog::spdlog fmt::fmt PR
 # The motion pipeline behind a job: planning thread -> SPSC queue -> real-time loop -> CANopen.
 add_library(nurbsd_motion STATIC
   JobPlanner.cpp
+  PlannerFaultHook.cpp
   MotionJobExecutor.cpp
   ProgramDryRun.cpp
   SetpointFollower.cpp

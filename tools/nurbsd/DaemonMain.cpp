@@ -5,6 +5,7 @@
 #include <csignal>
 
 #include <CLI/CLI.hpp>
+#include <fmt/format.h>
 #include <spdlog/spdlog.h>
 
 #include "hal/dds/DdsCommandChannel.hpp"
@@ -13,6 +14,7 @@
 #include "tools/nurbsd/JobDaemon.hpp"
 #include "tools/nurbsd/JournalLog.hpp"
 #include "tools/nurbsd/MachineName.hpp"
+#include "tools/nurbsd/RunMarker.hpp"
 
 namespace nurbsd {
 
@@ -75,6 +77,13 @@ int run_daemon(int argc, char** argv, const ExecutorFactory& make_executor) {
     hal::DdsCommandChannel commands(dds, options.machine);
     hal::DdsStatusPublisher status(dds, options.machine);
 
+    const RunMarker marker(RunMarker::default_directory(), options.machine);
+    std::string restarted;
+    if (!marker.crashed_run().empty()) {
+      restarted = fmt::format("restarted after nurbsd died ({}): the drives stay disabled until `enable` or `start`",
+                              marker.crashed_run());
+      spdlog::warn("machine '{}': {}", options.machine, restarted);
+    }
     std::string why;
     std::unique_ptr<JobExecutor> executor = make_executor(options, why);
     if (!executor) {
@@ -82,6 +91,7 @@ int run_daemon(int argc, char** argv, const ExecutorFactory& make_executor) {
       return 1;
     }
     JobDaemon daemon(options.machine, std::move(program_path), *executor);
+    daemon.set_notice(restarted);
     spdlog::info("machine '{}' ({}) on bus {}, programs in {}: ready", options.machine,
                  options.machine_file.string(), options.bus.to_string(), program_directory);
     int exit_status = 0;

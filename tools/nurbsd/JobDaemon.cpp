@@ -20,7 +20,7 @@ hal::Verdict JobDaemon::handle(const hal::CommandSample& command) {
   const std::optional<JobVerb> verb = parse_verb(command.verb);
   hal::Verdict verdict;
   if (!verb) {
-    verdict = {false, "unknown verb '" + command.verb + "' (expected load, start, pause, resume, abort, override, reset)"};
+    verdict = {false, "unknown verb '" + command.verb + "' (expected load, start, pause, resume, abort, override, reset, enable, disable)"};
   } else if (takes_argument(*verb) != !command.argument.empty()) {
     verdict = {false, command.verb + (takes_argument(*verb) ? " needs an argument" : " takes no argument")};
   } else if (std::string why = job_.refusal(*verb); !why.empty()) {
@@ -55,7 +55,22 @@ hal::Verdict JobDaemon::decide(JobVerb verb, const hal::CommandSample& command) 
       feed_override_ = factor.factor;
       return {true, fmt::format("feed override x{:.2f}, state {}", factor.factor, to_string(job_.state()))};
     }
-    case JobVerb::start: return act(verb, executor_.start());
+    case JobVerb::start: {
+      const ExecutorResult started = executor_.start();
+      if (started.ok) notice_.clear();
+      return act(verb, started);
+    }
+    case JobVerb::enable: {
+      const ExecutorResult enabled = executor_.enable();
+      if (!enabled.ok) return {false, enabled.message};
+      notice_.clear();
+      return {true, fmt::format("drives enabled, state {}", to_string(job_.state()))};
+    }
+    case JobVerb::disable: {
+      const ExecutorResult disabled = executor_.disable();
+      if (!disabled.ok) return {false, disabled.message};
+      return {true, fmt::format("drives disabled, state {}", to_string(job_.state()))};
+    }
     case JobVerb::pause: return act(verb, executor_.pause());
     case JobVerb::resume: return act(verb, executor_.resume());
     case JobVerb::abort: return act(verb, executor_.abort());
@@ -74,7 +89,7 @@ hal::Verdict JobDaemon::decide(JobVerb verb, const hal::CommandSample& command) 
 hal::Verdict JobDaemon::act(JobVerb verb, const ExecutorResult& result) {
   if (!result.ok) return {false, result.message};
   job_.accept(verb);
-  return {true, "now " + std::string(to_string(job_.state()))};
+  return {true, "now " + std::string(to_string(job_.state())) + (result.message.empty() ? "" : ": " + result.message)};
 }
 
 bool JobDaemon::poll() {
@@ -117,7 +132,7 @@ hal::StatusSample JobDaemon::status() const {
   s.cycles = snapshot_.cycles;
   s.overruns = snapshot_.overruns;
   s.max_cycle_us = snapshot_.max_cycle_us;
-  s.error = job_.fault_error();
+  s.error = job_.state() == JobState::fault ? job_.fault_error() : notice_;
   return s;
 }
 

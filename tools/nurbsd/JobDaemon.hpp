@@ -24,6 +24,8 @@ class JobDaemon {
   void shutdown();
 
   JobState state() const { return job_.state(); }
+  // Shown in the status error until the drives are enabled or a job starts (a restart after a crash).
+  void set_notice(std::string notice) { notice_ = std::move(notice); }
   hal::StatusSample status() const;
 
  private:
@@ -37,6 +39,7 @@ class JobDaemon {
   ExecutorSnapshot snapshot_;
   std::string program_;  // the loaded program's name
   double feed_override_ = 1.0;
+  std::string notice_;
 };
 
 }  // namespace nurbsd

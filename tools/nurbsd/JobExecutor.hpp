@@ -50,8 +50,12 @@ class JobExecutor {
   virtual ExecutorResult abort() = 0;
   // Feed override factor, 0 to 2 (checked by the daemon); applies to the current and later jobs.
   virtual ExecutorResult set_feed_override(double factor) = 0;
-  // Clears a fault (drives re-enabled, bus restarted); no job is loaded afterwards.
+  // Clears a fault (bus restarted where the kernel allows); the drives stay disabled and no job is
+  // loaded afterwards: only a new start moves anything.
   virtual ExecutorResult reset() = 0;
+  // Brings the drives to Operation enabled holding where they stand (start does it too), or disables them.
+  virtual ExecutorResult enable() { return ExecutorResult::success(); }
+  virtual ExecutorResult disable() { return ExecutorResult::success(); }
   // Fills `snapshot` with the current progress and any fault.
   virtual void poll(ExecutorSnapshot& snapshot) = 0;
   // Daemon exit: stops motion along the path, disables the drives.

@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <stdexcept>
+#include <thread>
 
 #include <fmt/format.h>
 
@@ -80,7 +81,29 @@ void JobPlanner::apply(const Request& r) {
   answer_ = ok ? "" : "the lookahead found no plan that keeps the limits from here (the old plan stands)";
 }
 
+std::int64_t JobPlanner::now_ns() const {
+  return std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now().time_since_epoch())
+      .count();
+}
+
+void JobPlanner::answer_watch() {
+  SetpointFollower* f = options_.follower;
+  if (!f) return;
+  f->planner_progress(now_ns());
+  if (f->abort_wanted()) f->abort_answered(planner_.abort(interpolator_.time()));
+}
+
 bool JobPlanner::produce() {
+  answer_watch();
+  if (!unsent_ && options_.fault_hook.due(interpolator_.time())) {
+    if (options_.fault_hook.kind == PlannerFaultHook::Kind::hang) {
+      while (!stop_.stop_requested()) std::this_thread::sleep_for(std::chrono::milliseconds(5));
+      return false;
+    }
+    if (options_.fault_hook.kind == PlannerFaultHook::Kind::throw_error)
+      throw std::runtime_error(fmt::format("injected planner failure at t = {:.3f} s (NURBSD_TEST_PLANNER_FAULT)",
+                                           interpolator_.time()));
+  }
   if (!unsent_) {
     planner_.keep_from(interpolator_.time());
     planner_.plan_until(interpolator_.time() + interpolator_.cycle());
@@ -112,6 +135,8 @@ bool JobPlanner::produce() {
       for (int c = 0; c < 3; ++c) m.machine[std::size_t(c)] = p[c], m.program[std::size_t(c)] = p[c] - (sp.machine[c] - sp.program[c]);
     }
     m.last = sp.last && planner_.finished();
+    if (options_.fault_hook.kind == PlannerFaultHook::Kind::unreachable && options_.fault_hook.due(interpolator_.time()))
+      m.machine = {1e9, 1e9, 1e9};  // far outside any machine: the inverse kinematics must refuse it
     unsent_ = m;
   }
   if (!queue_.push(*unsent_)) return false;
@@ -122,6 +147,7 @@ bool JobPlanner::produce() {
 }
 
 void JobPlanner::run(std::stop_token stop) {
+  stop_ = stop;
   try {
     while (!stop.stop_requested() && !pushed_last_) {
       std::optional<Request> request;
@@ -136,14 +162,19 @@ void JobPlanner::run(std::stop_token stop) {
       while (!pushed_last_ && queue_.size() < options_.lead_cycles && produce()) {
       }
       if (pushed_last_) break;
+      answer_watch();
       std::unique_lock lock(mutex_);
       changed_.wait_for(lock, idle_wait, [&] { return request_.has_value() || stop.stop_requested(); });
     }
     std::lock_guard lock(mutex_);
     complete_ = pushed_last_;
+    if (complete_ && options_.follower) options_.follower->planner_done();
   } catch (const std::exception& e) {
-    std::lock_guard lock(mutex_);
-    failure_ = e.what();
+    {
+      std::lock_guard lock(mutex_);
+      failure_ = e.what();
+    }
+    if (options_.follower) options_.follower->planner_failed();
   }
   changed_.notify_all();
 }

@@ -21,7 +21,9 @@
 #include "planner/PathPlanner.hpp"
 #include "tools/machine-file/MachineFile.hpp"
 #include "tools/nurbsd/MotionSetpoint.hpp"
+#include "tools/nurbsd/PlannerFaultHook.hpp"
 #include "tools/nurbsd/ProgramPath.hpp"
+#include "tools/nurbsd/SetpointFollower.hpp"
 
 namespace nurbsd {
 
@@ -34,6 +36,11 @@ class JobPlanner {
     double feed_override = 1.0;
     // Where a robot's joints stand (KRL programs start there); empty: from start_machine.
     std::optional<kin::JointVector> start_joints;
+    // The real-time side watching this thread: progress stamps, a failure at once, the abort it asks
+    // for after a drive fault. May be null (no watch).
+    SetpointFollower* follower = nullptr;
+    // Tests only (nurbsd's environment NURBSD_TEST_PLANNER_FAULT): fail on purpose at a plan time.
+    PlannerFaultHook fault_hook;
   };
 
   // Keeps references to machine and queue; `primed` is called once the first lead is queued (or the
@@ -62,6 +69,9 @@ class JobPlanner {
   // One more setpoint into the queue (false: the queue is full).
   bool produce();
   void apply(const Request& r);
+  // Stamps progress for the watchdog and plans the abort the real-time side asks for.
+  void answer_watch();
+  std::int64_t now_ns() const;
 
   const tools::MachineFile& machine_;
   std::istringstream text_;
@@ -75,6 +85,7 @@ class JobPlanner {
   std::size_t produced_ = 0;
   bool pushed_last_ = false;
   std::optional<MotionSetpoint> unsent_;  // produced, but the queue was full
+  std::stop_token stop_;
 
   mutable std::mutex mutex_;
   std::condition_variable changed_;

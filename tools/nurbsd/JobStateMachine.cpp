@@ -8,7 +8,7 @@ namespace nurbsd {
 
 namespace {
 
-constexpr std::array<std::pair<JobVerb, std::string_view>, 7> verb_names{{
+constexpr std::array<std::pair<JobVerb, std::string_view>, 9> verb_names{{
     {JobVerb::load, "load"},
     {JobVerb::start, "start"},
     {JobVerb::pause, "pause"},
@@ -16,6 +16,8 @@ constexpr std::array<std::pair<JobVerb, std::string_view>, 7> verb_names{{
     {JobVerb::abort, "abort"},
     {JobVerb::override_feed, "override"},
     {JobVerb::reset, "reset"},
+    {JobVerb::enable, "enable"},
+    {JobVerb::disable, "disable"},
 }};
 
 struct Transition {
@@ -61,6 +63,10 @@ Transition transition(JobState s, JobVerb v) {
       if (active) return refuse("a job is active: abort it first");
       if (s == S::idle) return refuse("already idle");
       return to(S::idle);
+    case JobVerb::enable:
+    case JobVerb::disable:
+      if (active) return refuse("a job is active: abort it first");
+      return to(s);
   }
   return refuse("unknown verb");
 }

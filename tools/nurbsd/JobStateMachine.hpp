@@ -3,6 +3,7 @@
 //
 //   idle -> loaded -> running <-> paused -> done | aborted       (load again from done/aborted)
 //   any state -> fault when the executor reports one; fault is left only by reset -> idle
+//   enable / disable (the drives) in any state but running, paused and fault; the state stays
 //
 // Every verb that does not fit the current state is refused with the reason.
 #include <optional>
@@ -12,7 +13,7 @@
 namespace nurbsd {
 
 enum class JobState { idle, loaded, running, paused, done, aborted, fault };
-enum class JobVerb { load, start, pause, resume, abort, override_feed, reset };
+enum class JobVerb { load, start, pause, resume, abort, override_feed, reset, enable, disable };
 
 std::string_view to_string(JobState state);
 std::string_view to_string(JobVerb verb);

@@ -10,6 +10,7 @@
 #include <toml++/toml.h>
 
 #include "hal/CanBusSpec.hpp"
+#include "hal/CanControllerRestart.hpp"
 #include "hal/DriveStartup.hpp"
 #include "interp/ProgramPathSource.hpp"
 
@@ -51,8 +52,12 @@ void check_joints_match(const tools::MachineFile& machine, const hal::BusConfig&
 MotionJobExecutor::MotionJobExecutor(const std::filesystem::path& machine_file, const BusSpec& bus, Options options)
     : machine_(tools::load_machine_file(machine_file)),
       bus_config_(hal::read_bus_config(toml::parse_file(machine_file.string()), machine_file.string())),
-      options_(options) {
+      options_(options),
+      bus_spec_(bus),
+      fault_hook_(PlannerFaultHook::from_environment()) {
   check_joints_match(machine_, bus_config_);
+  if (fault_hook_.kind != PlannerFaultHook::Kind::none)
+    spdlog::warn("TEST HOOK NURBSD_TEST_PLANNER_FAULT: {}; never set it on a machine", fault_hook_.describe());
   const Eigen::Vector3d start = interp::start_position(machine_.interpreter);
   offset_mm_ = start - machine_.interpreter.start_mm;
   if (bus.kind == BusSpec::Kind::sim) {
@@ -67,16 +72,41 @@ MotionJobExecutor::MotionJobExecutor(const std::filesystem::path& machine_file, 
   master_->seed_heartbeats(up.heartbeats);
   const auto lead = std::max<std::size_t>(8, std::size_t(std::lround(options_.lead_s * bus_config_.cycle_hz)));
   follower_ = std::make_unique<SetpointFollower>(machine_.kinematics, 4 * lead);
+  follower_->report_faults_to(&master_->faults());
+  // The planner runs `lead` cycles ahead: a planning thread silent for as long has let the queue run dry.
+  follower_->set_planner_deadline(std::int64_t(double(lead) / bus_config_.cycle_hz * 1e9), 0);
   loop_ = std::make_unique<hal::RealtimeLoop>(*master_, *follower_, hal::RealtimeLoop::Options{.hz = bus_config_.cycle_hz});
   loop_->start();
+  if (!bus_config_.enable_at_start) {
+    spdlog::info("real-time loop at {} Hz; drives disabled until `enable` or `start`", bus_config_.cycle_hz);
+    return;
+  }
+  if (ExecutorResult enabled = enable(); !enabled.ok) {
+    loop_->stop();
+    throw std::runtime_error(enabled.message);
+  }
+  spdlog::info("drives enabled at start-up ([bus] enable_at_start); real-time loop at {} Hz", bus_config_.cycle_hz);
+}
+
+ExecutorResult MotionJobExecutor::enable() {
+  if (!fault_.empty()) return ExecutorResult::failure("fault: " + fault_ + ": reset first");
+  if (follower_->report().enabled) return ExecutorResult::success();
   master_->request_enable();
   if (!wait_enabled(options_.enable_timeout)) {
     const std::string why = master_->has_fault() ? hal::describe(master_->fault()) : "no fault reported";
-    loop_->stop();
-    throw std::runtime_error(fmt::format("the drives did not reach Operation enabled within {} ms ({})",
-                                         options_.enable_timeout.count(), why));
+    master_->request_disable();
+    return ExecutorResult::failure(fmt::format("the drives did not reach Operation enabled within {} ms ({})",
+                                               options_.enable_timeout.count(), why));
   }
-  spdlog::info("drives enabled; real-time loop at {} Hz", bus_config_.cycle_hz);
+  spdlog::info("drives enabled, holding where they stand");
+  return ExecutorResult::success();
+}
+
+ExecutorResult MotionJobExecutor::disable() {
+  if (moving()) return ExecutorResult::failure("a job is moving: abort it first");
+  master_->request_disable();
+  spdlog::info("drives disabled");
+  return ExecutorResult::success();
 }
 
 MotionJobExecutor::~MotionJobExecutor() { shutdown(); }
@@ -129,14 +159,15 @@ ExecutorResult MotionJobExecutor::start() {
   if (!loaded_) return ExecutorResult::failure("no program is loaded");
   if (!fault_.empty()) return ExecutorResult::failure("fault: " + fault_);
   if (moving()) return ExecutorResult::failure("the last job is still coming to a stop");
-  if (!follower_->report().enabled) return ExecutorResult::failure("the drives are not enabled");
+  if (ExecutorResult enabled = enable(); !enabled.ok) return enabled;
   drop_job();
   const auto lead = follower_->queue().capacity() / 4;
   ++job_id_;
   follower_->begin(job_id_);
   SetpointFollower* follower = follower_.get();
   job_ = std::make_unique<JobPlanner>(loaded_->program, machine_, machine_position(), follower_->queue(),
-                                      JobPlanner::Options{job_id_, lead, feed_override_, joint_position()},
+                                      JobPlanner::Options{job_id_, lead, feed_override_, joint_position(), follower,
+                                                          fault_hook_},
                                       [follower] { follower->primed(); });
   job_length_mm_ = loaded_->plan.length_mm;
   return ExecutorResult::success();
@@ -167,14 +198,42 @@ ExecutorResult MotionJobExecutor::set_feed_override(double factor) {
 ExecutorResult MotionJobExecutor::reset() {
   drop_job();
   loaded_.reset();
-  master_->request_fault_reset();
-  master_->request_enable();
-  if (!wait_enabled(options_.enable_timeout)) {
-    const std::string why = master_->has_fault() ? hal::describe(master_->fault()) : "no fault reported";
-    return ExecutorResult::failure("the drives did not come back to Operation enabled: " + why);
+  std::string restarted;
+  if (fault_kind_ == hal::DriveFault::Kind::bus_off) {
+    if (bus_spec_.kind != BusSpec::Kind::socketcan)
+      return ExecutorResult::failure("bus off on a bus nurbsd cannot restart");
+    const hal::CanRestartResult r = hal::restart_can_controller(bus_spec_.interface);
+    spdlog::log(r.restarted ? spdlog::level::info : spdlog::level::err, "reset: {}", r.message);
+    if (!r.restarted) return ExecutorResult::failure(r.message);
+    restarted = r.message;
   }
+  // The drives leave Fault and stay disabled: only a new start enables and moves them.
+  master_->request_disable();
+  master_->request_fault_reset();
+  const auto until = std::chrono::steady_clock::now() + std::chrono::milliseconds(200) +
+                     std::chrono::milliseconds(std::lround(10'000.0 / bus_config_.cycle_hz));
+  do {
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  } while (std::chrono::steady_clock::now() < until && master_->has_fault());
+  if (master_->has_fault())
+    return ExecutorResult::failure("the fault is still there: " + hal::describe(master_->fault()));
   fault_.clear();
-  return ExecutorResult::success();
+  fault_kind_ = hal::DriveFault::Kind::none;
+  return restarted.empty() ? ExecutorResult::success() : ExecutorResult{true, restarted};
+}
+
+std::string MotionJobExecutor::describe_fault(const hal::DriveFault& f) const {
+  std::string text = hal::describe(f);
+  if (f.kind == hal::DriveFault::Kind::planner_failed && job_ && !job_->failure().empty())
+    text += ": " + job_->failure();
+  if (f.kind == hal::DriveFault::Kind::kinematics_failed) {
+    const MotionSetpoint at = follower_->refused();
+    text += fmt::format(": line {}: the machine cannot reach ({:.3f}, {:.3f}, {:.3f}) mm: {}", at.line, at.machine[0],
+                        at.machine[1], at.machine[2],
+                        kin::describe(follower_->refusal(), *machine_.kinematics.kinematics));
+  }
+  const bool on_path = hal::planner_can_stop(f.kind) && master_->stopping_on_path();
+  return text + (on_path ? "; stopping the other drives along the path" : "; every drive quick-stopped");
 }
 
 void MotionJobExecutor::poll(ExecutorSnapshot& snapshot) {
@@ -182,8 +241,9 @@ void MotionJobExecutor::poll(ExecutorSnapshot& snapshot) {
   const auto phase = follower_->phase();
   if (fault_.empty()) {
     if (master_->has_fault()) {
-      fault_ = hal::describe(master_->fault());
-      drop_job();
+      const hal::DriveFault f = master_->fault();
+      fault_kind_ = f.kind;
+      fault_ = describe_fault(f);
     } else if (job_ && phase == SetpointFollower::Phase::failed) {
       const MotionSetpoint at = follower_->refused();
       fault_ = fmt::format("line {}: the machine cannot reach ({:.3f}, {:.3f}, {:.3f}) mm: {}", at.line, at.machine[0],
@@ -196,6 +256,8 @@ void MotionJobExecutor::poll(ExecutorSnapshot& snapshot) {
       drop_job();
     }
   }
+  // A stop along the path follows the job's abort to rest; then the job goes.
+  if (!fault_.empty() && job_ && !master_->stopping_on_path()) drop_job();
   const bool followed = job_ && phase != SetpointFollower::Phase::waiting;
   snapshot.joints.assign(r.joints.begin(), r.joints.begin() + r.joint_count);
   if (followed) {

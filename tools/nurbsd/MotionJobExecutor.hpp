@@ -6,8 +6,13 @@
 //   daemon thread ── load: dry run (interpreter, limits, kinematics) ── start: JobPlanner thread
 //   JobPlanner ── SpscQueue<MotionSetpoint> ──> RealtimeLoop: follower (IK) -> Cia402Master -> RPDOs
 //
-// Faults of the master (heartbeat, EMCY, following error, bus) stop every drive on its quick-stop
-// ramp there and then; a planner failure does the same through the master.
+// Every fault latches in the master's FaultLatch, from whichever thread finds it: the master's own
+// (heartbeat, EMCY, following error, a drive leaving Operation enabled, missing TPDOs, an implausible
+// position, bus off) and the follower's (starved queue, planner deadline, planner exception, inverse
+// kinematics). A drive fault the planner survives stops the other drives along the path (the planner's
+// jerk-limited abort); any other stops every drive on its quick-stop ramp at the next cycle. Nothing is
+// enabled or moves again before reset and a new start. The drives come up disabled unless the
+// machine file's [bus] enable_at_start says otherwise.
 #include <chrono>
 #include <cstdint>
 #include <memory>
@@ -49,6 +54,8 @@ class MotionJobExecutor final : public JobExecutor {
   ExecutorResult abort() override;
   ExecutorResult set_feed_override(double factor) override;
   ExecutorResult reset() override;
+  ExecutorResult enable() override;
+  ExecutorResult disable() override;
   void poll(ExecutorSnapshot& snapshot) override;
   void shutdown() override;
 
@@ -72,6 +79,8 @@ class MotionJobExecutor final : public JobExecutor {
   bool moving() const;
   ExecutorResult act(JobPlanner::Action action, double factor = 1.0);
   bool wait_enabled(std::chrono::milliseconds timeout) const;
+  // The latched fault as the status shows it, with what only the daemon knows (planner message, pose).
+  std::string describe_fault(const hal::DriveFault& fault) const;
 
   tools::MachineFile machine_;
   hal::BusConfig bus_config_;
@@ -89,6 +98,9 @@ class MotionJobExecutor final : public JobExecutor {
   double feed_override_ = 1.0;
   Eigen::Vector3d offset_mm_ = Eigen::Vector3d::Zero();  // machine - program, for status at rest
   std::string fault_;
+  hal::DriveFault::Kind fault_kind_ = hal::DriveFault::Kind::none;
+  BusSpec bus_spec_;
+  PlannerFaultHook fault_hook_;
   bool shut_down_ = false;
 };
 

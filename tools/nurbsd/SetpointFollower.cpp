@@ -1,5 +1,7 @@
 #include "tools/nurbsd/SetpointFollower.hpp"
 
+#include <chrono>
+
 namespace nurbsd {
 
 SetpointFollower::SetpointFollower(const kin::MachineKinematics& machine, std::size_t queue_capacity)
@@ -11,6 +13,11 @@ SetpointFollower::SetpointFollower(const kin::MachineKinematics& machine, std::s
 
 void SetpointFollower::begin(std::uint32_t job) {
   primed_.store(false, std::memory_order_relaxed);
+  abort_.store(abort_none, std::memory_order_relaxed);
+  starved_in_a_row_ = 0;
+  progress_ns_.store(std::chrono::duration_cast<std::chrono::nanoseconds>(
+                         std::chrono::steady_clock::now().time_since_epoch()).count(),
+                     std::memory_order_relaxed);
   phase_.store(Phase::waiting, std::memory_order_relaxed);
   job_.store(job, std::memory_order_release);
 }
@@ -25,7 +32,16 @@ kin::IkResult SetpointFollower::refusal() const {
   return refusal_;
 }
 
-void SetpointFollower::update(const hal::CycleContext&, hal::JointIo& io) noexcept {
+void SetpointFollower::raise(hal::DriveFault::Kind kind, const hal::CycleContext& context, std::int64_t value,
+                             std::int64_t limit) {
+  if (faults_) faults_->raise({kind, 0, 0, 0, value, context.cycle, limit});
+}
+
+void SetpointFollower::planner_failed() {
+  if (faults_) faults_->raise({hal::DriveFault::Kind::planner_failed, 0, 0, 0, 0, 0, 0});
+}
+
+void SetpointFollower::update(const hal::CycleContext& context, hal::JointIo& io) noexcept {
   const std::uint32_t job = job_.load(std::memory_order_acquire);
   const auto joints = kinematics_.joints();
   const int n = kinematics_.joint_count();
@@ -36,8 +52,20 @@ void SetpointFollower::update(const hal::CycleContext&, hal::JointIo& io) noexce
   }
   MotionSetpoint sp;
   const Phase phase = phase_.load(std::memory_order_relaxed);
-  const bool may_follow = job != 0 && io.enabled && !io.faulted &&
+  // A fault stop along the path follows the planner's abort to rest; the drives still enabled go with it.
+  const bool on_path = io.stopping_on_path && phase == Phase::following;
+  if (on_path && abort_.load(std::memory_order_relaxed) == abort_none) abort_.store(abort_asked, std::memory_order_release);
+  if (on_path && abort_.load(std::memory_order_acquire) == abort_refused) io.path_stopped = true;
+  const bool may_follow = job != 0 && ((io.enabled && !io.faulted) || on_path) &&
                           (phase == Phase::following || (phase == Phase::waiting && primed_.load(std::memory_order_acquire)));
+  io.path_stop_possible = job != 0 && phase == Phase::following && !io.faulted;
+  if (job != 0 && phase == Phase::following && !io.faulted && deadline_ns_ > 0) {
+    const std::int64_t since = context.wake_time_ns - progress_ns_.load(std::memory_order_acquire);
+    if (since > deadline_ns_) {
+      raise(hal::DriveFault::Kind::planner_deadline, context, since, deadline_ns_);
+      io.path_stop_possible = false;
+    }
+  }
   if (!may_follow) {
     // Setpoints of an old job are dropped here, on the consumer side: the queue has one consumer.
     while (job == 0 && queue_.pop(sp)) {
@@ -53,10 +81,19 @@ void SetpointFollower::update(const hal::CycleContext&, hal::JointIo& io) noexce
     }
   }
   if (!got) {
-    if (phase == Phase::following) starved_.fetch_add(1, std::memory_order_relaxed);
+    if (phase == Phase::following) {
+      starved_.fetch_add(1, std::memory_order_relaxed);
+      if (on_path) {
+        io.path_stopped = true;  // the planner gives no more: the master quick-stops what still moves
+      } else if (++starved_in_a_row_ > starved_limit_) {
+        io.path_stop_possible = false;
+        raise(hal::DriveFault::Kind::setpoints_starved, context, starved_in_a_row_, starved_limit_);
+      }
+    }
     publish(io);
     return;
   }
+  starved_in_a_row_ = 0;
   pose_.translation() = Eigen::Vector3d(sp.machine[0], sp.machine[1], sp.machine[2]);
   pose_.linear() = sp.has_orientation ? Eigen::Quaterniond(sp.orientation[0], sp.orientation[1], sp.orientation[2],
                                                            sp.orientation[3]).toRotationMatrix()
@@ -66,6 +103,8 @@ void SetpointFollower::update(const hal::CycleContext&, hal::JointIo& io) noexce
     refused_ = sp;
     refusal_ = r;
     phase_.store(Phase::failed, std::memory_order_release);
+    io.path_stop_possible = false;
+    raise(hal::DriveFault::Kind::kinematics_failed, context, sp.line);
     publish(io);
     return;
   }
@@ -76,6 +115,7 @@ void SetpointFollower::update(const hal::CycleContext&, hal::JointIo& io) noexce
   v_.store(sp.v, std::memory_order_relaxed);
   line_.store(sp.line, std::memory_order_relaxed);
   phase_.store(sp.last ? Phase::ended : Phase::following, std::memory_order_release);
+  if (sp.last && on_path) io.path_stopped = true;
   publish(io);
 }
 

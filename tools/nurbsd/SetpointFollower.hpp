@@ -2,14 +2,19 @@
 // The real-time side of a job, as the RealtimeLoop's cycle callback: each cycle the next setpoint
 // from the planning thread's queue -> inverse kinematics of its pose (its orientation, or the
 // machine's fixed one) seeded with the last joints -> joint targets, which the CANopen master turns
-// into counts and RPDOs. It never waits for the planner:
-// an empty queue holds the last target and counts a starved cycle. No allocation, no lock; the
+// into counts and RPDOs. It never waits for the planner, and watches it: an empty queue while moving
+// (starved), a planning thread that made no progress within its deadline, and a pose the inverse
+// kinematics refuses each raise a fault into the master's FaultLatch (lock-free) that stops every drive
+// at once. After a drive fault the planner survives, it asks the planner for the jerk-limited abort
+// and follows it to rest while the master keeps the other drives enabled. No allocation, no lock; the
 // daemon thread reads what it reports through relaxed atomics.
 #include <array>
 #include <atomic>
 #include <cstdint>
+#include <climits>
 
 #include "hal/CycleInterface.hpp"
+#include "hal/FaultLatch.hpp"
 #include "hal/SpscQueue.hpp"
 #include "kinematics/KinematicsFactory.hpp"
 #include "tools/nurbsd/MotionSetpoint.hpp"
@@ -24,6 +29,25 @@ class SetpointFollower final : public hal::CycleCallback {
   SetpointFollower(const kin::MachineKinematics& machine, std::size_t queue_capacity);
 
   hal::SpscQueue<MotionSetpoint>& queue() { return queue_; }
+
+  // Where the faults the follower finds go (the master's latch); none: not reported.
+  void report_faults_to(hal::FaultLatch* latch) { faults_ = latch; }
+  // Planning-thread watchdog: the planner stamps progress (CLOCK_MONOTONIC ns) at least every
+  // `deadline_ns` while a job follows, else the job faults. starved_limit: empty-queue cycles tolerated.
+  void set_planner_deadline(std::int64_t deadline_ns, std::uint32_t starved_limit) {
+    deadline_ns_ = deadline_ns;
+    starved_limit_ = starved_limit;
+  }
+  // The planning thread's side.
+  void planner_progress(std::int64_t now_ns) { progress_ns_.store(now_ns, std::memory_order_release); }
+  // Every setpoint of the job is queued: the planning thread has nothing left to do.
+  void planner_done() { progress_ns_.store(INT64_MAX, std::memory_order_release); }
+  // The planner threw: a fault at once (the loop stops the drives at its next cycle).
+  void planner_failed();
+  // Set while a fault stop along the path wants the planner's abort; the planner answers
+  // abort_answered(true) once it plans the stop, (false) when it cannot.
+  bool abort_wanted() const { return abort_.load(std::memory_order_acquire) == abort_asked; }
+  void abort_answered(bool planned) { abort_.store(planned ? abort_planned : abort_refused, std::memory_order_release); }
 
   // Daemon thread. Follow the setpoints of `job` once the planner says the queue is primed.
   void begin(std::uint32_t job);
@@ -51,6 +75,8 @@ class SetpointFollower final : public hal::CycleCallback {
 
  private:
   void publish(const hal::JointIo& io);
+  void raise(hal::DriveFault::Kind kind, const hal::CycleContext& context, std::int64_t value = 0, std::int64_t limit = 0);
+  static constexpr int abort_none = 0, abort_asked = 1, abort_planned = 2, abort_refused = 3;
 
   const kin::Kinematics& kinematics_;
   hal::SpscQueue<MotionSetpoint> queue_;
@@ -63,6 +89,12 @@ class SetpointFollower final : public hal::CycleCallback {
   std::atomic<bool> primed_{false};
   std::atomic<Phase> phase_{Phase::idle};
   std::atomic<std::uint64_t> starved_{0};
+  std::uint32_t starved_in_a_row_ = 0;
+  hal::FaultLatch* faults_ = nullptr;
+  std::int64_t deadline_ns_ = 0;  // 0: no watchdog
+  std::uint32_t starved_limit_ = 0;
+  std::atomic<std::int64_t> progress_ns_{0};
+  std::atomic<int> abort_{abort_none};
 
   std::array<std::atomic<double>, 3> program_{};
   std::array<std::atomic<double>, kin::kMaxJoints> joints_{};

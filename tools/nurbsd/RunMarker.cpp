@@ -1,0 +1,43 @@
+#include "tools/nurbsd/RunMarker.hpp"
+
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdlib>
+#include <fstream>
+#include <system_error>
+
+#include <fmt/chrono.h>
+#include <fmt/format.h>
+#include <spdlog/spdlog.h>
+
+namespace nurbsd {
+
+std::filesystem::path RunMarker::default_directory() {
+  const char* dir = std::getenv("NURBSD_STATE_DIR");
+  return dir && *dir ? std::filesystem::path(dir) : std::filesystem::path("/var/lib/nurbsd");
+}
+
+RunMarker::RunMarker(const std::filesystem::path& directory, const std::string& machine)
+    : path_(directory / (machine + ".running")) {
+  std::error_code ec;
+  if (std::filesystem::exists(path_, ec)) {
+    std::ifstream in(path_);
+    std::getline(in, crashed_run_);
+    if (crashed_run_.empty()) crashed_run_ = "a run that left no details";
+  }
+  std::ofstream out(path_, std::ios::trunc);
+  out << fmt::format("pid {} since {:%Y-%m-%d %H:%M:%S} UTC\n", ::getpid(),
+                     fmt::gmtime(std::chrono::system_clock::to_time_t(std::chrono::system_clock::now())));
+  written_ = bool(out);
+  if (!written_)
+    spdlog::warn("cannot write the run marker {}: a restart after a crash will not be recognised (set NURBSD_STATE_DIR)",
+                 path_.string());
+}
+
+RunMarker::~RunMarker() {
+  std::error_code ec;
+  if (written_) std::filesystem::remove(path_, ec);
+}
+
+}  // namespace nurbsd
