@@ -58,8 +58,8 @@ void Cia402Master::reset_faults() {
 
 void Cia402Master::raise(const DriveFault& fault) {
   if (faulted()) {
-    // A second fault during a stop along the path: the path cannot be trusted any more.
-    if (io_.stopping_on_path) {
+    // A second drive failing during a stop along the path: the path cannot be trusted any more.
+    if (io_.stopping_on_path && fault.node != fault_.node) {
       io_.stopping_on_path = false;
       quick_stop();
     }

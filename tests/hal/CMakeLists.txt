@@ -5,6 +5,7 @@ add_executable(hal_tests
   Cia402StateTest.cpp
   DriveConfiguratorTest.cpp
   DriveMappingTest.cpp
+  FaultLatchTest.cpp
   HeartbeatEmcyTest.cpp
   NmtMasterTest.cpp
   RealtimeLoopTest.cpp

@@ -2,6 +2,8 @@
 // explicit clock: enabling with target = actual, setpoints in counts, and each fault ending in a stop.
 #include <gtest/gtest.h>
 
+#include <thread>
+
 #include "hal/CanOpenMaster.hpp"
 #include "tests/hal/FakeCanopenSlave.hpp"
 
@@ -19,6 +21,8 @@ BusConfig gantry_config() {
   c.joints = {"X", "Y"};
   c.drives = {DriveMapping{1, "X", 0, 1000.0, 1, 0}, DriveMapping{2, "X", 0, 1000.0, -1, 250},
               DriveMapping{3, "Y", 1, 500.0, 1, 0}};
+  // As bring-up reads 0x607F: 1000 counts per 1 ms cycle at most, so a TPDO may move 2001 counts.
+  for (auto& d : c.drives) d.max_velocity_counts_s = 1'000'000;
   return c;
 }
 
@@ -212,6 +216,120 @@ TEST_F(MasterFixture, FaultResetAndReEnable) {
   EXPECT_TRUE(edge);
   enable();
   EXPECT_EQ(slaves[0]->statusword(), 0x0237);
+}
+
+
+// --- fail-safe: the master's heartbeat, and the faults a drive shows without a fault bit ---------
+
+TEST_F(MasterFixture, SendsItsOwnHeartbeatEveryPeriodForTheDrivesToConsume) {
+  for (int i = 0; i < 1000; ++i) run_cycle();
+  std::vector<std::int64_t> at;
+  for (const auto& f : slaves[0]->received())
+    if (f.id == 0x700u + config.master_node) {
+      ASSERT_EQ(f.dlc, 1);
+      EXPECT_EQ(f.data[0], 0x05) << "Operational";
+      at.push_back(0);
+    }
+  EXPECT_EQ(at.size(), 20u) << "every 50 ms over 1 s";
+}
+
+TEST_F(MasterFixture, ADriveLeavingOperationEnabledWithoutAFaultStopsEveryDrive) {
+  enable();
+  for (int i = 0; i < 5; ++i) run_cycle();
+  slaves[2]->quick_stop_by_itself = true;  // its own quick-stop input, STO: no fault bit
+  const std::int64_t injected = cycle;
+  for (int i = 0; i < 5 && !master.has_fault(); ++i) run_cycle();
+  ASSERT_TRUE(master.has_fault());
+  const DriveFault f = master.fault();
+  EXPECT_EQ(f.kind, DriveFault::Kind::left_operation_enabled);
+  EXPECT_EQ(f.node, 3);
+  EXPECT_EQ(std::uint16_t(f.value), 0x0217);
+  EXPECT_LE(f.cycle - injected, 1) << "seen in the TPDO answering the next SYNC";
+  EXPECT_NE(describe(f).find("Quick stop active"), std::string::npos) << describe(f);
+  run_cycle();
+  EXPECT_EQ(rpdos(1).back().first, 0x0002);
+  EXPECT_EQ(rpdos(2).back().first, 0x0002);
+  // Nothing walks it back: the goal is the stop, until a reset and a new enable.
+  slaves[2]->quick_stop_by_itself = false;
+  for (int i = 0; i < 20; ++i) run_cycle();
+  EXPECT_NE(rpdos(3).back().first, 0x000F);
+  EXPECT_FALSE(master.enabled());
+}
+
+TEST_F(MasterFixture, TpdosThatStopComingFaultAfterTheTimeoutWhileTheHeartbeatGoesOn) {
+  enable();
+  slaves[1]->mute_tpdo = true;
+  const std::int64_t muted = cycle;
+  for (int i = 0; i < 50 && !master.has_fault(); ++i) run_cycle();
+  ASSERT_TRUE(master.has_fault());
+  EXPECT_EQ(master.fault().kind, DriveFault::Kind::tpdo_missing);
+  EXPECT_EQ(master.fault().node, 2);
+  EXPECT_EQ(master.fault().cycle - muted, config.tpdo_timeout_cycles + 1)
+      << "the first cycle past " << config.tpdo_timeout_cycles << " silent ones";
+}
+
+TEST_F(MasterFixture, APositionThatJumpsFurtherThanTheDrivesVelocityLimitIsAFault) {
+  enable();
+  for (int k = 1; k <= 5; ++k) run_cycle([](JointIo& io) { io.target[0] += 1.9; });  // 1900 counts a cycle: fine
+  EXPECT_FALSE(master.has_fault()) << describe(master.fault());
+  slaves[1]->position_jump = 2100;  // a foreign frame, a garbage encoder value
+  for (int i = 0; i < 3 && !master.has_fault(); ++i) run_cycle();
+  ASSERT_TRUE(master.has_fault());
+  EXPECT_EQ(master.fault().kind, DriveFault::Kind::position_jump);
+  EXPECT_EQ(master.fault().node, 2);
+  EXPECT_EQ(master.fault().limit, 2001);
+  EXPECT_GT(master.fault().value, 2001);
+}
+
+TEST_F(MasterFixture, AFaultRaisedFromAnotherThreadStopsEveryDriveInTheNextCycle) {
+  enable();
+  std::thread([this] { master.raise({DriveFault::Kind::planner_deadline, 0, 0, 0, 45'000'000, 0, 40'000'000}); }).join();
+  run_cycle();
+  ASSERT_TRUE(master.has_fault());
+  EXPECT_EQ(master.fault().kind, DriveFault::Kind::planner_deadline);
+  for (std::uint8_t node = 1; node <= 3; ++node) EXPECT_EQ(rpdos(node).back().first, 0x0002) << int(node);
+  EXPECT_NE(describe(master.fault()).find("no progress for 45.0 ms"), std::string::npos) << describe(master.fault());
+}
+
+TEST_F(MasterFixture, ADriveFaultThePlannerSurvivesStopsTheOthersAlongThePath) {
+  enable();
+  bool rest = false;
+  auto path = [&rest](JointIo& io) {
+    io.path_stop_possible = !io.faulted;
+    io.target[0] += 0.01;
+    io.path_stopped = rest;
+  };
+  for (int i = 0; i < 5; ++i) run_cycle(path);
+  slaves[2]->quick_stop_by_itself = true;  // the Y drive, alone on its joint
+  for (int i = 0; i < 5 && !master.has_fault(); ++i) run_cycle(path);
+  ASSERT_TRUE(master.has_fault());
+  EXPECT_TRUE(master.stopping_on_path());
+  const std::int32_t x_then = rpdos(1).back().second;
+  for (int i = 0; i < 10; ++i) run_cycle(path);
+  EXPECT_EQ(rpdos(1).back().first, 0x000F) << "X stays enabled on the path";
+  EXPECT_EQ(rpdos(1).back().second, x_then + 100) << "and follows it";
+  EXPECT_EQ(rpdos(3).back().first, 0x0002) << "the failed drive is quick-stopped";
+  rest = true;  // the planner's abort came to rest
+  run_cycle(path);
+  run_cycle(path);
+  EXPECT_FALSE(master.stopping_on_path());
+  EXPECT_EQ(rpdos(1).back().first, 0x0002);
+  EXPECT_EQ(rpdos(2).back().first, 0x0002);
+}
+
+TEST_F(MasterFixture, ResetClearsTheFaultButEnablesNothing) {
+  enable();
+  slaves[0]->fault_code = 0x5530;
+  for (int i = 0; i < 5 && !master.has_fault(); ++i) run_cycle();
+  ASSERT_TRUE(master.has_fault());
+  master.request_fault_reset();
+  for (int i = 0; i < 20; ++i) run_cycle();
+  EXPECT_FALSE(master.has_fault()) << describe(master.fault());
+  EXPECT_FALSE(master.enabled());
+  for (std::uint8_t node = 1; node <= 3; ++node) {
+    EXPECT_EQ(rpdos(node).back().first, 0x0000) << "node " << int(node) << " left disabled";
+    EXPECT_EQ(slaves[node - 1]->statusword(), 0x0250) << "switch on disabled";
+  }
 }
 
 }  // namespace

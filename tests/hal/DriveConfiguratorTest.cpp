@@ -46,6 +46,7 @@ TEST_F(ConfiguratorFixture, SequenceFrameByFrame) {
       {0x40, 0x00, 0x10, 0x00, 0, 0, 0, 0},  // read device type 0x1000
       {0x40, 0x02, 0x65, 0x00, 0, 0, 0, 0},  // read supported drive modes 0x6502
       {0x40, 0x08, 0x10, 0x00, 0, 0, 0, 0},  // read device name 0x1008
+      {0x40, 0x7F, 0x60, 0x00, 0, 0, 0, 0},  // read max profile velocity 0x607F (absent here)
       {0x23, 0x01, 0x14, 0x01, 0x01, 0x03, 0x00, 0x80},  // RPDO2 COB-ID 0x301, invalid
       {0x23, 0x01, 0x18, 0x01, 0x81, 0x02, 0x00, 0x80},  // TPDO2 COB-ID 0x281, invalid
       {0x23, 0x02, 0x14, 0x01, 0x01, 0x04, 0x00, 0x80},  // RPDO3 0x401
@@ -72,6 +73,10 @@ TEST_F(ConfiguratorFixture, SequenceFrameByFrame) {
       {0x2F, 0xC2, 0x60, 0x01, 0x01, 0, 0, 0},           // interpolation period 1 ...
       {0x2F, 0xC2, 0x60, 0x02, 0xFD, 0, 0, 0},           // ... x 10^-3 s
       {0x23, 0x65, 0x60, 0x00, 0xE8, 0x03, 0x00, 0x00},  // following error window 1000
+      {0x2B, 0x5A, 0x60, 0x00, 0x02, 0x00, 0, 0},        // quick stop option 2: ramp, then switch on disabled
+      {0x2B, 0x5E, 0x60, 0x00, 0x02, 0x00, 0, 0},        // fault reaction 2: quick-stop ramp
+      {0x2B, 0x07, 0x60, 0x00, 0x03, 0x00, 0, 0},        // abort connection 3: quick stop
+      {0x23, 0x16, 0x10, 0x01, 0x96, 0x00, 0x7F, 0x00},  // consume node 127's heartbeat, 150 ms
   };
   const auto got = requests();
   ASSERT_EQ(got.size(), expected.size());
@@ -118,6 +123,43 @@ TEST_F(ConfiguratorFixture, RejectedModeIsAnErrorNamingTheObject) {
     EXPECT_EQ(e.index(), 0x6060);
     EXPECT_EQ(e.abort_code(), 0x06090030u);
   }
+}
+
+}  // namespace
+}  // namespace nurbsd::hal
+
+namespace nurbsd::hal {
+namespace {
+
+TEST_F(ConfiguratorFixture, ReadsTheDrivesVelocityLimitAndCarriesOnWithoutTheOptionalGuards) {
+  slave.od[{0x607F, 0}] = {0x40, 0x42, 0x0F, 0x00};  // 1,000,000 counts/s
+  // A drive without a heartbeat consumer and abort connection option: configured all the same.
+  slave.abort_on[{0x1016, 1}] = 0x06020000;
+  slave.abort_on[{0x6007, 0}] = 0x06020000;
+  DriveFacts facts;
+  {
+    FakeCanopenSlave::Serving serving(slave);
+    facts = DriveConfigurator(sdo, one_drive(1000)).configure(1);
+  }
+  EXPECT_EQ(facts.max_velocity_counts_s, 1'000'000u);
+  EXPECT_EQ(slave.od.count({0x6065, 0}), 1u) << "the configuration went on past the missing objects";
+}
+
+TEST_F(ConfiguratorFixture, MachineFilesChoiceOfReactionsIsWritten) {
+  BusConfig c = one_drive(1000);
+  c.master_node = 100;
+  c.master_heartbeat_timeout_ms = 400;
+  c.abort_connection = AbortConnection::fault;
+  c.quick_stop_option = 6;
+  c.fault_reaction = 1;
+  {
+    FakeCanopenSlave::Serving serving(slave);
+    DriveConfigurator(sdo, c).configure(1);
+  }
+  EXPECT_EQ(slave.od[(FakeCanopenSlave::Address{0x1016, 1})], (Bytes{0x90, 0x01, 100, 0x00}));
+  EXPECT_EQ(slave.od[(FakeCanopenSlave::Address{0x6007, 0})], (Bytes{0x01, 0x00}));
+  EXPECT_EQ(slave.od[(FakeCanopenSlave::Address{0x605A, 0})], (Bytes{0x06, 0x00}));
+  EXPECT_EQ(slave.od[(FakeCanopenSlave::Address{0x605E, 0})], (Bytes{0x01, 0x00}));
 }
 
 }  // namespace

@@ -30,6 +30,9 @@ class FakeCanopenSlave {
   bool drive = false;            // behave as a CiA 402 drive on SYNC / RPDO1
   std::int32_t following_error = 0;  // added to the position it reports
   std::uint16_t fault_code = 0;  // go to Fault with this EMCY at the next SYNC (0: no fault)
+  bool quick_stop_by_itself = false;  // at the next SYNC: Quick stop active without a fault (its own input)
+  bool mute_tpdo = false;             // answer SYNC without TPDO1
+  std::int32_t position_jump = 0;     // added to the position it reports
 
   void poll() {
     CanFrame f;
@@ -189,6 +192,8 @@ class FakeCanopenSlave {
     if (fault_code && statusword_ != 0x0218) {
       statusword_ = 0x0218;  // Fault
       send(0x80 + node_, {std::uint8_t(fault_code), std::uint8_t(fault_code >> 8), 0x01, 0, 0, 0, 0, 0});
+    } else if (quick_stop_by_itself && statusword_ == 0x0237) {
+      statusword_ = 0x0217;
     } else if (statusword_ == 0x0218) {
       if ((cw & 0x80) && !(last_cw_ & 0x80)) statusword_ = 0x0250, fault_code = 0;  // 15
     } else if (!(cw & 0x02)) {
@@ -206,8 +211,8 @@ class FakeCanopenSlave {
     last_cw_ = cw;
     if (statusword_ == 0x0237) position_ = applied_target_;
     targets_on_sync_.push_back(applied_target_);
-    const std::int32_t reported = position_ + following_error;
-    send(0x180 + node_, {std::uint8_t(statusword_), std::uint8_t(statusword_ >> 8), std::uint8_t(reported),
+    const std::int32_t reported = position_ + following_error + position_jump;
+    if (!mute_tpdo) send(0x180 + node_, {std::uint8_t(statusword_), std::uint8_t(statusword_ >> 8), std::uint8_t(reported),
                          std::uint8_t(reported >> 8), std::uint8_t(reported >> 16), std::uint8_t(reported >> 24)});
     applied_target_ = pending_target_;  // an RPDO received after this SYNC acts at the next one
   }

@@ -1,6 +1,7 @@
 # Unit tests of tools/: the simulated CiA 402 drive on the in-process loopback bus.
 add_executable(drive_sim_tests
   Cia402StateMachineTest.cpp
+  ConnectionLossTest.cpp
   DriveRecorderTest.cpp
   EdsFileTest.cpp
   FaultInjectionTest.cpp

@@ -35,24 +35,52 @@ TEST(DriveRecorder, RecordsEveryRpdoTargetWithNodeSyncCountAndTime) {
   }
   const auto lines = lines_of(path);
   std::filesystem::remove(path);
-  ASSERT_EQ(lines.size(), 5u);
-  EXPECT_EQ(lines[0], "node,sync_count,time_ns,target_position");
+  EXPECT_EQ(lines[0], "node,sync_count,time_ns,target_position,statusword,position_actual,event,detail");
   auto fields = [](const std::string& line) {
     std::vector<std::string> out;
-    std::stringstream ss(line);
+    std::stringstream ss(line + ",");
     for (std::string f; std::getline(ss, f, ',');) out.push_back(f);
     return out;
   };
+  std::vector<std::string> targets;
+  for (std::size_t i = 1; i < lines.size(); ++i)
+    if (fields(lines[i]).at(6) == "target") targets.push_back(lines[i]);
+  ASSERT_EQ(targets.size(), 4u);
   const std::vector<std::array<std::string, 3>> want = {{"1", "0", "100"}, {"2", "0", "-200"}, {"1", "1", "300"},
                                                         {"1", "2", "400"}};
   for (std::size_t i = 0; i < want.size(); ++i) {
-    const auto f = fields(lines[i + 1]);
-    ASSERT_EQ(f.size(), 4u) << lines[i + 1];
+    const auto f = fields(targets[i]);
+    ASSERT_EQ(f.size(), 8u) << targets[i];
     EXPECT_EQ(f[0], want[i][0]);
     EXPECT_EQ(f[1], want[i][1]);
     EXPECT_GT(std::stoll(f[2]), 0) << "a time stamp";
     EXPECT_EQ(f[3], want[i][2]);
   }
+}
+
+TEST(DriveRecorder, RecordsTheDrivesOwnEventsWithStatuswordAndPosition) {
+  const std::string path =
+      (std::filesystem::temp_directory_path() / ("drive_events_" + std::to_string(::getpid()) + ".csv")).string();
+  {
+    DriveRecorder recorder(path);
+    DriveOnBus bus({DriveSettings{}}, &recorder);
+    bus.must_write(0x1016, 1, 0x007F'0064, 4);
+    bus.must_write(0x6007, 0, 3, 2);
+    bus.enable_in_csp(0);
+    bus.send(0x77F, {0x05});
+    for (int i = 0; i < 150; ++i) bus.advance(1'000'000);
+  }
+  const auto lines = lines_of(path);
+  std::filesystem::remove(path);
+  auto has = [&lines](const std::string& part) {
+    for (const auto& l : lines)
+      if (l.find(part) != std::string::npos) return true;
+    return false;
+  };
+  EXPECT_TRUE(has(",0x0037,0,state,Operation enabled"));
+  EXPECT_TRUE(has(",heartbeat,"));
+  EXPECT_TRUE(has(",heartbeat_lost,node 127"));
+  EXPECT_TRUE(has(",state,Switch on disabled")) << "quick stop at standstill ends at once";
 }
 
 TEST(DriveRecorder, UnwritablePathIsAClearError) {

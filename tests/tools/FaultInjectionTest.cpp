@@ -101,3 +101,67 @@ TEST(FaultInjection, ScheduledFollowingErrorFaultsAMovingDrive) {
 
 }  // namespace
 }  // namespace nurbsd::drive_sim::test
+
+namespace nurbsd::drive_sim::test {
+namespace {
+
+TEST(FaultInjection, QuickStopByItselfLeavesOperationEnabledWithoutAFault) {
+  DriveOnBus bus;
+  bus.enable_in_csp(0);
+  bus.must_write(0x2004, 0, 1, 1);
+  EXPECT_EQ(bus.drive().state(), Cia402State::switch_on_disabled) << "at standstill option 2 ends at once";
+  EXPECT_EQ(bus.read(0x6041, 0) & 0x0008, 0u) << "no fault bit";
+  EXPECT_TRUE(bus.received(0x81).empty()) << "no EMCY";
+}
+
+TEST(FaultInjection, StopTpdoKeepsTheHeartbeat) {
+  DriveOnBus bus;
+  bus.must_write(0x1017, 0, 10, 2);
+  bus.enable_in_csp(0);
+  bus.must_write(0x2005, 0, 1, 1);
+  bus.received();
+  for (int i = 0; i < 5; ++i) {
+    bus.sync();
+    bus.advance(10'000'000);
+  }
+  EXPECT_TRUE(bus.received(0x181).empty());
+  bus.sync();
+  bus.advance(10'000'000);
+  EXPECT_FALSE(bus.received(0x701).empty());
+}
+
+TEST(FaultInjection, PositionJumpShowsInThePositionActual) {
+  DriveOnBus bus;
+  bus.enable_in_csp(0);
+  bus.must_write(0x2006, 0, 50'000, 4);
+  EXPECT_EQ(std::int32_t(bus.read(0x6064, 0)), 50'000);
+  EXPECT_DOUBLE_EQ(bus.drive().motor_position(), 0.0) << "the motor did not move";
+}
+
+TEST(FaultInjection, IgnoredSyncMeansNoStepAndNoTpdo) {
+  DriveOnBus bus;
+  bus.enable_in_csp(0);
+  const auto before = bus.drive().sync_count();
+  bus.must_write(0x2007, 0, 1, 1);
+  bus.received();
+  bus.rpdo1(0x0F, 1000);
+  bus.sync();
+  EXPECT_EQ(bus.drive().sync_count(), before);
+  EXPECT_TRUE(bus.received(0x181).empty());
+  EXPECT_DOUBLE_EQ(bus.drive().motor_position(), 0.0);
+}
+
+TEST(FaultInjection, ScheduledQuickStopAfterSyncs) {
+  DriveSettings settings;
+  settings.faults.push_back(parse_scheduled_fault(FaultKind::quick_stop, "1@5"));
+  DriveOnBus bus({settings});
+  bus.enable_in_csp(0);  // three SYNCs
+  bus.rpdo1(0x0F, 0);
+  bus.sync();
+  EXPECT_EQ(bus.drive().state(), Cia402State::operation_enabled);
+  bus.sync();
+  EXPECT_NE(bus.drive().state(), Cia402State::operation_enabled);
+}
+
+}  // namespace
+}  // namespace nurbsd::drive_sim::test
