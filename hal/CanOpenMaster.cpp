@@ -1,6 +1,7 @@
 #include "hal/CanOpenMaster.hpp"
 
 #include "hal/CspPdo.hpp"
+#include "hal/NmtMaster.hpp"
 
 namespace nurbsd::hal {
 
@@ -57,6 +58,10 @@ void CanOpenMaster::apply_requests() {
     drives_.reset_faults();
     latch_.clear();
     refused_in_a_row_ = 0;
+    nmt_stop_node_ = 0;
+    // Drives a fault left in NMT Stopped or Pre-operational (0x1029) send their TPDOs again.
+    bus_.send(nmt_frame(NmtCommand::start, 0));
+    heartbeat_.assume_operational();
   }
   if (r & disable_bit) drives_.disable();
   if (r & quick_stop_bit) drives_.quick_stop();
@@ -88,6 +93,10 @@ void CanOpenMaster::read(const CycleContext& context) noexcept {
 void CanOpenMaster::write(const CycleContext& context) noexcept {
   sync_fault();  // the controller may have raised one (queue starved, kinematics)
   drives_.finish(context.cycle);
+  if (drives_.fault().kind == DriveFault::Kind::tpdo_missing && nmt_stop_node_ != drives_.fault().node) {
+    nmt_stop_node_ = drives_.fault().node;
+    bus_.send(nmt_frame(NmtCommand::stop, nmt_stop_node_));
+  }
   std::uint64_t refused = sync_.send() ? 0 : 1;
   if (heartbeat_out_.due(context.wake_time_ns)) refused += bus_.send(heartbeat_out_.frame()) ? 0 : 1;
   for (std::size_t d = 0; d < drives_.drive_count(); ++d) {

@@ -82,6 +82,8 @@ class CanOpenMaster final : public CycleHardware {
   FaultLatch latch_;
   std::atomic<bool> enabled_{false};
   std::atomic<bool> stopping_on_path_{false};
+  // A drive whose TPDOs stopped may not hear its RPDOs either: NMT Stop makes it react by itself (0x6007).
+  std::uint8_t nmt_stop_node_ = 0;
 };
 
 }  // namespace nurbsd::hal

@@ -23,6 +23,10 @@ bool HeartbeatConsumer::on_frame(const CanFrame& frame, std::int64_t now_ns) {
   return true;
 }
 
+void HeartbeatConsumer::assume_operational() {
+  for (auto& w : nodes_) w.state = NmtState::operational;
+}
+
 HeartbeatConsumer::Finding HeartbeatConsumer::check(std::int64_t now_ns) const {
   for (std::size_t n = 1; n < nodes_.size(); ++n) {
     const auto& w = nodes_[n];

@@ -30,6 +30,8 @@ class HeartbeatConsumer {
   // The first node that is overdue at `now_ns` or not Operational; kind ok when all are fine.
   Finding check(std::int64_t now_ns) const;
   std::int64_t consumer_time_ns() const { return consumer_time_ns_; }
+  // After an NMT start to every node: their last heartbeats' states are stale; the next ones tell.
+  void assume_operational();
 
  private:
   struct Watch {

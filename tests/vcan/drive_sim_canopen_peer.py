@@ -10,7 +10,9 @@ real SocketCAN interface (vcan0 in the VM):
   5. moves it in cyclic synchronous position (SYNC + RPDO1 from canopen, TPDO1 back) and checks the
      reported position follows, then checks the recorder's CSV saw the targets;
   6. injects a fault over SDO (0x2002), waits for the EMCY, and resets the fault; then asks for
-     more speed than the axis has, and sees the following error fault (EMCY 0x8611);
+     more speed than the axis has, and sees the following error fault (EMCY 0x8611); then produces
+     the master's heartbeat, configures the drive's consumer (0x1016) and abort connection option
+     (0x6007), stops the heartbeat mid-move and sees the drive quick-stop by itself (EMCY 0x8130);
   7. checks the command-line faults of node 2 (heartbeat stops after 50 SYNCs, fault 0x5530
      after 100 SYNCs).
 
@@ -57,6 +59,9 @@ class MasterCycle(threading.Thread):
         self.cycles = 0
         self.steps_left = 0
         self.step = 0
+        # The master's own heartbeat (node 127, Operational) every `heartbeat_cycles` cycles; 0: none.
+        self.heartbeat_cycles = 0
+        self.last_heartbeat = None
 
     def ramp(self, step, cycles):
         """From the next cycle on, add step to the target position in each of the next cycles."""
@@ -73,6 +78,9 @@ class MasterCycle(threading.Thread):
                     self.ramp_done.set()
             self.rpdo.transmit()
             self.network.sync.transmit()
+            if self.heartbeat_cycles and self.cycles % self.heartbeat_cycles == 0:
+                self.network.send_message(0x77F, [0x05])
+                self.last_heartbeat = time.monotonic()
             self.cycles += 1
             due += self.period
             self.halt.wait(max(0.0, due - time.monotonic()))
@@ -275,6 +283,43 @@ def run(network, node, other, cycle):
     cycle.ramp_done.wait(5.0)
     node.state = "SWITCH ON DISABLED"
 
+    # 6c. The drive guards its master as CiA 301/402 say: python canopen's master produces a heartbeat
+    # (node 127, every 100 ms) and sets the drive's consumer 0x1016 and abort connection option 0x6007;
+    # when the heartbeat stops (SYNC and RPDOs go on), the drive quick-stops by itself.
+    node.sdo["Max profile velocity"].raw = 1_000_000
+    node.sdo["Following error window"].raw = 10_000
+    consumer_ms = 500  # the emulated VM stalls for up to ~0.2 s
+    node.sdo[0x1016][1].raw = (127 << 16) | consumer_ms
+    node.sdo["Abort connection option code"].raw = 3  # quick stop
+    node.sdo["Quick stop option code"].raw = 2  # quick-stop ramp, then Switch on disabled
+    check(node.sdo[0x1016][1].raw == (127 << 16) | consumer_ms, "0x1016:1 consumer heartbeat time written")
+    cycle.heartbeat_cycles = int(round(0.1 / CYCLE_S))
+    time.sleep(0.5)
+    rpdo["Target position"].raw = node.sdo["Position actual value"].raw
+    node.state = "OPERATION ENABLED"
+    check(node.state == "OPERATION ENABLED", "Operation enabled again, the master's heartbeat running")
+    cycle.ramp(200, 400)
+    time.sleep(2.0)
+    check(node.state == "OPERATION ENABLED", "still Operation enabled after 2 s of heartbeats")
+    node.emcy.reset()
+    cycle.heartbeat_cycles = 0  # the master's heartbeat stops; its SYNC and RPDOs go on
+    last = cycle.last_heartbeat
+    deadline = time.monotonic() + 5.0
+    while 0x8130 not in [e.code for e in node.emcy.log] and time.monotonic() < deadline:
+        time.sleep(0.005)
+    seen = time.monotonic()
+    codes = [hex(e.code) for e in node.emcy.log]
+    check("0x8130" in codes, f"EMCY 0x8130 (heartbeat consumer) after the master's heartbeat stopped: {codes}")
+    late_ms = 1000 * (seen - last)
+    check(consumer_ms < late_ms < consumer_ms + 300,
+          f"the drive noticed {late_ms:.0f} ms after the last heartbeat (consumer time {consumer_ms} ms)")
+    statusword = node.sdo["Statusword"].raw
+    check(statusword & 0x6F == 0x07 or statusword & 0x4F == 0x40,
+          f"the drive left Operation enabled by itself: quick stop active or switch on disabled (0x{statusword:04X})")
+    time.sleep(0.3)
+    check(node.nmt.state == "PRE-OPERATIONAL", f"0x1029: NMT Pre-operational after the loss ({node.nmt.state})")
+    cycle.ramp_done.wait(10.0)
+
     cycle.stop()
     check(cycle.cycles > 100, f"{cycle.cycles} master cycles (RPDO1 + SYNC) at {1000 * CYCLE_S:.0f} ms")
 
@@ -289,7 +334,7 @@ def run(network, node, other, cycle):
 
 def check_record(record, last_target):
     with open(record) as f:
-        rows = [r for r in csv.DictReader(f) if r["node"] == "1"]
+        rows = [r for r in csv.DictReader(f) if r["node"] == "1" and r["event"] == "target"]
     targets = [int(r["target_position"]) for r in rows]
     check(len(rows) > 100 and last_target in targets,
           f"recorder: {len(rows)} target rows for node 1, the last target {last_target} among them")

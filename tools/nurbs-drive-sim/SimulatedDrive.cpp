@@ -326,6 +326,8 @@ void SimulatedDrive::after_state_change(Cia402State before) {
     motor_.start_following();
     following_error_time_s_ = 0;
   }
+  // A ramp starts now, whenever the last SYNC was: with none coming it runs on the drive's clock.
+  if (now == Cia402State::quick_stop_active || now == Cia402State::fault_reaction_active) last_motion_ns_ = now_ns_;
   if (now == Cia402State::quick_stop_active) {
     const std::int64_t option = dictionary_.get(o::quick_stop_option_code, 0);
     // Option 0 disables the drive function at once; 1 and 2 end in switch on disabled once stopped.

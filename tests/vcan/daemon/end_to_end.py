@@ -43,7 +43,8 @@ def read_record(path):
     out = {n: [] for n in NODES}
     with open(path) as f:
         for row in csv.DictReader(f):
-            out[int(row["node"])].append((int(row["time_ns"]), int(row["target_position"])))
+            if row["event"] == "target":
+                out[int(row["node"])].append((int(row["time_ns"]), int(row["target_position"])))
     return out
 
 
