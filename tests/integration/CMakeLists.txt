@@ -89,3 +89,10 @@ add_executable(dry_run_joint_tests DryRunJointLimitsTest.cpp SetpointFollowerOri
 target_link_libraries(dry_run_joint_tests PRIVATE nurbsd_motion GTest::gtest_main)
 target_compile_definitions(dry_run_joint_tests PRIVATE NURBSD_KR6_TOML="${PROJECT_SOURCE_DIR}/machines/kr6r900.toml")
 gtest_discover_tests(dry_run_joint_tests PROPERTIES LABELS unit)
+
+# The fail-safe of the motion pipeline in-process: drives disabled at start, planner failures through
+# the test hook, a drive leaving Operation enabled by itself.
+add_executable(executor_failsafe_tests ExecutorFailSafeTest.cpp)
+target_link_libraries(executor_failsafe_tests PRIVATE nurbsd_motion GTest::gtest_main)
+target_compile_definitions(executor_failsafe_tests PRIVATE NURBSD_GANTRY_TOML="${PROJECT_SOURCE_DIR}/machines/gantry-xyz.toml")
+gtest_discover_tests(executor_failsafe_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 30)

@@ -64,6 +64,7 @@ class MotionJobExecutor final : public JobExecutor {
   hal::RealtimeLoop::Stats loop_stats() const { return loop_->stats(); }
   std::uint64_t starved_cycles() const { return follower_->starved_cycles(); }
   SimulatedDrives* simulated_drives() { return sim_.get(); }
+  bool drives_enabled() const { return master_->enabled(); }
 
  private:
   struct Loaded {
