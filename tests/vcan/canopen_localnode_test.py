@@ -55,6 +55,9 @@ def drive_dictionary(node):
     od.add_object(var(0x1000, 0, "Device type", dt.UNSIGNED32, 0x00020192, "ro"))
     od.add_object(var(0x1006, 0, "Communication cycle period", dt.UNSIGNED32, 0))
     od.add_object(var(0x1008, 0, "Manufacturer device name", dt.VISIBLE_STRING, "python canopen LocalNode", "const"))
+    od.add_object(record(0x1016, "Consumer heartbeat time", [
+        ("Highest sub-index", dt.UNSIGNED8, 1, "const"),
+        ("Consumer heartbeat time", dt.UNSIGNED32, 0, "rw")]))
     od.add_object(var(0x1017, 0, "Producer heartbeat time", dt.UNSIGNED16, 0))
     for i in range(4):
         rx = 0x200 + 0x100 * i + node
@@ -71,11 +74,15 @@ def drive_dictionary(node):
                                  [("Entry", dt.UNSIGNED32, 0, "rw")] * 8))
     od.add_object(var(0x6040, 0, "Controlword", dt.UNSIGNED16, 0))
     od.add_object(var(0x6041, 0, "Statusword", dt.UNSIGNED16, 0x0250, "ro"))
+    od.add_object(var(0x6007, 0, "Abort connection option code", dt.INTEGER16, 1))
+    od.add_object(var(0x605A, 0, "Quick stop option code", dt.INTEGER16, 2))
+    od.add_object(var(0x605E, 0, "Fault reaction option code", dt.INTEGER16, 2))
     od.add_object(var(0x6060, 0, "Modes of operation", dt.INTEGER8, 0))
     od.add_object(var(0x6061, 0, "Modes of operation display", dt.INTEGER8, 0, "ro"))
     od.add_object(var(0x6064, 0, "Position actual value", dt.INTEGER32, NODES[node], "ro"))
     od.add_object(var(0x6065, 0, "Following error window", dt.UNSIGNED32, 0))
     od.add_object(var(0x607A, 0, "Target position", dt.INTEGER32, 0))
+    od.add_object(var(0x607F, 0, "Max profile velocity", dt.UNSIGNED32, 1_000_000))
     od.add_object(record(0x60C2, "Interpolation time period", [
         ("Highest sub-index", dt.UNSIGNED8, 2, "const"),
         ("Interpolation time period value", dt.UNSIGNED8, 1, "rw"),
@@ -198,7 +205,7 @@ class LocalDrive:
 
 # --- the record ---------------------------------------------------------------------------------
 
-def expected_configuration(node, cycle_us, heartbeat_ms, window):
+def expected_configuration(node, cycle_us, heartbeat_ms, window, master_consumer):
     """CiA 301 PDO mapping procedure and the CiA 402 CSP objects, as (index, sub) -> final value."""
     assert cycle_us % 1000 == 0, "the test expects a period in whole ms"
     return {
@@ -210,6 +217,8 @@ def expected_configuration(node, cycle_us, heartbeat_ms, window):
         (0x1801, 1): 0x80000280 + node, (0x1802, 1): 0x80000380 + node, (0x1803, 1): 0x80000480 + node,
         (0x1006, 0): cycle_us, (0x1017, 0): heartbeat_ms, (0x6060, 0): 8,
         (0x60C2, 1): cycle_us // 1000, (0x60C2, 2): 0xFD, (0x6065, 0): window,
+        # What the drive does alone without its master: consume node 127's heartbeat, quick-stop.
+        (0x1016, 1): master_consumer, (0x6007, 0): 3, (0x605A, 0): 2, (0x605E, 0): 2,
     }
 
 
@@ -337,7 +346,8 @@ def check_ramp(frames, master, drives, machine, cycles, ramp_cycles):
         check({(0x1000, 0), (0x6502, 0), (0x1008, 0)} <= uploads, f"node {n}: read 0x1000, 0x6502, 0x1008")
         check(any(d[0] & 0xE0 == 0x60 for d in requests), f"node {n}: segmented upload of 0x1008 (upload segments)")
         expected = expected_configuration(n, round(cycle_s * 1e6), heartbeat_ms,
-                                          machine["bus"]["following_error_window"])
+                                          machine["bus"]["following_error_window"],
+                                          127 << 16 | machine["bus"]["master_heartbeat_timeout_ms"])
         for key, value in expected.items():
             check(written.get(key) == value, f"node {n}: SDO wrote 0x{key[0]:04X}:{key[1]:02X} = 0x{value:X}")
             check(drive.stored(*key) == value, f"node {n}: LocalNode holds 0x{key[0]:04X}:{key[1]:02X} = 0x{value:X}")
