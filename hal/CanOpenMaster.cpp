@@ -31,12 +31,11 @@ void CanOpenMaster::raise_in_loop(const DriveFault& fault) {
 }
 
 void CanOpenMaster::sync_fault() {
-  if (drives_.faulted()) {
-    latch_.raise(drives_.fault());  // a no-op when this or another fault is latched already
-  } else if (latch_.latched()) {
-    drives_.raise(latch_.get());
-  }
+  if (latch_.latched() && !drives_.faulted()) drives_.raise(latch_.get());
+  // Before the fault is published: whoever sees the fault must also see that a stop along the path
+  // runs (the daemon keeps the job until it ends).
   stopping_on_path_.store(drives_.stopping_on_path(), std::memory_order_relaxed);
+  if (drives_.faulted()) latch_.raise(drives_.fault());  // a no-op when a fault is latched already
 }
 
 void CanOpenMaster::dispatch(const CanFrame& f, const CycleContext& context) {

@@ -53,6 +53,8 @@ void Cia402Master::reset_faults() {
   for (auto& d : drives_) {
     d.machine.request_fault_reset();
     d.resetting = fault_reset_grace_cycles;
+    d.silent_cycles = 0;  // a drive the fault silenced (NMT Stop) gets its timeout afresh
+    d.jump = 0;
   }
 }
 

@@ -196,6 +196,7 @@ ExecutorResult MotionJobExecutor::set_feed_override(double factor) {
 }
 
 ExecutorResult MotionJobExecutor::reset() {
+  if (master_->stopping_on_path()) return ExecutorResult::failure("the stop along the path is still running");
   drop_job();
   loaded_.reset();
   std::string restarted;
