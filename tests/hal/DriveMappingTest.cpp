@@ -118,5 +118,45 @@ TEST(BusConfig, ErrorsNameFileLineKeyAndExpectation) {
   EXPECT_NE(e.find("[[drives]]: expected a drive for joint 'Y'"), std::string::npos) << e;
 }
 
+TEST(BusConfig, FailSafeDefaultsAndTheMachineFilesChoices) {
+  const auto d = read(gantry);
+  EXPECT_EQ(d.master_node, 127);
+  EXPECT_EQ(d.master_heartbeat_ms, 50);
+  EXPECT_EQ(d.master_heartbeat_timeout_ms, 150) << "three producer periods";
+  EXPECT_EQ(d.abort_connection, AbortConnection::quick_stop);
+  EXPECT_EQ(d.quick_stop_option, 2);
+  EXPECT_EQ(d.fault_reaction, 2);
+  EXPECT_EQ(d.tpdo_timeout_cycles, 20) << "20 ms at 1 kHz";
+  EXPECT_FALSE(d.enable_at_start);
+  EXPECT_EQ(d.master_consumer_entry(), 0x007F'0096u);
+
+  const auto c = read(replaced(gantry, "following_error_window = 1000\n",
+                               "following_error_window = 1000\nmaster_node = 100\nmaster_heartbeat_ms = 20\n"
+                               "master_heartbeat_timeout_ms = 70\nabort_connection = \"disable_voltage\"\n"
+                               "quick_stop_option = 6\nfault_reaction = 1\ntpdo_timeout_ms = 5\nenable_at_start = true\n"));
+  EXPECT_EQ(c.master_node, 100);
+  EXPECT_EQ(c.master_heartbeat_timeout_ms, 70);
+  EXPECT_EQ(c.abort_connection, AbortConnection::disable_voltage);
+  EXPECT_EQ(c.quick_stop_option, 6);
+  EXPECT_EQ(c.fault_reaction, 1);
+  EXPECT_EQ(c.tpdo_timeout_cycles, 5);
+  EXPECT_TRUE(c.enable_at_start);
+  EXPECT_EQ(c.master_consumer_entry(), 0x0064'0046u);
+}
+
+TEST(BusConfig, FailSafeMistakesAreNamed) {
+  const auto with = [](const std::string& lines) {
+    return error_of(replaced(gantry, "following_error_window = 1000\n", "following_error_window = 1000\n" + lines));
+  };
+  auto e = with("master_node = 2\n");
+  EXPECT_NE(e.find("[[drives]][1].node: expected a node id other than [bus].master_node (2)"), std::string::npos) << e;
+  e = with("master_heartbeat_ms = 100\nmaster_heartbeat_timeout_ms = 100\n");
+  EXPECT_NE(e.find("[bus].master_heartbeat_timeout_ms: expected an integer in [101, 65535]"), std::string::npos) << e;
+  e = with("abort_connection = \"coast\"\n");
+  EXPECT_NE(e.find("[bus].abort_connection: expected \"quick_stop\""), std::string::npos) << e;
+  e = with("enable_at_start = 1\n");
+  EXPECT_NE(e.find("[bus].enable_at_start: expected true or false"), std::string::npos) << e;
+}
+
 }  // namespace
 }  // namespace nurbsd::hal
