@@ -14,12 +14,21 @@
 namespace nurbsd {
 
 std::filesystem::path RunMarker::default_directory() {
-  const char* dir = std::getenv("NURBSD_STATE_DIR");
-  return dir && *dir ? std::filesystem::path(dir) : std::filesystem::path("/var/lib/nurbsd");
+  if (const char* dir = std::getenv("NURBSD_STATE_DIR"); dir && *dir) return dir;
+  if (const char* dirs = std::getenv("STATE_DIRECTORY"); dirs && *dirs) {
+    const std::string all(dirs);
+    return all.substr(0, all.find(':'));
+  }
+  return {};
 }
 
-RunMarker::RunMarker(const std::filesystem::path& directory, const std::string& machine)
-    : path_(directory / (machine + ".running")) {
+RunMarker::RunMarker(const std::filesystem::path& directory, const std::string& machine) {
+  if (directory.empty()) {
+    spdlog::info("no state directory (NURBSD_STATE_DIR, or systemd's StateDirectory): a restart after a crash "
+                 "will not be recognised");
+    return;
+  }
+  path_ = directory / (machine + ".running");
   std::error_code ec;
   if (std::filesystem::exists(path_, ec)) {
     std::ifstream in(path_);

@@ -2,7 +2,8 @@
 // Tells a restart after a crash from a clean start: a file "<dir>/<machine>.running" holds the pid and
 // start time while nurbsd runs and is removed when it stops in order. Found at start-up, it means the
 // last nurbsd died (kill -9, a crash, OOM, power): the new one says so in its log and status and leaves
-// the drives disabled until told. dir: $NURBSD_STATE_DIR, else /var/lib/nurbsd (the unit's StateDirectory).
+// the drives disabled until told. dir: $NURBSD_STATE_DIR, else the first of systemd's $STATE_DIRECTORY
+// (the unit's StateDirectory=nurbsd); with neither there is no marker (logged).
 #include <filesystem>
 #include <string>
 
@@ -16,6 +17,7 @@ class RunMarker {
   RunMarker(const RunMarker&) = delete;
   RunMarker& operator=(const RunMarker&) = delete;
 
+  // Empty when neither variable is set.
   static std::filesystem::path default_directory();
   // Empty after a clean stop; else what the marker of the run that died said ("pid 1234 since ...").
   const std::string& crashed_run() const { return crashed_run_; }
