@@ -1,5 +1,6 @@
 add_executable(hal_tests
   BusLoadTest.cpp
+  CanControllerRestartTest.cpp
   CanErrorFrameTest.cpp
   CanOpenMasterTest.cpp
   Cia402StateTest.cpp
@@ -7,6 +8,7 @@ add_executable(hal_tests
   DriveMappingTest.cpp
   FaultLatchTest.cpp
   HeartbeatEmcyTest.cpp
+  HeartbeatProducerTest.cpp
   NmtMasterTest.cpp
   RealtimeLoopTest.cpp
   SdoClientTest.cpp
