@@ -1,6 +1,7 @@
 #include "hal/CanOpenMaster.hpp"
 
 #include "hal/CspPdo.hpp"
+#include "hal/NmtMaster.hpp"
 
 namespace nurbsd::hal {
 
@@ -16,6 +17,7 @@ CanOpenMaster::CanOpenMaster(CanBus& bus, const BusConfig& config)
       heartbeat_(config.nodes(), config.heartbeat_timeout_ns()),
       emcy_(config.nodes()),
       sync_(bus),
+      heartbeat_out_(config.master_node, std::int64_t(config.master_heartbeat_ms) * 1'000'000),
       // Per cycle each drive sends one TPDO, now and then a heartbeat or EMCY; the rest waits a cycle.
       max_frames_per_cycle_(16 + 4 * config.drives.size()) {}
 
@@ -23,15 +25,17 @@ void CanOpenMaster::seed_heartbeats(std::span<const CanFrame> heartbeats) {
   for (const auto& f : heartbeats) heartbeat_.on_frame(f, f.timestamp_ns);
 }
 
-void CanOpenMaster::raise(const DriveFault& fault) {
+void CanOpenMaster::raise_in_loop(const DriveFault& fault) {
   drives_.raise(fault);
-  publish_fault();
+  sync_fault();
 }
 
-void CanOpenMaster::publish_fault() {
-  if (!drives_.faulted() || has_fault_.load(std::memory_order_relaxed)) return;
-  published_fault_ = drives_.fault();
-  has_fault_.store(true, std::memory_order_release);
+void CanOpenMaster::sync_fault() {
+  if (latch_.latched() && !drives_.faulted()) drives_.raise(latch_.get());
+  // Before the fault is published: whoever sees the fault must also see that a stop along the path
+  // runs (the daemon keeps the job until it ends).
+  stopping_on_path_.store(drives_.stopping_on_path(), std::memory_order_relaxed);
+  if (drives_.faulted()) latch_.raise(drives_.fault());  // a no-op when a fault is latched already
 }
 
 void CanOpenMaster::dispatch(const CanFrame& f, const CycleContext& context) {
@@ -44,16 +48,19 @@ void CanOpenMaster::dispatch(const CanFrame& f, const CycleContext& context) {
   }
   if (heartbeat_.on_frame(f, context.wake_time_ns)) return;
   if (auto e = emcy_.on_frame(f))
-    raise({DriveFault::Kind::emergency, e->node, e->code, e->error_register, 0, context.cycle});
+    raise_in_loop({DriveFault::Kind::emergency, e->node, e->code, e->error_register, 0, context.cycle});
 }
 
 void CanOpenMaster::apply_requests() {
   const int r = requests_.exchange(0, std::memory_order_acq_rel);
   if (r & fault_reset_bit) {
     drives_.reset_faults();
-    has_fault_.store(false, std::memory_order_release);
-    published_fault_ = {};
+    latch_.clear();
     refused_in_a_row_ = 0;
+    nmt_stop_node_ = 0;
+    // Drives a fault left in NMT Stopped or Pre-operational (0x1029) send their TPDOs again.
+    bus_.send(nmt_frame(NmtCommand::start, 0));
+    heartbeat_.assume_operational();
   }
   if (r & disable_bit) drives_.disable();
   if (r & quick_stop_bit) drives_.quick_stop();
@@ -69,21 +76,28 @@ void CanOpenMaster::read(const CycleContext& context) noexcept {
   CanFrame frame;
   for (std::size_t n = 0; n < max_frames_per_cycle_ && bus_.receive(frame); ++n) dispatch(frame, context);
 
-  if (bus_.state() == BusState::bus_off) raise({DriveFault::Kind::bus_off, 0, 0, 0, 0, context.cycle});
+  if (bus_.state() == BusState::bus_off) raise_in_loop({DriveFault::Kind::bus_off, 0, 0, 0, 0, context.cycle});
   const auto hb = heartbeat_.check(context.wake_time_ns);
   if (hb.kind == HeartbeatConsumer::Finding::Kind::silent)
-    raise({DriveFault::Kind::heartbeat_lost, hb.node, 0, 0, hb.silent_ns, context.cycle});
+    raise_in_loop({DriveFault::Kind::heartbeat_lost, hb.node, 0, 0, hb.silent_ns, context.cycle});
   else if (hb.kind == HeartbeatConsumer::Finding::Kind::left_operational)
-    raise({DriveFault::Kind::left_operational, hb.node, 0, 0, std::int64_t(hb.state), context.cycle});
+    raise_in_loop({DriveFault::Kind::left_operational, hb.node, 0, 0, std::int64_t(hb.state), context.cycle});
 
+  sync_fault();
   drives_.update(context.cycle);
-  publish_fault();
+  sync_fault();
   enabled_.store(drives_.joints().enabled, std::memory_order_relaxed);
 }
 
 void CanOpenMaster::write(const CycleContext& context) noexcept {
+  sync_fault();  // the controller may have raised one (queue starved, kinematics)
   drives_.finish(context.cycle);
+  if (drives_.fault().kind == DriveFault::Kind::tpdo_missing && nmt_stop_node_ != drives_.fault().node) {
+    nmt_stop_node_ = drives_.fault().node;
+    bus_.send(nmt_frame(NmtCommand::stop, nmt_stop_node_));
+  }
   std::uint64_t refused = sync_.send() ? 0 : 1;
+  if (heartbeat_out_.due(context.wake_time_ns)) refused += bus_.send(heartbeat_out_.frame()) ? 0 : 1;
   for (std::size_t d = 0; d < drives_.drive_count(); ++d) {
     // Until a drive has reported its position there is no target that would not move it.
     if (!drives_.heard(d)) continue;
@@ -91,8 +105,8 @@ void CanOpenMaster::write(const CycleContext& context) noexcept {
   }
   refused_in_a_row_ = refused ? refused_in_a_row_ + 1 : 0;
   if (refused_in_a_row_ >= refused_cycles_limit)
-    raise({DriveFault::Kind::send_failed, 0, 0, 0, std::int64_t(refused), context.cycle});
-  publish_fault();
+    raise_in_loop({DriveFault::Kind::send_failed, 0, 0, 0, std::int64_t(refused), context.cycle});
+  sync_fault();
 }
 
 }  // namespace nurbsd::hal

@@ -42,4 +42,3 @@ endfunction()
 run_job_test(run_job_simulated_drives gantry-xyz sample-mix.ngc "last line 21")
 # A KRL job (.src: PTP, LIN, CIRC, WAIT, SPLINE) on the KR6 driven over CAN.
 run_job_test(run_job_krl_kr6 kr6r900-can kr6-sample.src "last line 23")
-
