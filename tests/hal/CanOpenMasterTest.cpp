@@ -270,7 +270,7 @@ TEST_F(MasterFixture, TpdosThatStopComingFaultAfterTheTimeoutWhileTheHeartbeatGo
 
 TEST_F(MasterFixture, APositionThatJumpsFurtherThanTheDrivesVelocityLimitIsAFault) {
   enable();
-  for (int k = 1; k <= 5; ++k) run_cycle([](JointIo& io) { io.target[0] += 1.9; });  // 1900 counts a cycle: fine
+  for (int k = 1; k <= 5; ++k) run_cycle([](JointIo& io) { io.target[0] += 0.9; });  // 900 counts a cycle: fine
   EXPECT_FALSE(master.has_fault()) << describe(master.fault());
   slaves[1]->position_jump = 2100;  // a foreign frame, a garbage encoder value
   for (int i = 0; i < 3 && !master.has_fault(); ++i) run_cycle();

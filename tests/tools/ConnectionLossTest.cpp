@@ -91,7 +91,9 @@ TEST(ConnectionLoss, AbortConnectionOptionsFaultDisableOrNothing) {
     for (int i = 0; i < 150; ++i) bus.advance(ms);
     const Cia402State want[] = {Cia402State::operation_enabled, Cia402State::fault, Cia402State::switch_on_disabled};
     EXPECT_EQ(bus.drive().state(), want[option]) << "0x6007 = " << option;
-    if (option == 1) EXPECT_EQ(bus.read(0x603F, 0), 0x8130u);
+    if (option == 1) {
+      EXPECT_EQ(bus.read(0x603F, 0), 0x8130u);
+    }
   }
 }
 
