@@ -87,6 +87,11 @@ void CanOpenMaster::read(const CycleContext& context) noexcept {
   drives_.update(context.cycle);
   sync_fault();
   enabled_.store(drives_.joints().enabled, std::memory_order_relaxed);
+  if (!heard_all_.load(std::memory_order_relaxed)) {
+    bool all = true;
+    for (std::size_t d = 0; d < drives_.drive_count(); ++d) all = all && drives_.heard(d);
+    if (all) heard_all_.store(true, std::memory_order_release);
+  }
 }
 
 void CanOpenMaster::write(const CycleContext& context) noexcept {

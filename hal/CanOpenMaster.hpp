@@ -51,6 +51,8 @@ class CanOpenMaster final : public CycleHardware {
   // A stop along the path after a fault is still running.
   bool stopping_on_path() const { return stopping_on_path_.load(std::memory_order_relaxed); }
   bool enabled() const { return enabled_.load(std::memory_order_relaxed); }
+  // Every drive has reported its position (TPDO1) at least once: the joints' actual values are real.
+  bool heard_all() const { return heard_all_.load(std::memory_order_acquire); }
   // Error warning / passive are reported here; bus off also faults.
   BusState bus_state() const { return bus_.state(); }
 
@@ -81,6 +83,7 @@ class CanOpenMaster final : public CycleHardware {
   std::atomic<int> requests_{0};
   FaultLatch latch_;
   std::atomic<bool> enabled_{false};
+  std::atomic<bool> heard_all_{false};
   std::atomic<bool> stopping_on_path_{false};
   // A drive whose TPDOs stopped may not hear its RPDOs either: NMT Stop makes it react by itself (0x6007).
   std::uint8_t nmt_stop_node_ = 0;

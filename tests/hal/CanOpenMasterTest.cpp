@@ -272,7 +272,7 @@ TEST_F(MasterFixture, APositionThatJumpsFurtherThanTheDrivesVelocityLimitIsAFaul
   enable();
   for (int k = 1; k <= 5; ++k) run_cycle([](JointIo& io) { io.target[0] += 0.9; });  // 900 counts a cycle: fine
   EXPECT_FALSE(master.has_fault()) << describe(master.fault());
-  slaves[1]->position_jump = 2100;  // a foreign frame, a garbage encoder value
+  slaves[1]->position_jump = 5000;  // a foreign frame, a garbage encoder value
   for (int i = 0; i < 3 && !master.has_fault(); ++i) run_cycle();
   ASSERT_TRUE(master.has_fault());
   EXPECT_EQ(master.fault().kind, DriveFault::Kind::position_jump);

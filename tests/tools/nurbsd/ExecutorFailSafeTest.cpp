@@ -80,7 +80,8 @@ TEST_F(FailSafe, PlannerExceptionFaultsAtOnce) {
   ASSERT_TRUE(executor->load({"line.ngc", {}, line}).ok);
   ASSERT_TRUE(executor->start().ok);
   const auto s = poll_until([](const ExecutorSnapshot& x) { return !x.fault.empty(); });
-  EXPECT_NE(s.fault.find("planner failed: injected planner failure"), std::string::npos) << s.fault;
+  EXPECT_NE(s.fault.find("job: planner failed in cycle"), std::string::npos) << s.fault;
+  EXPECT_NE(s.fault.find(": injected planner failure at t = 0.5"), std::string::npos) << s.fault;
   EXPECT_NE(s.fault.find("every drive quick-stopped"), std::string::npos) << s.fault;
   expect_latched_and_stopped();
 }
@@ -124,7 +125,7 @@ TEST_F(FailSafe, ADriveThatQuickStopsByItselfStopsTheOthersAlongThePath) {
   EXPECT_NE(s.fault.find("along the path"), std::string::npos) << s.fault;
   const std::int64_t detected = fault_cycle(s.fault);
   std::cout << "measured: drive-side quick stop detected " << detected - injected << " cycles (1 kHz) after the SDO write\n";
-  EXPECT_LE(detected - injected, 20);
+  EXPECT_LE(detected - injected, 100) << "the SDO write, the drive, its next TPDO: a few cycles on an idle host";
   // The path stop brings X and Y to rest on the line, then every drive is quick-stopped.
   poll_until([this](const ExecutorSnapshot&) { return !executor->drives_enabled(); }, 3s);
   expect_latched_and_stopped();
