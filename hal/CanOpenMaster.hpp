@@ -30,6 +30,8 @@ class CanOpenMaster final : public CycleHardware {
   // Heartbeats that start-up (bring_up_drives) consumed: the watch counts from them, not from the
   // first cycle. Before the loop starts.
   void seed_heartbeats(std::span<const CanFrame> heartbeats);
+  // Joints that move together mechanically (see Cia402Master::set_joint_groups). Before the loop starts.
+  void set_joint_groups(const std::vector<int>& group) { drives_.set_joint_groups(group); }
 
   void read(const CycleContext& context) noexcept override;
   void write(const CycleContext& context) noexcept override;

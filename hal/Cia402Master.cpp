@@ -24,11 +24,20 @@ Cia402Master::Cia402Master(const BusConfig& config)
   }
   io_.actual = actual_;
   io_.target = target_;
+  std::vector<int> alone(config_.joints.size());
+  for (std::size_t j = 0; j < alone.size(); ++j) alone[j] = int(j);
+  set_joint_groups(alone);
   for (std::size_t d = 0; d < config_.drives.size(); ++d) {
     // Twice the distance at the drive's velocity limit, plus a count of rounding.
     const double limit = 2.0 * config_.drives[d].max_velocity_counts_s / config_.cycle_hz + 1.0;
     drives_[d].step_limit = config_.drives[d].max_velocity_counts_s ? std::int32_t(std::min(limit, 2e9)) : 0;
   }
+}
+
+void Cia402Master::set_joint_groups(const std::vector<int>& group) {
+  group_of_joint_ = group;
+  drives_per_group_.assign(config_.joints.size(), 0);
+  for (const auto& m : config_.drives) ++drives_per_group_[std::size_t(group_of_joint_[m.joint_index])];
 }
 
 void Cia402Master::set_goal(Goal goal) {
@@ -70,9 +79,10 @@ void Cia402Master::raise(const DriveFault& fault) {
   fault_ = fault;
   io_.faulted = true;
   io_.enabled = false;
-  // Two motors on one joint cannot be stopped apart: a fault on one of them stops both at once.
+  // Two motors on one joint (or on coupled joints) cannot be stopped apart: a fault on one stops all at once.
   const int d = drive_of_node(fault.node);
-  const bool shared_joint = d >= 0 && drives_per_joint_[config_.drives[std::size_t(d)].joint_index] > 1;
+  const bool shared_joint =
+      d >= 0 && drives_per_group_[std::size_t(group_of_joint_[config_.drives[std::size_t(d)].joint_index])] > 1;
   if (io_.path_stop_possible && planner_can_stop(fault.kind) && !shared_joint) {
     io_.stopping_on_path = true;
     io_.path_stopped = false;

@@ -46,6 +46,10 @@ class Cia402Master {
   // the fault leaves the planner running); later faults are ignored until reset_faults().
   void raise(const DriveFault& fault);
   bool stopping_on_path() const { return io_.stopping_on_path; }
+  // Joints that move together mechanically (a dual-motor gantry's Y1 and Y2): group[j] is the same for
+  // them. A fault on a drive of a group with more than one drive stops every drive at once, never along
+  // the path. Default: every joint alone. Before the loop runs.
+  void set_joint_groups(const std::vector<int>& group);
 
   JointIo& joints() { return io_; }
   const DriveFault& fault() const { return fault_; }
@@ -93,7 +97,9 @@ class Cia402Master {
   std::vector<double> actual_;
   std::vector<double> target_;
   std::vector<int> drives_per_joint_;
+  std::vector<int> group_of_joint_;
   std::vector<int> first_drive_of_joint_;
+  std::vector<int> drives_per_group_;  // by the joint's group
   JointIo io_;
   DriveFault fault_;
   std::int64_t path_stop_cycles_left_ = 0;

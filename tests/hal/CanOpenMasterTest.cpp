@@ -317,6 +317,19 @@ TEST_F(MasterFixture, ADriveFaultThePlannerSurvivesStopsTheOthersAlongThePath) {
   EXPECT_EQ(rpdos(2).back().first, 0x0002);
 }
 
+TEST_F(MasterFixture, ADriveOnCoupledJointsStopsEveryDriveAtOnceEvenWhenThePathCouldStop) {
+  master.set_joint_groups({0, 0});  // X and Y move together (as a gantry's Y1 and Y2 do)
+  enable();
+  auto path = [](JointIo& io) { io.path_stop_possible = !io.faulted; };
+  for (int i = 0; i < 5; ++i) run_cycle(path);
+  slaves[2]->quick_stop_by_itself = true;
+  for (int i = 0; i < 5 && !master.has_fault(); ++i) run_cycle(path);
+  ASSERT_TRUE(master.has_fault());
+  EXPECT_FALSE(master.stopping_on_path());
+  run_cycle(path);
+  EXPECT_EQ(rpdos(1).back().first, 0x0002);
+}
+
 TEST_F(MasterFixture, ResetClearsTheFaultButEnablesNothing) {
   enable();
   slaves[0]->fault_code = 0x5530;

@@ -38,6 +38,32 @@ std::vector<double> joints_at(const machine::MachineFile& machine, const Eigen::
   return out;
 }
 
+// Joints whose motion moves the tool the same way (parallel Jacobian columns: a dual-motor gantry's
+// two Y motors) are coupled: a drive fault on one must stop the other with it, never along the path.
+std::vector<int> coupled_joint_groups(const kinematics::Kinematics& k, const kinematics::JointVector& q) {
+  kinematics::Jacobian jac;
+  k.jacobian(q, jac);
+  std::vector<int> group(std::size_t(k.joint_count()));
+  for (int i = 0; i < k.joint_count(); ++i) {
+    group[std::size_t(i)] = i;
+    for (int j = 0; j < i; ++j) {
+      const double a = jac.col(i).norm(), b = jac.col(j).norm();
+      if (a > 0 && b > 0 && std::abs(jac.col(i).dot(jac.col(j))) > (1 - 1e-9) * a * b) {
+        group[std::size_t(i)] = group[std::size_t(j)];
+        break;
+      }
+    }
+  }
+  return group;
+}
+
+kinematics::JointVector joints_q(const machine::MachineFile& machine, const std::vector<double>& user) {
+  const kinematics::Kinematics& k = *machine.kinematics.kinematics;
+  kinematics::JointVector q(k.joint_count());
+  for (int j = 0; j < k.joint_count(); ++j) q[j] = kinematics::from_user_units(k.joints()[std::size_t(j)], user[std::size_t(j)]);
+  return q;
+}
+
 void check_joints_match(const machine::MachineFile& machine, const hal::BusConfig& bus) {
   const auto joints = machine.kinematics.kinematics->joints();
   bool same = joints.size() == bus.joints.size();
@@ -70,6 +96,8 @@ MotionJobExecutor::MotionJobExecutor(const std::filesystem::path& machine_file, 
   const hal::BroughtUp up = hal::bring_up_drives(*bus_, bus_config_);
   master_ = std::make_unique<hal::CanOpenMaster>(*bus_, up.config);
   master_->seed_heartbeats(up.heartbeats);
+  master_->set_joint_groups(coupled_joint_groups(*machine_.kinematics.kinematics,
+                                                 joints_q(machine_, joints_at(machine_, start))));
   const auto lead = std::max<std::size_t>(8, std::size_t(std::lround(options_.lead_s * bus_config_.cycle_hz)));
   follower_ = std::make_unique<SetpointFollower>(machine_.kinematics, 4 * lead);
   follower_->report_faults_to(&master_->faults());

@@ -152,7 +152,8 @@ TEST_F(MotionExecutor, ADriveFaultMidJobEndsInFaultWithTheErrorAndResetRecovers)
   EXPECT_NE(s.fault.find("node 2"), std::string::npos) << s.fault;
   EXPECT_NE(s.fault.find("0x8611"), std::string::npos) << s.fault;
   EXPECT_FALSE(executor_->start().ok);
-  ASSERT_TRUE(executor_->reset().ok);
+  const nurbsd::daemon::ExecutorResult reset = executor_->reset();
+  ASSERT_TRUE(reset.ok) << reset.message;
   EXPECT_TRUE(poll().fault.empty());
 }
 
