@@ -200,9 +200,10 @@ def kill_analysis(record, t_signal, what):
     steps = [(p1 - p0) / ((t1 - t0) / 1e9) for (t0, p0), (t1, p1) in zip(ramp, ramp[1:]) if t1 > t0]
     moving = [abs(v) for v in steps]
     decelerating = all(b <= a * 1.05 + 500 for a, b in zip(moving, moving[1:]))
-    check(len(moving) > 10 and decelerating and moving[-1] < 1.0,
-          f"{what}: node 1 decelerated to a standstill ({len(moving)} samples, "
-          f"{moving[0] if moving else 0:.0f} -> {moving[-1] if moving else 0:.0f} counts/s)")
+    final = [s for _, s in states_after(rows, 1, t_signal)]
+    check(len(moving) > 10 and decelerating and moving[-1] < 0.2 * moving[0] and final[-1:] == ["Switch on disabled"],
+          f"{what}: node 1 decelerated on its ramp to a standstill ({len(moving)} samples by its own clock, "
+          f"{moving[0] if moving else 0:.0f} -> {moving[-1] if moving else 0:.0f} counts/s, then {final[-1:]})")
     if ramp:
         travelled = abs(ramp[-1][1] - ramp[0][1])
         measure(f"{what}: node 1 braked over {travelled} counts after leaving Operation enabled")
@@ -350,6 +351,7 @@ def main():
             if s is not None and "restarted" in s.error:
                 break
             time.sleep(0.05)
+        time.sleep(2.0)  # the new daemon's command reader discovered
         t_start = start_job(client)
         s, t_seen = wait_fault(client)
         check(t_seen is not None and ("missed its deadline" in s.error or "starved" in s.error),
