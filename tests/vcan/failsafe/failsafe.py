@@ -370,10 +370,14 @@ def main():
         sim.terminate()
         sim.wait(30)
         sim_log.close()
+        failed = bool(failures) or sys.exc_info()[0] is not None
         for d in daemons:
             for line in d.log_path.read_text().splitlines():
-                if "fault" in line or "restarted" in line or "TEST HOOK" in line:
+                if failed or "fault" in line or "restarted" in line or "TEST HOOK" in line:
                     print(f"nurbsd: {line}", flush=True)
+        if failed:
+            for line in (work / "drive-sim.log").read_text().splitlines()[-20:]:
+                print(f"nurbs-drive-sim: {line}", flush=True)
 
     print("\n".join(["", "measured detection times:"] + measured), flush=True)
     print(f"{len(failures)} check(s) failed" if failures else "all checks passed", flush=True)
