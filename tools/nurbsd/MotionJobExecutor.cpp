@@ -106,13 +106,13 @@ MotionJobExecutor::MotionJobExecutor(const std::filesystem::path& machine_file, 
   loop_ = std::make_unique<hal::RealtimeLoop>(*master_, *follower_, hal::RealtimeLoop::Options{.hz = bus_config_.cycle_hz});
   loop_->start();
   // Where the machine stands (status, the first job's start) is known once every drive has reported.
-  const auto until = std::chrono::steady_clock::now() + options_.enable_timeout;
+  const auto until = std::chrono::steady_clock::now() + options_.first_position_timeout;
   while (!master_->heard_all() && std::chrono::steady_clock::now() < until)
     std::this_thread::sleep_for(std::chrono::milliseconds(2));
   if (!master_->heard_all()) {
     loop_->stop();
-    throw std::runtime_error(fmt::format("the drives sent no position (TPDO1) within {} ms of NMT start",
-                                         options_.enable_timeout.count()));
+    throw std::runtime_error(fmt::format("the drives sent no position (TPDO1) within {} ms of the loop's start",
+                                         options_.first_position_timeout.count()));
   }
   // One more cycle for the follower to publish the joints.
   std::this_thread::sleep_for(std::chrono::nanoseconds(std::int64_t(3e9 / bus_config_.cycle_hz)));

@@ -36,6 +36,9 @@ class MotionJobExecutor final : public JobExecutor {
  public:
   struct Options {
     std::chrono::milliseconds enable_timeout{5000};  // drives to Operation enabled at start-up and reset
+    // Every drive's first position after the loop starts (locking the process's memory comes first,
+    // which takes seconds on an emulated CPU).
+    std::chrono::milliseconds first_position_timeout{30000};
     std::chrono::milliseconds stop_timeout{10000};   // shutdown waits this long for motion to end
     double lead_s = 0.04;                             // how far the planner runs ahead of the loop
   };
