@@ -7,9 +7,7 @@
 
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
-#include <toml++/toml.h>
 
-#include "hal/CanBusSpec.hpp"
 #include "hal/CanControllerRestart.hpp"
 #include "hal/DriveStartup.hpp"
 #include "interp/ProgramPathSource.hpp"
@@ -22,25 +20,12 @@ namespace {
 // job's setpoints are those nurbs-plan computes for the program.
 constexpr double at_start_mm = 0.01;
 
-// The joints (mm or deg, [[joints]] order) of a machine position, for simulated drives at power-on.
-std::vector<double> joints_at(const machine::MachineFile& machine, const Eigen::Vector3d& position) {
-  const kinematics::Kinematics& k = *machine.kinematics.kinematics;
-  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
-  pose.linear() = machine.kinematics.tool_orientation.toRotationMatrix();
-  pose.translation() = position;
-  kinematics::JointVector q = kinematics::JointVector::Zero(k.joint_count());
-  if (const kinematics::IkResult r = k.inverse(pose, kinematics::JointVector::Zero(k.joint_count()), q); !r)
-    throw std::runtime_error(fmt::format("{}: the start position ({:.3f}, {:.3f}, {:.3f}) mm is out of reach: {}",
-                                         machine.path.string(), position.x(), position.y(), position.z(),
-                                         kinematics::describe(r, k)));
-  std::vector<double> out;
-  for (int j = 0; j < k.joint_count(); ++j) out.push_back(kinematics::to_user_units(k.joints()[std::size_t(j)], q[j]));
-  return out;
-}
-
 // Joints whose motion moves the tool the same way (parallel Jacobian columns: a dual-motor gantry's
 // two Y motors) are coupled: a drive fault on one must stop the other with it, never along the path.
-std::vector<int> coupled_joint_groups(const kinematics::Kinematics& k, const kinematics::JointVector& q) {
+// Judged at a pose away from the singularities (where two joints of a robot line up for a moment).
+std::vector<int> coupled_joint_groups(const kinematics::Kinematics& k) {
+  kinematics::JointVector q(k.joint_count());
+  for (int j = 0; j < k.joint_count(); ++j) q[j] = 0.3 + 0.17 * j;
   kinematics::Jacobian jac;
   k.jacobian(q, jac);
   std::vector<int> group(std::size_t(k.joint_count()));
@@ -57,13 +42,6 @@ std::vector<int> coupled_joint_groups(const kinematics::Kinematics& k, const kin
   return group;
 }
 
-kinematics::JointVector joints_q(const machine::MachineFile& machine, const std::vector<double>& user) {
-  const kinematics::Kinematics& k = *machine.kinematics.kinematics;
-  kinematics::JointVector q(k.joint_count());
-  for (int j = 0; j < k.joint_count(); ++j) q[j] = kinematics::from_user_units(k.joints()[std::size_t(j)], user[std::size_t(j)]);
-  return q;
-}
-
 void check_joints_match(const machine::MachineFile& machine, const hal::BusConfig& bus) {
   const auto joints = machine.kinematics.kinematics->joints();
   bool same = joints.size() == bus.joints.size();
@@ -73,11 +51,21 @@ void check_joints_match(const machine::MachineFile& machine, const hal::BusConfi
                                          machine.path.string()));
 }
 
+// The daemon drives what [bus] and [[drives]] describe; offline planning needs neither.
+const hal::BusConfig& bus_of(const machine::MachineFile& machine) {
+  if (!machine.bus)
+    throw std::runtime_error(fmt::format("{}: no [bus] and [[drives]]: the daemon needs them to drive the machine",
+                                         machine.path.string()));
+  return *machine.bus;
+}
+
 }  // namespace
 
-MotionJobExecutor::MotionJobExecutor(const std::filesystem::path& machine_file, const BusSpec& bus, Options options)
-    : machine_(machine::load_machine_file(machine_file)),
-      bus_config_(hal::read_bus_config(toml::parse_file(machine_file.string()), machine_file.string())),
+MotionJobExecutor::MotionJobExecutor(std::shared_ptr<const machine::MachineFile> machine, const BusSpec& bus,
+                                     const DriveBusOpener& open_bus, Options options)
+    : machine_file_(std::move(machine)),
+      machine_(*machine_file_),
+      bus_config_(bus_of(machine_)),
       options_(options),
       bus_spec_(bus),
       fault_hook_(PlannerFaultHook::from_environment()) {
@@ -86,18 +74,14 @@ MotionJobExecutor::MotionJobExecutor(const std::filesystem::path& machine_file, 
     spdlog::warn("TEST HOOK NURBSD_TEST_PLANNER_FAULT: {}; never set it on a machine", fault_hook_.describe());
   const Eigen::Vector3d start = interp::start_position(machine_.interpreter);
   offset_mm_ = start - machine_.interpreter.start_mm;
-  if (bus.kind == BusSpec::Kind::sim) {
-    sim_ = std::make_unique<SimulatedDrives>(bus_config_, joints_at(machine_, start));
-    bus_ = sim_->master_end();
-  } else {
-    bus_ = hal::open_can_bus("socketcan:" + bus.interface).bus;
-  }
+  DriveBus opened = open_bus(machine_, bus);
+  drives_ = std::move(opened.drives);
+  bus_ = std::move(opened.bus);
   spdlog::info("bringing up {} drive(s) on {}", bus_config_.drives.size(), bus_->name());
   const hal::BroughtUp up = hal::bring_up_drives(*bus_, bus_config_);
   master_ = std::make_unique<hal::CanOpenMaster>(*bus_, up.config);
   master_->seed_heartbeats(up.heartbeats);
-  master_->set_joint_groups(coupled_joint_groups(*machine_.kinematics.kinematics,
-                                                 joints_q(machine_, joints_at(machine_, start))));
+  master_->set_joint_groups(coupled_joint_groups(*machine_.kinematics.kinematics));
   const auto lead = std::max<std::size_t>(8, std::size_t(std::lround(options_.lead_s * bus_config_.cycle_hz)));
   follower_ = std::make_unique<SetpointFollower>(machine_.kinematics, 4 * lead);
   follower_->report_faults_to(&master_->faults());
@@ -339,6 +323,17 @@ void MotionJobExecutor::shutdown() {
   std::this_thread::sleep_for(std::chrono::milliseconds(std::lround(20 + 5000.0 / bus_config_.cycle_hz)));
   loop_->stop();
   spdlog::info("drives disabled, real-time loop stopped");
+}
+
+ExecutorFactory motion_executor_factory(DriveBusOpener open_bus) {
+  return [open_bus = std::move(open_bus)](const DaemonOptions& options, std::string& error) -> std::unique_ptr<JobExecutor> {
+    try {
+      return std::make_unique<MotionJobExecutor>(options.machine, options.bus, open_bus);
+    } catch (const std::exception& e) {
+      error = e.what();
+      return nullptr;
+    }
+  };
 }
 
 }  // namespace nurbsd::daemon

@@ -10,17 +10,20 @@
 #include <thread>
 
 #include "tools/nurbsd/MotionJobExecutor.hpp"
+#include "tools/nurbsd-sim/SimulatedDrives.hpp"
 
 namespace {
 
 using namespace std::chrono_literals;
 using nurbsd::daemon::ExecutorSnapshot;
 using nurbsd::daemon::MotionJobExecutor;
+using nurbsd::daemon::SimulatedDrives;
 
 // 60 mm along X at 50 mm/s: about 1.3 s of motion.
 const char* const line = "G21 G90 G54 G64\nG1 X0 Y0 F3000\nG1 X60 Y0\nM2\n";
 
 struct FailSafe : ::testing::Test {
+  std::shared_ptr<SimulatedDrives> drives;  // nurbsd-sim's, kept so that a test can attach a peer
   std::unique_ptr<MotionJobExecutor> executor;
 
   void make(const char* hook) {
@@ -29,7 +32,13 @@ struct FailSafe : ::testing::Test {
     } else {
       unsetenv("NURBSD_TEST_PLANNER_FAULT");
     }
-    executor = std::make_unique<MotionJobExecutor>(NURBSD_GANTRY_TOML, nurbsd::daemon::BusSpec::parse("sim"));
+    const auto machine =
+        std::make_shared<const nurbsd::machine::MachineFile>(nurbsd::machine::load_machine_file(NURBSD_GANTRY_TOML));
+    const auto open = [this](const nurbsd::machine::MachineFile& m, const nurbsd::daemon::BusSpec&) {
+      drives = std::make_shared<SimulatedDrives>(*m.bus, nurbsd::daemon::power_on_joints(m));
+      return nurbsd::daemon::DriveBus{drives->master_end(), drives};
+    };
+    executor = std::make_unique<MotionJobExecutor>(machine, nurbsd::daemon::BusSpec::parse("sim"), open);
     unsetenv("NURBSD_TEST_PLANNER_FAULT");
   }
   template <typename F>
@@ -113,7 +122,7 @@ TEST_F(FailSafe, ADriveThatQuickStopsByItselfStopsTheOthersAlongThePath) {
   ASSERT_TRUE(executor->load({"line.ngc", {}, "G21 G90 G54 G64\nG1 X0 Y0 F3000\nG1 X60 Y30\nM2\n"}).ok);
   ASSERT_TRUE(executor->start().ok);
   poll_until([](const ExecutorSnapshot& x) { return x.progress > 0.3; });
-  auto peer = executor->simulated_drives()->attach();
+  auto peer = drives->attach();
   nurbsd::hal::CanFrame sdo;
   sdo.id = 0x600 + 4;  // Z, alone on its joint
   sdo.dlc = 8;
