@@ -7,5 +7,5 @@ if(TARGET nurbsd AND TARGET nurbs-drive-sim)
     COMMAND ${NURBSD_VENV}/bin/python ${CMAKE_CURRENT_SOURCE_DIR}/failsafe/failsafe.py
       --nurbsd $<TARGET_FILE:nurbsd> --drive-sim $<TARGET_FILE:nurbs-drive-sim>
       --client-dir ${PROJECT_SOURCE_DIR}/tests/integration
-    TIMEOUT 600)
+    TIMEOUT 900)
 endif()

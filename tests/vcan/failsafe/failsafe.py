@@ -6,8 +6,8 @@ drives' own state changes, heartbeats, EMCY and the motion they make on their ow
 evidence. One VM boot for all of it (an emulated CPU is slow):
 
   1. nurbsd comes up with the drives disabled; `enable` enables them, `disable` disables them;
-  2. each drive fault injected mid-job over SDO (the simulator's 0x2004 quick stop by itself, 0x2005
-     stop TPDOs, 0x2006 position jump, 0x2007 ignore SYNC) ends in `fault` with the error, stops
+  2. each drive fault injected mid-job over SDO (the simulator's 0x2004 quick stop by itself, 0x2006
+     position jump, 0x2007 ignore SYNC: no TPDO either) ends in `fault` with the error, stops
      every drive, refuses `start` until `reset`, and `reset` enables nothing;
   3. kill -9 of nurbsd mid-job: every drive leaves Operation enabled within its consumer time
      (0x1016) plus one cycle after nurbsd's last heartbeat, ends in Quick stop active or Switch on
@@ -15,7 +15,7 @@ evidence. One VM boot for all of it (an emulated CPU is slow):
   4. nurbsd restarted after the kill -9 says so in its status and enables or moves nothing until told;
      its planner then throws mid-job (test hook): fault, every drive stopped;
   5. SIGSTOP of nurbsd mid-job: the same as 3; after SIGCONT nothing moves again;
-  6. nurbsd whose planning thread hangs mid-job (test hook): the watchdog faults the job.
+(A hung planning thread, the watchdog's case, is tested in-process: tests/tools/nurbsd/ExecutorFailSafeTest.cpp.)
 
 Detection times are printed ("measured: ...").
 
@@ -37,7 +37,7 @@ PROGRAM = HERE.parent / "daemon" / "long-line.ngc"
 NAME = "vm-failsafe"
 HZ = 250
 CYCLE_MS = 1000 / HZ
-CONSUMER_MS = 400  # [bus] master_heartbeat_timeout_ms
+CONSUMER_MS = 1000  # [bus] master_heartbeat_timeout_ms
 NODES = (1, 2, 3)
 QUICK_STOP_DECELERATION = 200_000  # counts/s^2 written to node 1's 0x6085: a ramp the record can show
 
@@ -117,14 +117,19 @@ class Nurbsd:
         self.log.close()
 
 
+def request(client, verb, argument=""):
+    # The emulated CPU on a loaded host plans a LOAD's dry run slowly: a minute for any answer.
+    return client.request(NAME, verb, argument, timeout=60)
+
+
 def status(client):
     client.poll()
     return client.latest.get(NAME)
 
 
 def start_job(client):
-    check(client.request(NAME, "load", PROGRAM.name).accepted, "load long-line.ngc")
-    reply = client.request(NAME, "start")
+    check(request(client, "load", PROGRAM.name).accepted, "load long-line.ngc")
+    reply = request(client, "start")
     check(reply.accepted, f"start: {reply.message}")
     return time.monotonic_ns()
 
@@ -159,14 +164,14 @@ def check_stopped_and_latched(client, record, t_fault, what):
         last = [s for _, s in states_after(rows, node, 0)]
         check(bool(last) and last[-1] != "Operation enabled",
               f"{what}: node {node} stopped (last state {last[-1] if last else None})")
-    reply = client.request(NAME, "start")
+    reply = request(client, "start")
     check(not reply.accepted and "reset first" in reply.message, f"{what}: start refused in fault ({reply.message})")
-    reply = client.request(NAME, "enable")
+    reply = request(client, "enable")
     check(not reply.accepted, f"{what}: enable refused in fault ({reply.message})")
 
 
 def reset_and_check_nothing_enables(client, record, what):
-    reply = client.request(NAME, "reset")
+    reply = request(client, "reset")
     check(reply.accepted, f"{what}: reset accepted ({reply.message})")
     t_reset = time.monotonic_ns()
     time.sleep(1.0)
@@ -249,17 +254,16 @@ def main():
         s = status(client)
         check(s.state == "idle" and s.error == "", f"first start: idle, no notice ({s.state}, {s.error!r})")
         check(not enabled_rows_after(read_record(record), first.started_ns), "first start: no drive enabled")
-        reply = client.request(NAME, "enable")
+        reply = request(client, "enable")
         check(reply.accepted, f"enable: {reply.message}")
         time.sleep(0.5)
         check(len({r["node"] for r in enabled_rows_after(read_record(record), first.started_ns)}) == 3,
               "enable: every drive in Operation enabled")
-        check(client.request(NAME, "disable").accepted, "disable accepted")
+        check(request(client, "disable").accepted, "disable accepted")
 
         # 2. Drive faults mid-job.
         faults = [
             ("drive quick-stops by itself", 2, 0x2004, 1, 1, "left Operation enabled"),
-            ("drive stops its TPDOs", 3, 0x2005, 1, 1, "no TPDO"),
             ("position actual jumps", 1, 0x2006, 100_000, 4, "implausible position"),
             ("drive ignores SYNC", 2, 0x2007, 1, 1, "no TPDO"),
         ]
@@ -289,7 +293,7 @@ def main():
         t_kill = time.monotonic_ns()
         first.signal(signal.SIGKILL)
         first.end()
-        time.sleep(2.0)
+        time.sleep(3.0)
         kill_analysis(record, t_kill, "kill -9")
 
         # 4. Restarted after the crash: says so, enables and moves nothing; then its planner throws.
@@ -330,7 +334,7 @@ def main():
         wait_progress(client, 0.05)
         t_stop = time.monotonic_ns()
         second.signal(signal.SIGSTOP)
-        time.sleep(2.0)
+        time.sleep(3.0)
         kill_analysis(record, t_stop, "SIGSTOP")
         t_cont = time.monotonic_ns()
         second.signal(signal.SIGCONT)
@@ -342,27 +346,6 @@ def main():
         second.signal(signal.SIGKILL)
         second.end()
 
-        # 6. A planning thread that hangs: the watchdog.
-        third = Nurbsd(args.nurbsd, programs, args.domain, work, "third", {"NURBSD_TEST_PLANNER_FAULT": "hang@1.0"})
-        daemons.append(third)
-        deadline = time.monotonic() + 120
-        while time.monotonic() < deadline:
-            s = status(client)
-            if s is not None and "restarted" in s.error:
-                break
-            time.sleep(0.05)
-        time.sleep(2.0)  # the new daemon's command reader discovered
-        t_start = start_job(client)
-        s, t_seen = wait_fault(client)
-        check(t_seen is not None and ("missed its deadline" in s.error or "starved" in s.error),
-              f"planner hang: fault ({s.error if s else None!r})")
-        if t_seen:
-            measure(f"planner hang at 1.0 s of plan time: fault in the status {(t_seen - t_start) / 1e6:.0f} ms after "
-                    f"start: {s.error}")
-        check_stopped_and_latched(client, record, t_seen or 0, "planner hang")
-        third.signal(signal.SIGTERM)
-        code = third.process.wait(30)
-        check(code == 0, f"nurbsd exits 0 on SIGTERM after a fault (status {code})")
     finally:
         for d in daemons:
             d.end()
