@@ -9,6 +9,7 @@ add_library(nurbsd_daemon STATIC
   JournalLog.cpp
   MachineName.cpp
   ProgramPath.cpp
+  RunMarker.cpp
 )
 target_include_directories(nurbsd_daemon PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(nurbsd_daemon PUBLIC nurbsd_dds nurbsd_machine_file spdlog::spdlog fmt::fmt PRIVATE CLI11::CLI11)
@@ -17,6 +18,7 @@ target_link_libraries(nurbsd_daemon PUBLIC nurbsd_dds nurbsd_machine_file spdlog
 add_library(nurbsd_motion STATIC
   DriveBus.cpp
   JobPlanner.cpp
+  PlannerFaultHook.cpp
   MotionJobExecutor.cpp
   ProgramDryRun.cpp
   SetpointFollower.cpp

@@ -14,6 +14,7 @@
 #include "tools/nurbsd/JobDaemon.hpp"
 #include "tools/nurbsd/JournalLog.hpp"
 #include "tools/nurbsd/MachineName.hpp"
+#include "tools/nurbsd/RunMarker.hpp"
 
 namespace nurbsd::daemon {
 
@@ -80,6 +81,13 @@ int run_daemon(int argc, char** argv, const ExecutorFactory& make_executor) {
     hal::DdsCommandChannel commands(dds, name);
     hal::DdsStatusPublisher status(dds, name);
 
+    const RunMarker marker(RunMarker::default_directory(), name);
+    std::string restarted;
+    if (!marker.crashed_run().empty()) {
+      restarted = fmt::format("restarted after nurbsd died ({}): the drives stay disabled until `enable` or `start`",
+                              marker.crashed_run());
+      spdlog::warn("machine '{}': {}", name, restarted);
+    }
     std::string why;
     std::unique_ptr<JobExecutor> executor = make_executor(options, why);
     if (!executor) {
@@ -87,6 +95,7 @@ int run_daemon(int argc, char** argv, const ExecutorFactory& make_executor) {
       return 1;
     }
     JobDaemon daemon(name, std::move(program_path), *executor);
+    daemon.set_notice(restarted);
     spdlog::info("machine '{}' ({}) on bus {}, programs in {}: ready", name,
                  options.machine_file.string(), options.bus.to_string(), program_directory);
     int exit_status = 0;

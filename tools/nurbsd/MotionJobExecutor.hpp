@@ -7,8 +7,13 @@
 //   daemon thread ── load: dry run (interpreter, limits, kinematics) ── start: JobPlanner thread
 //   JobPlanner ── SpscQueue<MotionSetpoint> ──> RealtimeLoop: follower (IK) -> Cia402Master -> RPDOs
 //
-// Faults of the master (heartbeat, EMCY, following error, bus) stop every drive on its quick-stop
-// ramp there and then; a planner failure does the same through the master.
+// Every fault latches in the master's FaultLatch, from whichever thread finds it: the master's own
+// (heartbeat, EMCY, following error, a drive leaving Operation enabled, missing TPDOs, an implausible
+// position, bus off) and the follower's (starved queue, planner deadline, planner exception, inverse
+// kinematics). A drive fault the planner survives stops the other drives along the path (the planner's
+// jerk-limited abort); any other stops every drive on its quick-stop ramp at the next cycle. Nothing is
+// enabled or moves again before reset and a new start. The drives come up disabled unless the
+// machine file's [bus] enable_at_start says otherwise.
 #include <chrono>
 #include <cstdint>
 #include <memory>
@@ -33,11 +38,14 @@ class MotionJobExecutor final : public JobExecutor {
  public:
   struct Options {
     std::chrono::milliseconds enable_timeout{5000};  // drives to Operation enabled at start-up and reset
+    // Every drive's first position after the loop starts (locking the process's memory comes first,
+    // which takes seconds on an emulated CPU).
+    std::chrono::milliseconds first_position_timeout{30000};
     std::chrono::milliseconds stop_timeout{10000};   // shutdown waits this long for motion to end
     double lead_s = 0.04;                             // how far the planner runs ahead of the loop
   };
 
-  // Opens the bus, brings up and enables the machine's drives, starts the loop. Throws
+  // Opens the bus, brings up the machine's drives (enabled only with [bus] enable_at_start), starts the loop. Throws
   // std::runtime_error with what failed (a machine without [bus] and [[drives]] among them).
   MotionJobExecutor(std::shared_ptr<const machine::MachineFile> machine, const BusSpec& bus,
                     const DriveBusOpener& open_bus, Options options);
@@ -53,6 +61,8 @@ class MotionJobExecutor final : public JobExecutor {
   ExecutorResult abort() override;
   ExecutorResult set_feed_override(double factor) override;
   ExecutorResult reset() override;
+  ExecutorResult enable() override;
+  ExecutorResult disable() override;
   void poll(ExecutorSnapshot& snapshot) override;
   void shutdown() override;
 
@@ -60,6 +70,7 @@ class MotionJobExecutor final : public JobExecutor {
   const machine::MachineFile& machine() const { return machine_; }
   hal::RealtimeLoop::Stats loop_stats() const { return loop_->stats(); }
   std::uint64_t starved_cycles() const { return follower_->starved_cycles(); }
+  bool drives_enabled() const { return master_->enabled(); }
 
  private:
   struct Loaded {
@@ -75,6 +86,8 @@ class MotionJobExecutor final : public JobExecutor {
   bool moving() const;
   ExecutorResult act(JobPlanner::Action action, double factor = 1.0);
   bool wait_enabled(std::chrono::milliseconds timeout) const;
+  // The latched fault as the status shows it, with what only the daemon knows (planner message, pose).
+  std::string describe_fault(const hal::DriveFault& fault) const;
 
   std::shared_ptr<const machine::MachineFile> machine_file_;
   const machine::MachineFile& machine_;
@@ -93,6 +106,9 @@ class MotionJobExecutor final : public JobExecutor {
   double feed_override_ = 1.0;
   Eigen::Vector3d offset_mm_ = Eigen::Vector3d::Zero();  // machine - program, for status at rest
   std::string fault_;
+  hal::DriveFault::Kind fault_kind_ = hal::DriveFault::Kind::none;
+  BusSpec bus_spec_;
+  PlannerFaultHook fault_hook_;
   bool shut_down_ = false;
 };
 
