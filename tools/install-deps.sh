@@ -12,6 +12,7 @@ debian_packages=(
   libeigen3-dev libfmt-dev libspdlog-dev libtomlplusplus-dev libcli11-dev
   liburdfdom-dev liburdfdom-headers-dev
   cyclonedds-dev cyclonedds-tools
+  openssl  # tools/nurbsd-cell: the DDS Security PKI of a cell
   libgtest-dev libgmock-dev libbenchmark-dev
   liborocos-kdl-dev libkdl-parser-dev
   libocct-foundation-dev libocct-modeling-data-dev libocct-modeling-algorithms-dev
