@@ -13,6 +13,7 @@ debian_packages=(
   liburdfdom-dev liburdfdom-headers-dev
   cyclonedds-dev cyclonedds-tools
   openssl  # tools/nurbsd-cell: the DDS Security PKI of a cell
+  libssl-dev  # the subject of a peer's certificate (hal/dds/security)
   libgtest-dev libgmock-dev libbenchmark-dev
   liborocos-kdl-dev libkdl-parser-dev
   libocct-foundation-dev libocct-modeling-data-dev libocct-modeling-algorithms-dev

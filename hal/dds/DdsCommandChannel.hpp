@@ -1,13 +1,16 @@
 #pragma once
-// The daemon's end of nurbsd_command / nurbsd_reply. It takes the commands addressed to its
-// machine, ignores the others (many daemons share a domain), and answers every one of its own
-// with exactly one reply carrying the command's id: a malformed command is refused here and
-// logged, a well-formed one is answered with whatever the handler decides.
+// The daemon's end of nurbsd_v2_command / nurbsd_v2_reply for one machine (its partition).
+// Every command of its machine is answered with exactly one reply carrying the command's id and
+// the sender the middleware authenticated, except a repeat of an id already answered (dropped).
+// Before the handler sees a command it must be well formed and pass CommandAdmission (fresh, not
+// a repeat, within its sender's rate); of the commands waiting, abort and pause go first.
 #include <chrono>
 #include <cstddef>
 #include <functional>
 #include <string>
+#include <vector>
 
+#include "hal/dds/CommandAdmission.hpp"
 #include "hal/dds/DdsDomain.hpp"
 #include "hal/dds/DdsReader.hpp"
 #include "hal/dds/DdsSamples.hpp"
@@ -23,19 +26,32 @@ class DdsCommandChannel {
  public:
   using Handler = std::function<Verdict(const CommandSample&)>;
 
-  DdsCommandChannel(const DdsDomain& domain, std::string machine);
+  DdsCommandChannel(const DdsDomain& domain, std::string machine, AdmissionLimits limits = {});
 
   // Blocks until a command may be waiting or `timeout` passed.
   void wait(std::chrono::nanoseconds timeout);
   // Answers every waiting command of this machine; returns how many it answered.
   std::size_t serve(const Handler& handle);
 
+  struct Counts {
+    std::uint64_t answered = 0, stale = 0, duplicate = 0, rate_limited = 0, malformed = 0;
+  };
+  const Counts& counts() const { return counts_; }
+
  private:
-  void reply(std::uint64_t id, const Verdict& verdict);
+  struct Waiting {
+    CommandSample command;
+    dds_time_t written = 0;
+  };
+  Verdict admit_and_handle(const CommandSample& command, dds_time_t written, const Handler& handle, bool& answer);
+  void reply(const CommandSample& command, const Verdict& verdict);
 
   std::string machine_;
   DdsReader reader_;
   DdsEntity writer_;
+  CommandAdmission admission_;
+  std::vector<Waiting> waiting_;
+  Counts counts_;
 };
 
 }  // namespace nurbsd::hal

@@ -41,55 +41,81 @@ Qos make_qos(Durability durability, int depth) {
   return qos;
 }
 
+Qos with_partitions(Qos qos, const Partitions& partitions) {
+  std::vector<const char*> names;
+  for (const std::string& p : partitions) names.push_back(p.c_str());
+  dds_qset_partition(qos.get(), static_cast<uint32_t>(names.size()), names.data());
+  return qos;
+}
+
 constexpr int reply_depth = 16;
 constexpr int status_reader_depth = 64;
+constexpr int max_machines = 256;  // instances one client's reader keeps
 
 Qos command_qos() { return make_qos(Durability::volatile_, 0); }
 Qos reply_qos() { return make_qos(Durability::transient_local, reply_depth); }
 Qos status_qos() { return make_qos(Durability::transient_local, 1); }
 
+dds_entity_t lazy_topic(dds_entity_t& topic, dds_entity_t participant, const dds_topic_descriptor_t* type,
+                        const char* name, Qos qos) {
+  if (topic == 0) {
+    topic = dds_check(dds_create_topic(participant, type, name, qos.get(), nullptr), std::string("creating topic ") + name);
+  }
+  return topic;
+}
+
 }  // namespace
 
-DdsDomain::DdsDomain(dds_domainid_t domain)
-    : participant_(dds_check(dds_create_participant(domain, nullptr, nullptr), "creating the DDS participant")) {
-  command_topic_ = dds_check(
-      dds_create_topic(participant(), &nurbsd_Command_desc, "nurbsd_command", command_qos().get(), nullptr),
-      "creating topic nurbsd_command");
-  reply_topic_ = dds_check(
-      dds_create_topic(participant(), &nurbsd_Reply_desc, "nurbsd_reply", reply_qos().get(), nullptr),
-      "creating topic nurbsd_reply");
-  status_topic_ = dds_check(
-      dds_create_topic(participant(), &nurbsd_Status_desc, "nurbsd_status", status_qos().get(), nullptr),
-      "creating topic nurbsd_status");
+DdsDomain::DdsDomain(dds_domainid_t domain, const DdsSecurity& security) : security_(security) {
+  Qos qos(dds_create_qos());
+  security_.apply(qos.get());
+  participant_ = DdsEntity(dds_check(dds_create_participant(domain, qos.get(), nullptr),
+                                     security_.secure() ? "creating the secured DDS participant (" +
+                                                              security_.describe() + ")"
+                                                        : "creating the DDS participant"));
 }
 
-dds_entity_t DdsDomain::make_command_reader() const {
-  return dds_check(dds_create_reader(participant(), command_topic_, command_qos().get(), nullptr),
-                   "creating the command reader");
+dds_entity_t DdsDomain::command_topic() const {
+  return lazy_topic(command_topic_, participant(), &nurbsd_v2_Command_desc, "nurbsd_v2_command", command_qos());
 }
-dds_entity_t DdsDomain::make_command_writer() const {
-  return dds_check(dds_create_writer(participant(), command_topic_, command_qos().get(), nullptr),
+dds_entity_t DdsDomain::reply_topic() const {
+  return lazy_topic(reply_topic_, participant(), &nurbsd_v2_Reply_desc, "nurbsd_v2_reply", reply_qos());
+}
+dds_entity_t DdsDomain::status_topic() const {
+  return lazy_topic(status_topic_, participant(), &nurbsd_v2_Status_desc, "nurbsd_v2_status", status_qos());
+}
+
+dds_entity_t DdsDomain::make_command_reader(const std::string& machine) const {
+  Qos qos = with_partitions(command_qos(), {machine});
+  // Bounded: a flood waits in the writers (reliable, keep-all), not in the daemon's memory.
+  dds_qset_resource_limits(qos.get(), command_reader_samples, 1, command_reader_samples);
+  return dds_check(dds_create_reader(participant(), command_topic(), qos.get(), nullptr), "creating the command reader");
+}
+dds_entity_t DdsDomain::make_command_writer(const std::string& machine) const {
+  return dds_check(dds_create_writer(participant(), command_topic(), with_partitions(command_qos(), {machine}).get(),
+                                     nullptr),
                    "creating the command writer");
 }
-dds_entity_t DdsDomain::make_reply_reader() const {
+dds_entity_t DdsDomain::make_reply_reader(const Partitions& machines) const {
   // Keep-all on the reader: a client must not lose its reply among other clients' replies.
-  return dds_check(dds_create_reader(participant(), reply_topic_, make_qos(Durability::transient_local, 0).get(),
-                                     nullptr),
-                   "creating the reply reader");
+  Qos qos = with_partitions(make_qos(Durability::transient_local, 0), machines);
+  dds_qset_resource_limits(qos.get(), 4096, max_machines, 4096);
+  return dds_check(dds_create_reader(participant(), reply_topic(), qos.get(), nullptr), "creating the reply reader");
 }
-dds_entity_t DdsDomain::make_reply_writer() const {
-  return dds_check(dds_create_writer(participant(), reply_topic_, reply_qos().get(), nullptr),
+dds_entity_t DdsDomain::make_reply_writer(const std::string& machine) const {
+  return dds_check(dds_create_writer(participant(), reply_topic(), with_partitions(reply_qos(), {machine}).get(), nullptr),
                    "creating the reply writer");
 }
-dds_entity_t DdsDomain::make_status_reader() const {
+dds_entity_t DdsDomain::make_status_reader(const Partitions& machines) const {
   // The writer keeps 1 per machine; a reader keeps more, so a client that looks only now and
   // then still sees every state a job went through, in order.
-  return dds_check(dds_create_reader(participant(), status_topic_,
-                                     make_qos(Durability::transient_local, status_reader_depth).get(), nullptr),
-                   "creating the status reader");
+  Qos qos = with_partitions(make_qos(Durability::transient_local, status_reader_depth), machines);
+  dds_qset_resource_limits(qos.get(), max_machines * status_reader_depth, max_machines, status_reader_depth);
+  return dds_check(dds_create_reader(participant(), status_topic(), qos.get(), nullptr), "creating the status reader");
 }
-dds_entity_t DdsDomain::make_status_writer() const {
-  return dds_check(dds_create_writer(participant(), status_topic_, status_qos().get(), nullptr),
+dds_entity_t DdsDomain::make_status_writer(const std::string& machine) const {
+  return dds_check(dds_create_writer(participant(), status_topic(), with_partitions(status_qos(), {machine}).get(),
+                                     nullptr),
                    "creating the status writer");
 }
 

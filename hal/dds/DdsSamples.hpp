@@ -13,7 +13,9 @@ struct CommandSample {
   std::uint64_t id = 0;
   std::string verb;
   std::string argument;
-  std::string client;
+  std::string client;  // what the sender calls itself: shown, never trusted
+  std::uint32_t lifetime_ms = 0;  // 0: the daemon's default lifetime
+  std::string sender;  // not on the wire: the authenticated writer, filled in by the daemon's channel
 };
 
 struct ReplySample {
@@ -21,6 +23,7 @@ struct ReplySample {
   std::uint64_t id = 0;
   bool accepted = false;
   std::string message;
+  std::string sender;  // the authenticated identity the daemon saw write the command
 };
 
 struct StatusSample {

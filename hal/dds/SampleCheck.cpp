@@ -51,7 +51,8 @@ std::string command_problem(const CommandSample& c) {
 
 std::string reply_problem(const ReplySample& r) {
   return first_of(text_problem("machine", r.machine.c_str(), SampleLimits::machine_chars),
-                  text_problem("message", r.message.c_str(), SampleLimits::text_chars));
+                  text_problem("message", r.message.c_str(), SampleLimits::text_chars),
+                  text_problem("sender", r.sender.c_str(), SampleLimits::sender_chars));
 }
 
 std::string status_problem(const StatusSample& s) {

@@ -1,5 +1,5 @@
 #pragma once
-// What a well-formed sample looks like. Anything a peer sends is checked against these bounds
+// What a well-formed sample looks like (the bounds are those of nurbsd.idl). Anything a peer sends is checked against these bounds
 // before it is used or logged: strings are bounded and free of control characters (no log
 // injection), numbers are finite, the joint list is short.
 #include <cstddef>
@@ -15,6 +15,7 @@ struct SampleLimits {
   static constexpr std::size_t argument_chars = 1024;
   static constexpr std::size_t client_chars = 128;
   static constexpr std::size_t text_chars = 1024;  // status and reply texts
+  static constexpr std::size_t sender_chars = 256;
   static constexpr std::size_t joints = 32;
 };
 

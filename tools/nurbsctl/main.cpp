@@ -19,6 +19,7 @@
 
 #include "hal/dds/DdsDomain.hpp"
 #include "hal/dds/DdsMachineClient.hpp"
+#include "hal/dds/DdsSecurity.hpp"
 #include "hal/dds/DdsStatusReader.hpp"
 #include "tools/nurbsctl/JobWatch.hpp"
 #include "tools/nurbsctl/StatusView.hpp"
@@ -41,19 +42,28 @@ std::string client_name() {
   return fmt::format("nurbsctl@{}:{}", host, ::getpid());
 }
 
-// The one machine on the domain, when --machine was not given.
-std::optional<std::string> discover_machine(const nurbsd::hal::DdsDomain& dds, std::chrono::milliseconds timeout) {
-  nurbsd::hal::DdsStatusReader reader(dds);
-  std::map<std::string, int> seen;
+// Every machine this identity may see, with its newest status, heard within `timeout` (after the
+// first one, the others get a moment to show up too).
+std::map<std::string, nurbsd::hal::ReceivedStatus> discover_machines(const nurbsd::hal::DdsDomain& dds,
+                                                                     std::chrono::milliseconds timeout,
+                                                                     std::chrono::milliseconds settle) {
+  nurbsd::hal::DdsStatusReader reader(dds, dds.security().machines());
+  std::map<std::string, nurbsd::hal::ReceivedStatus> seen;
   auto deadline = Clock::now() + timeout;
   bool settling = false;
   while (Clock::now() < deadline) {
-    for (const auto& received : reader.take(deadline - Clock::now())) seen[received.status.machine] = 1;
+    for (auto& received : reader.take(deadline - Clock::now())) seen[received.status.machine] = std::move(received);
     if (!seen.empty() && !settling) {
-      settling = true;  // give the other daemons a moment to show up too
-      deadline = std::min(deadline, Clock::now() + 300ms);
+      settling = true;
+      deadline = std::min(deadline, Clock::now() + settle);
     }
   }
+  return seen;
+}
+
+// The one machine on the domain, when --machine was not given.
+std::optional<std::string> discover_machine(const nurbsd::hal::DdsDomain& dds, std::chrono::milliseconds timeout) {
+  const auto seen = discover_machines(dds, timeout, 300ms);
   if (seen.size() == 1) return seen.begin()->first;
   if (seen.empty()) {
     fmt::print(stderr, "nurbsctl: no nurbsd answering on this DDS domain within {} ms\n", timeout.count());
@@ -78,6 +88,22 @@ Exit command(DdsMachineClient& client, const std::string& verb, const std::strin
     return refused;
   }
   if (!quiet) fmt::print("{}: {}\n", verb, reply->message);
+  return ok;
+}
+
+// `nurbsctl fleet`: one line per machine this identity may see.
+Exit fleet(const nurbsd::hal::DdsDomain& dds, std::chrono::milliseconds timeout) {
+  const auto seen = discover_machines(dds, timeout, 1000ms);
+  if (seen.empty()) {
+    fmt::print(stderr, "nurbsctl: no machine visible to this identity within {} ms\n", timeout.count());
+    return no_daemon;
+  }
+  fmt::print("{:<20} {:<8} {:>6} {:>7}  {:<24} {}\n", "MACHINE", "STATE", "LINE", "PATH", "PROGRAM", "DAEMON");
+  for (const auto& [name, received] : seen) {
+    const StatusSample& s = received.status;
+    fmt::print("{:<20} {:<8} {:>6} {:>6.1f}%  {:<24} {}{}\n", name, s.state, s.line, 100.0 * s.progress,
+               s.program.empty() ? "-" : s.program, received.daemon, s.error.empty() ? "" : "  error: " + s.error);
+  }
   return ok;
 }
 
@@ -159,6 +185,13 @@ int main(int argc, char** argv) {
   std::string file;
   std::string factor;
   bool watch_flag = false;
+  std::string identity;
+  std::string daemon_identity;
+  bool insecure = false;
+  app.add_option("--identity", identity, "DDS Security identity folder (tools/nurbsd-cell)")->envname("NURBSD_IDENTITY");
+  app.add_flag("--insecure", insecure, "no DDS Security (only a daemon run --insecure answers)");
+  app.add_option("--daemon-identity", daemon_identity,
+                 "follow only the daemon with this certificate subject (default: the first one heard)");
   app.add_option("--machine", machine, "machine name (default: $NURBSD_MACHINE, else the only one on the domain)");
   app.add_option("--domain", domain, "DDS domain id (default: from CYCLONEDDS_URI, else 0)")->check(CLI::Range(0, 232));
   app.add_option("--timeout", timeout_s, "seconds to wait for the daemon and for each reply")
@@ -175,6 +208,7 @@ int main(int argc, char** argv) {
   app.add_subcommand("reset", "leave fault (or a finished job) for idle");
   app.add_subcommand("status", "show the machine's status")->add_flag("--watch", watch_flag, "follow it until Ctrl-C");
   app.add_subcommand("run", "load, start and follow a program until it ends")->add_option("FILE", file)->required();
+  app.add_subcommand("fleet", "list every machine this identity may see, with its state");
   CLI11_PARSE(app, argc, argv);
 
   spdlog::set_pattern("nurbsctl: %l: %v");
@@ -182,7 +216,11 @@ int main(int argc, char** argv) {
   std::signal(SIGTERM, on_interrupt);
   const auto timeout = std::chrono::milliseconds(static_cast<long>(timeout_s * 1000.0));
   try {
-    nurbsd::hal::DdsDomain dds(domain < 0 ? DDS_DOMAIN_DEFAULT : static_cast<dds_domainid_t>(domain));
+    const auto security = nurbsd::hal::DdsSecurity::from_command_line("nurbsctl", identity, insecure);
+    if (!security.secure()) spdlog::warn("DDS Security OFF (--insecure)");
+    nurbsd::hal::DdsDomain dds(domain < 0 ? DDS_DOMAIN_DEFAULT : static_cast<dds_domainid_t>(domain), security);
+    const std::string verb = app.get_subcommands().front()->get_name();
+    if (verb == "fleet") return fleet(dds, timeout);
     if (machine.empty()) {
       if (const char* env = std::getenv("NURBSD_MACHINE")) machine = env;
     }
@@ -191,12 +229,11 @@ int main(int argc, char** argv) {
       if (!found) return no_daemon;
       machine = *found;
     }
-    DdsMachineClient client(dds, machine, client_name());
+    DdsMachineClient client(dds, machine, client_name(), daemon_identity);
     if (!client.wait_for_daemon(timeout)) {
       fmt::print(stderr, "nurbsctl: no nurbsd for machine '{}' answering within {} ms\n", machine, timeout.count());
       return no_daemon;
     }
-    const std::string verb = app.get_subcommands().front()->get_name();
     if (verb == "status") {
       if (watch_flag) return watch(client);
       fmt::print("{}", nurbsd::ctl::status_report(*client.last_status()));

@@ -9,6 +9,7 @@
 
 #include "hal/dds/DdsCommandChannel.hpp"
 #include "hal/dds/DdsDomain.hpp"
+#include "hal/dds/DdsSecurity.hpp"
 #include "hal/dds/DdsStatusPublisher.hpp"
 #include "tools/nurbsd/JobDaemon.hpp"
 #include "tools/nurbsd/JournalLog.hpp"
@@ -50,6 +51,10 @@ int run_daemon(int argc, char** argv, const ExecutorFactory& make_executor) {
   std::string bus = "sim";
   std::string programs = "/var/lib/nurbsd/programs";
   int domain = -1;
+  std::string identity;
+  bool insecure = false;
+  app.add_option("--identity", identity, "DDS Security identity folder (tools/nurbsd-cell)")->envname("NURBSD_IDENTITY");
+  app.add_flag("--insecure", insecure, "no DDS Security: anyone on the domain may command this machine (tests only)");
   app.add_option("--machine", options.machine_file, "machine file (machines/NAME.toml)")
       ->required()
       ->check(CLI::ExistingFile);
@@ -71,7 +76,14 @@ int run_daemon(int argc, char** argv, const ExecutorFactory& make_executor) {
     options.programs = programs;
     ProgramPath program_path(options.programs);
     const std::string program_directory = program_path.directory().string();
-    hal::DdsDomain dds(domain < 0 ? DDS_DOMAIN_DEFAULT : static_cast<dds_domainid_t>(domain));
+    const hal::DdsSecurity security = hal::DdsSecurity::from_command_line("nurbsd", identity, insecure);
+    if (security.secure()) {
+      spdlog::info("DDS Security: {}", security.describe());
+    } else {
+      spdlog::warn("DDS Security OFF (--insecure): any process on the domain may command machine '{}'",
+                   options.machine);
+    }
+    hal::DdsDomain dds(domain < 0 ? DDS_DOMAIN_DEFAULT : static_cast<dds_domainid_t>(domain), security);
     hal::DdsCommandChannel commands(dds, options.machine);
     hal::DdsStatusPublisher status(dds, options.machine);
 

@@ -29,11 +29,11 @@ hal::Verdict JobDaemon::handle(const hal::CommandSample& command) {
     verdict = decide(*verb, command);
   }
   if (verdict.accepted) {
-    spdlog::info("command {} from '{}': {} '{}': accepted: {}", command.id, command.client, command.verb,
-                 command.argument, verdict.message);
+    spdlog::info("command {} from {} ('{}'): {} '{}': accepted: {}", command.id, command.sender, command.client,
+                 command.verb, command.argument, verdict.message);
   } else {
-    spdlog::warn("command {} from '{}': {} '{}': refused: {}", command.id, command.client, command.verb,
-                 command.argument, verdict.message);
+    spdlog::warn("command {} from {} ('{}'): {} '{}': refused: {}", command.id, command.sender, command.client,
+                 command.verb, command.argument, verdict.message);
   }
   return verdict;
 }
