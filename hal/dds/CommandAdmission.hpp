@@ -20,8 +20,8 @@ struct AdmissionLimits {
   std::chrono::milliseconds default_lifetime{5000};  // a command with lifetime_ms 0
   std::chrono::milliseconds max_lifetime{30000};     // longer lifetimes are cut to this
   std::chrono::milliseconds clock_skew{500};         // source timestamps this far ahead still count
-  double commands_per_second = 50.0;                 // per sender, sustained
-  double burst = 100.0;                              // per sender, at once
+  double commands_per_second = 100.0;                // per sender, sustained
+  double burst = 200.0;                              // per sender, at once
   std::size_t ids_per_sender = 4096;                 // de-duplication window
   std::size_t senders = 256;                         // senders remembered (oldest forgotten first)
 };

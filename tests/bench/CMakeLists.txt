@@ -42,6 +42,7 @@ endif()
 if(NURBSD_BENCHMARKS)
   add_executable(bench_dds_round_trip DdsRoundTripBench.cpp)
   target_link_libraries(bench_dds_round_trip PRIVATE nurbsd_dds benchmark::benchmark)
+  target_compile_definitions(bench_dds_round_trip PRIVATE NURBSD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()
 
 # `benchmarks` builds every bench_* target of the project, wherever its area defines it (tools/bench).

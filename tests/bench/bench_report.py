@@ -209,6 +209,20 @@ def planning_throughput(t, exes, out_dir, trajectory_runs):
                   note=f"peak RSS {r['peak_rss_MB']:.1f} MB, whole process")
 
 
+def security_cost(t, runs):
+    """DDS Security against none, same wrapper, same process: what authentication and encryption cost."""
+    s = "DDS Security cost (two participants in one process; ratio = secured / insecure)"
+    for family, what in (("bench_dds_command_round_trip", "command round trip"),
+                         ("bench_dds_status_latency", "status publish to client read")):
+        insecure = runs.get(f"{family}/0/real_time")
+        secured = runs.get(f"{family}/1/real_time")
+        if insecure is None or secured is None:
+            t.add(s, what, None, note="not measured")
+            continue
+        t.add(s, what, ns(secured) / 1e3, peer=ns(insecure) / 1e3, unit="us", peer_name="insecure",
+              note="EC P-256 identities, everything ENCRYPTed (AES-GCM)")
+
+
 def other_benchmarks(t, name, runs):
     for run_name, r in runs.items():
         shown = ", ".join(f"{k}={v:.4g}" for k, v in counters(r).items())
@@ -246,7 +260,7 @@ def main():
     exes = find_benchmarks(args.build)
     results = {name: run_google_benchmark(exe, args.out) for name, exe in exes.items()}
     table = Table()
-    compared = {"bench_opencascade", "bench_kinematics", "bench_scurve", "bench_cycle"}
+    compared = {"bench_opencascade", "bench_kinematics", "bench_scurve", "bench_cycle", "bench_dds_round_trip"}
     nurbs_and_arc_length(table, results["bench_opencascade"])
     inverse_kinematics(table, results["bench_kinematics"])
     log("== Ruckig")
@@ -254,6 +268,7 @@ def main():
     whole_cycle(table, results["bench_cycle"])
     log("== planning throughput")
     planning_throughput(table, exes, args.out, results.get("bench_trajectory", {}))
+    security_cost(table, results.get("bench_dds_round_trip", {}))
     for name, runs in results.items():
         if name not in compared:
             other_benchmarks(table, name, runs)

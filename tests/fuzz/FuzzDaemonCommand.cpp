@@ -46,7 +46,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     const std::size_t space = line.find(' ');
     hal::CommandSample command{"fuzz", ++id, std::string(line.substr(0, space)),
                                space == std::string_view::npos ? std::string() : std::string(line.substr(space + 1)),
-                               "fuzzer"};
+                               "fuzzer", 0, "fuzzer"};
     if (!hal::command_problem(command).empty()) continue;  // the channel refuses these before the daemon
     const JobState before = daemon.state();
     const hal::Verdict verdict = daemon.handle(command);

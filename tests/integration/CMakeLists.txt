@@ -18,8 +18,10 @@ foreach(case commands two_daemons status_rate shutdown nurbsctl krl)
     COMMAND ${python} ${CMAKE_CURRENT_SOURCE_DIR}/test_daemon_${case}.py
       --daemon $<TARGET_FILE:nurbsd-scripted> --nurbsctl $<TARGET_FILE:nurbsctl> --nurbsd $<TARGET_FILE:nurbsd>
       --domain ${dds_domain})
+  # NURBSD_INSECURE: these cases test the daemon's commands, states and shutdown, not DDS
+  # Security; daemon_security (below) runs its daemons secured, as shipped.
   set_tests_properties(daemon_${case} PROPERTIES LABELS integration TIMEOUT 120
-    ENVIRONMENT "CYCLONEDDS_URI=${NURBSD_DDS_LOOPBACK};PYTHONDONTWRITEBYTECODE=1")
+    ENVIRONMENT "CYCLONEDDS_URI=${NURBSD_DDS_LOOPBACK};PYTHONDONTWRITEBYTECODE=1;NURBSD_INSECURE=1")
   math(EXPR dds_domain "${dds_domain} + 1")
 endforeach()
 

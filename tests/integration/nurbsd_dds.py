@@ -1,7 +1,8 @@
 """An independent nurbsd client on the Cyclone DDS Python binding, and a daemon launcher.
 
-The types below are written from the public contract in issue 8 (hal/dds/nurbsd.idl), not taken
-from nurbsd's code: if they stop matching what the daemon speaks, these tests fail.
+The types below are written from the public contract (issue 8, and issue 16's v2: bounded strings,
+topics nurbsd_v2_*, one partition per machine), not taken from nurbsd's code: if they stop
+matching what the daemon speaks, these tests fail.
 """
 import argparse
 import os
@@ -20,8 +21,8 @@ from cyclonedds.builtin import BuiltinDataReader, BuiltinTopicDcpsPublication, B
 from cyclonedds.core import Qos, Policy
 from cyclonedds.domain import DomainParticipant
 from cyclonedds.idl import IdlStruct
-from cyclonedds.pub import DataWriter
-from cyclonedds.sub import DataReader
+from cyclonedds.pub import DataWriter, Publisher
+from cyclonedds.sub import DataReader, Subscriber
 from cyclonedds.topic import Topic
 from cyclonedds.util import duration
 
@@ -34,42 +35,47 @@ os.environ["CYCLONEDDS_URI"] = (os.environ.get("CYCLONEDDS_URI", "")
 
 @dataclass
 @annotate.final
-class Command(IdlStruct, typename="nurbsd::Command"):
-    machine: str
+class Command(IdlStruct, typename="nurbsd::v2::Command"):
+    machine: types.bounded_str[64]
     annotate.key("machine")
     id: types.uint64
-    verb: str
-    argument: str
-    client: str
+    verb: types.bounded_str[16]
+    argument: types.bounded_str[1024]
+    client: types.bounded_str[128]
+    lifetime_ms: types.uint32
 
 
 @dataclass
 @annotate.final
-class Reply(IdlStruct, typename="nurbsd::Reply"):
-    machine: str
+class Reply(IdlStruct, typename="nurbsd::v2::Reply"):
+    machine: types.bounded_str[64]
     annotate.key("machine")
     id: types.uint64
     accepted: bool
-    message: str
+    message: types.bounded_str[1024]
+    sender: types.bounded_str[256]
 
 
 @dataclass
 @annotate.final
-class Status(IdlStruct, typename="nurbsd::Status"):
-    machine: str
+class Status(IdlStruct, typename="nurbsd::v2::Status"):
+    machine: types.bounded_str[64]
     annotate.key("machine")
-    state: str
-    program: str
+    state: types.bounded_str[16]
+    program: types.bounded_str[1024]
     line: types.int32
     progress: types.float64
     position: types.array[types.float64, 3]
-    joints: types.sequence[types.float64]
+    joints: types.sequence[types.float64, 32]
     feed_mm_s: types.float64
     feed_override: types.float64
     cycles: types.uint64
     overruns: types.uint64
     max_cycle_us: types.float64
-    error: str
+    error: types.bounded_str[1024]
+
+
+COMMAND_TOPIC, REPLY_TOPIC, STATUS_TOPIC = "nurbsd_v2_command", "nurbsd_v2_reply", "nurbsd_v2_status"
 
 
 def test_arguments():
@@ -85,28 +91,38 @@ def test_arguments():
 class Client:
     """Commands and status of any number of machines on one domain."""
 
-    def __init__(self, domain, name="python-test-client"):
+    def __init__(self, domain, name="python-test-client", machines=("*",), qos=None, commands=True):
+        """`machines`: the partitions to read ("*": all); `qos`: the participant's (DDS Security
+        properties for a secured one); commands=False: status only (what an observer may)."""
         self.name = name
-        self.participant = DomainParticipant(domain)
-        reliable = Policy.Reliability.Reliable(max_blocking_time=duration(seconds=1))
-        command_topic = Topic(self.participant, "nurbsd_command", Command)
-        reply_topic = Topic(self.participant, "nurbsd_reply", Reply)
-        status_topic = Topic(self.participant, "nurbsd_status", Status)
+        self.participant = DomainParticipant(domain, qos=qos)
+        self.reliable = Policy.Reliability.Reliable(max_blocking_time=duration(seconds=1))
+        self.command_topic = Topic(self.participant, COMMAND_TOPIC, Command) if commands else None
+        reply_topic = Topic(self.participant, REPLY_TOPIC, Reply) if commands else None
+        status_topic = Topic(self.participant, STATUS_TOPIC, Status)
         # Endpoint discovery, seen on the builtin topics (no listeners: their callbacks can run
         # into an entity being deleted).
         self.subscriptions = BuiltinDataReader(self.participant, BuiltinTopicDcpsSubscription)
         self.publications = BuiltinDataReader(self.participant, BuiltinTopicDcpsPublication)
-        self.commands = DataWriter(
-            self.participant, command_topic, qos=Qos(reliable, Policy.Durability.Volatile, Policy.History.KeepAll))
+        self.writers = {}  # machine -> DataWriter in its partition
+        subscriber = Subscriber(self.participant, qos=Qos(Policy.Partition(list(machines))))
         self.replies = DataReader(
-            self.participant, reply_topic,
-            qos=Qos(reliable, Policy.Durability.TransientLocal, Policy.History.KeepAll))
+            subscriber, reply_topic,
+            qos=Qos(self.reliable, Policy.Durability.TransientLocal, Policy.History.KeepAll)) if reply_topic else None
         self.status = DataReader(
-            self.participant, status_topic,
-            qos=Qos(reliable, Policy.Durability.TransientLocal, Policy.History.KeepAll))
+            subscriber, status_topic,
+            qos=Qos(self.reliable, Policy.Durability.TransientLocal, Policy.History.KeepAll))
         self.latest = {}          # machine -> newest Status
         self.status_log = []      # (machine, state, source timestamp ns) of every status taken
         self.reply_log = []       # every Reply taken
+
+    def writer(self, machine):
+        if machine not in self.writers:
+            publisher = Publisher(self.participant, qos=Qos(Policy.Partition([machine])))
+            self.writers[machine] = DataWriter(
+                publisher, self.command_topic,
+                qos=Qos(self.reliable, Policy.Durability.Volatile, Policy.History.KeepAll))
+        return self.writers[machine]
 
     def poll(self):
         for sample in self.status.take(N=1000):
@@ -114,7 +130,7 @@ class Client:
                 continue
             self.latest[sample.machine] = sample
             self.status_log.append((sample.machine, sample.state, sample.sample_info.source_timestamp))
-        for reply in self.replies.take(N=1000):
+        for reply in (self.replies.take(N=1000) if self.replies else []):
             if reply.sample_info.valid_data:
                 self.reply_log.append(reply)
 
@@ -134,13 +150,18 @@ class Client:
             return {e.participant_key for e in reader.read(N=1000)
                     if e.sample_info.valid_data and e.topic_name == topic}
         ours = self.participant.guid
-        both = owners(self.subscriptions, "nurbsd_command") & owners(self.publications, "nurbsd_reply")
+        both = owners(self.subscriptions, COMMAND_TOPIC) & owners(self.publications, REPLY_TOPIC)
         return len(both - {ours})
 
-    def send(self, machine, verb, argument=""):
-        command_id = random.getrandbits(64)
-        self.commands.write(Command(machine=machine, id=command_id, verb=verb, argument=argument,
-                                    client=self.name))
+    def send(self, machine, verb, argument="", lifetime_ms=10000, command_id=None, timestamp=None):
+        """`timestamp`: the source timestamp to write with (ns since the epoch), to send a stale one."""
+        command_id = random.getrandbits(64) if command_id is None else command_id
+        sample = Command(machine=machine, id=command_id, verb=verb, argument=argument, client=self.name,
+                         lifetime_ms=lifetime_ms)
+        if timestamp is None:
+            self.writer(machine).write(sample)
+        else:
+            self.writer(machine).write(sample, timestamp=timestamp)
         return command_id
 
     def replies_to(self, command_id):

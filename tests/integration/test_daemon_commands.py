@@ -77,7 +77,8 @@ class DaemonCommands(OneDaemonTestCase):
         self.assertEqual(self.client.latest[MACHINE].state, "idle")
 
     def test_malformed_sample(self):
-        self.refuse("load", "a" * 5000, "malformed command: argument is longer than 1024 bytes")
+        with self.assertRaises(Exception):  # the v2 type bounds it (string<1024>): it cannot be written
+            self.client.send(MACHINE, "load", "a" * 5000)
         self.refuse("load", "square.ngc\nFAKE LOG LINE", "malformed command: argument holds control character 0x0a")
         self.accept("load", "square.ngc")  # still answering
 

@@ -51,7 +51,8 @@ class Shutdown(unittest.TestCase):
         log = daemon.log()
         self.assertEqual(daemon.stop(), 0)
         lines = log.splitlines()
-        self.assertTrue(lines[0].startswith("<6>machine 'mill' ("), lines[0])
+        self.assertTrue(lines[0].startswith("<4>DDS Security OFF (--insecure)"), lines[0])  # NURBSD_INSECURE, logged
+        self.assertTrue(lines[1].startswith("<6>machine 'mill' ("), lines[1])
         self.assertTrue(any(line.startswith("<4>command ") and "start refused" in line for line in lines), log)
 
     def run_daemon(self, binary, *args):

@@ -189,7 +189,8 @@ int main(int argc, char** argv) {
   std::string daemon_identity;
   bool insecure = false;
   app.add_option("--identity", identity, "DDS Security identity folder (tools/nurbsd-cell)")->envname("NURBSD_IDENTITY");
-  app.add_flag("--insecure", insecure, "no DDS Security (only a daemon run --insecure answers)");
+  app.add_flag("--insecure", insecure, "no DDS Security (only a daemon run --insecure answers)")
+      ->envname("NURBSD_INSECURE");
   app.add_option("--daemon-identity", daemon_identity,
                  "follow only the daemon with this certificate subject (default: the first one heard)");
   app.add_option("--machine", machine, "machine name (default: $NURBSD_MACHINE, else the only one on the domain)");
@@ -217,7 +218,7 @@ int main(int argc, char** argv) {
   const auto timeout = std::chrono::milliseconds(static_cast<long>(timeout_s * 1000.0));
   try {
     const auto security = nurbsd::hal::DdsSecurity::from_command_line("nurbsctl", identity, insecure);
-    if (!security.secure()) spdlog::warn("DDS Security OFF (--insecure)");
+    if (!security.secure()) fmt::print(stderr, "nurbsctl: DDS Security OFF (--insecure)\n");
     nurbsd::hal::DdsDomain dds(domain < 0 ? DDS_DOMAIN_DEFAULT : static_cast<dds_domainid_t>(domain), security);
     const std::string verb = app.get_subcommands().front()->get_name();
     if (verb == "fleet") return fleet(dds, timeout);

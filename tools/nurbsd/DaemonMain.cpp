@@ -54,7 +54,8 @@ int run_daemon(int argc, char** argv, const ExecutorFactory& make_executor) {
   std::string identity;
   bool insecure = false;
   app.add_option("--identity", identity, "DDS Security identity folder (tools/nurbsd-cell)")->envname("NURBSD_IDENTITY");
-  app.add_flag("--insecure", insecure, "no DDS Security: anyone on the domain may command this machine (tests only)");
+  app.add_flag("--insecure", insecure, "no DDS Security: anyone on the domain may command this machine (tests only)")
+      ->envname("NURBSD_INSECURE");
   app.add_option("--machine", options.machine_file, "machine file (machines/NAME.toml)")
       ->required()
       ->check(CLI::ExistingFile);

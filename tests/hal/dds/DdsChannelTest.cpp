@@ -1,5 +1,6 @@
 // Round trips through the DDS wrapper: a daemon side and a client side, each with its own
-// participant. Each test uses a domain of its own.
+// participant. Each test uses a domain of its own, --insecure: these test the wrapper in one
+// process on loopback, not DDS Security (tests/integration/test_daemon_security.py does).
 #include <unistd.h>
 
 #include <atomic>
@@ -17,6 +18,7 @@
 #include "hal/dds/DdsCommandChannel.hpp"
 #include "hal/dds/DdsDomain.hpp"
 #include "hal/dds/DdsMachineClient.hpp"
+#include "hal/dds/DdsSecurity.hpp"
 #include "hal/dds/DdsStatusPublisher.hpp"
 #include "hal/dds/DdsStatusReader.hpp"
 #include "nurbsd.h"
@@ -40,7 +42,7 @@ Verdict echo(const CommandSample& c) { return {c.verb != "refuse", c.verb + "(" 
 TEST(DdsChannel, CommandRoundTripCarriesTheIdAndTheVerdict) {
   constexpr dds_domainid_t domain = 11;
   DdsTestDaemon daemon(domain, "mill", echo);
-  DdsDomain dds(domain);
+  DdsDomain dds(domain, DdsSecurity::insecure());
   DdsMachineClient client(dds, "mill", "test-client");
   ASSERT_TRUE(client.wait_for_daemon(20s));
   const auto accepted = client.request("load", "part.ngc", 10s);
@@ -61,7 +63,7 @@ TEST(DdsChannel, EveryCommandGetsExactlyOneReply) {
     ++handled;
     return Verdict{true, std::to_string(c.id)};
   });
-  DdsDomain dds(domain);
+  DdsDomain dds(domain, DdsSecurity::insecure());
   DdsMachineClient client(dds, "mill", "test-client");
   ASSERT_TRUE(client.wait_for_daemon(20s));
   std::set<std::uint64_t> ids;
@@ -81,7 +83,7 @@ TEST(DdsChannel, ADaemonAnswersOnlyItsOwnMachine) {
   std::atomic<int> lathe_handled{0};
   DdsTestDaemon mill(domain, "mill", [&](const CommandSample&) { return Verdict{true, "mill " + std::to_string(++mill_handled)}; });
   DdsTestDaemon lathe(domain, "lathe", [&](const CommandSample&) { return Verdict{true, "lathe " + std::to_string(++lathe_handled)}; });
-  DdsDomain dds(domain);
+  DdsDomain dds(domain, DdsSecurity::insecure());
   DdsMachineClient to_lathe(dds, "lathe", "test-client");
   DdsMachineClient to_mill(dds, "mill", "test-client");
   ASSERT_TRUE(to_lathe.wait_for_daemon(20s));
@@ -99,9 +101,9 @@ TEST(DdsChannel, ADaemonAnswersOnlyItsOwnMachine) {
 }
 
 // Writes a raw sample, bypassing the client's own checks, and waits for its reply.
-std::optional<std::pair<bool, std::string>> raw_round_trip(const DdsDomain& dds, const nurbsd_Command& command) {
-  const DdsEntity writer(dds.make_command_writer());
-  const DdsEntity reader(dds.make_reply_reader());
+std::optional<std::pair<bool, std::string>> raw_round_trip(const DdsDomain& dds, const nurbsd_v2_Command& command) {
+  const DdsEntity writer(dds.make_command_writer(command.machine));
+  const DdsEntity reader(dds.make_reply_reader({command.machine}));
   for (int i = 0; i < 2000; ++i) {
     dds_publication_matched_status_t matched{};
     dds_get_publication_matched_status(writer.get(), &matched);
@@ -113,7 +115,7 @@ std::optional<std::pair<bool, std::string>> raw_round_trip(const DdsDomain& dds,
     void* samples[1] = {nullptr};
     dds_sample_info_t info[1];
     if (dds_take(reader.get(), samples, info, 1, 1) == 1) {
-      const auto& reply = *static_cast<const nurbsd_Reply*>(samples[0]);
+      const auto& reply = *static_cast<const nurbsd_v2_Reply*>(samples[0]);
       std::optional<std::pair<bool, std::string>> result;
       if (info[0].valid_data && reply.id == command.id) result = std::pair{reply.accepted, std::string(reply.message)};
       dds_return_loan(reader.get(), samples, 1);
@@ -131,33 +133,26 @@ TEST(DdsChannel, MalformedCommandsAreRefusedWithoutReachingTheHandler) {
     ++handled;
     return Verdict{true, "ok"};
   });
-  DdsDomain dds(domain);
+  DdsDomain dds(domain, DdsSecurity::insecure());
   DdsMachineClient client(dds, "mill", "test-client");
   ASSERT_TRUE(client.wait_for_daemon(20s));
 
-  std::string long_argument(5000, 'a');
-  char machine[] = "mill";
-  char verb[] = "load";
-  char newline_verb[] = "lo\nad";
-  char client_name[] = "raw";
-  nurbsd_Command too_long{machine, 7001, verb, long_argument.data(), client_name};
-  const auto long_reply = raw_round_trip(dds, too_long);
-  ASSERT_TRUE(long_reply);
-  EXPECT_FALSE(long_reply->first);
-  EXPECT_EQ(long_reply->second, "malformed command: argument is longer than 1024 bytes");
-
-  char empty[] = "";
-  nurbsd_Command control{machine, 7002, newline_verb, empty, client_name};
+  // The bounds themselves are the type's (string<N>): a longer string cannot be written at all.
+  nurbsd_v2_Command control{"mill", 7002, "lo\nad", "", "raw", 0};
   const auto control_reply = raw_round_trip(dds, control);
   ASSERT_TRUE(control_reply);
   EXPECT_FALSE(control_reply->first);
   EXPECT_EQ(control_reply->second, "malformed command: verb holds control character 0x0a at byte 2");
+  nurbsd_v2_Command escape{"mill", 7003, "load", "a\x1b[2Jb", "raw", 0};
+  const auto escape_reply = raw_round_trip(dds, escape);
+  ASSERT_TRUE(escape_reply);
+  EXPECT_EQ(escape_reply->second, "malformed command: argument holds control character 0x1b at byte 1");
   EXPECT_EQ(handled.load(), 0);
 }
 
 TEST(DdsChannel, StatusArrivesWhole) {
   constexpr dds_domainid_t domain = 15;
-  DdsDomain daemon_side(domain);
+  DdsDomain daemon_side(domain, DdsSecurity::insecure());
   DdsStatusPublisher publisher(daemon_side, "mill");
   StatusSample sent;
   sent.machine = "ignored: the publisher's machine is used";
@@ -175,8 +170,8 @@ TEST(DdsChannel, StatusArrivesWhole) {
   sent.error = "line 1\nline 2";  // control characters are flattened before sending
   ASSERT_EQ(publisher.publish(sent), "");
 
-  DdsDomain client_side(domain);
-  DdsStatusReader reader(client_side);  // joins late: transient-local delivers the last status
+  DdsDomain client_side(domain, DdsSecurity::insecure());
+  DdsStatusReader reader(client_side, {"*"});  // joins late: transient-local delivers the last status
   std::optional<StatusSample> got;
   for (int i = 0; i < 200 && !got; ++i) {
     for (auto& r : reader.take(100ms)) got = r.status;
@@ -198,7 +193,7 @@ TEST(DdsChannel, StatusArrivesWhole) {
 }
 
 TEST(DdsChannel, StatusWithNonFiniteNumbersIsNotPublished) {
-  DdsDomain dds(16);
+  DdsDomain dds(16, DdsSecurity::insecure());
   DdsStatusPublisher publisher(dds, "mill");
   StatusSample s;
   s.state = "running";
@@ -210,7 +205,7 @@ TEST(DdsChannel, StatusWithNonFiniteNumbersIsNotPublished) {
 }
 
 TEST(DdsChannel, NoDaemonMeansNoMatch) {
-  DdsDomain dds(17);
+  DdsDomain dds(17, DdsSecurity::insecure());
   DdsMachineClient client(dds, "nobody", "test-client");
   EXPECT_FALSE(client.wait_for_daemon(300ms));
   EXPECT_FALSE(client.last_status());

@@ -1,6 +1,7 @@
 #pragma once
 // The daemon side of the DDS wrapper in a thread, without the job logic: answers commands with
-// a given handler and publishes an idle status every 20 ms. For channel tests and benchmarks.
+// a given handler and publishes an idle status every 20 ms. For channel tests and benchmarks,
+// insecure (in one process, on loopback).
 #include <atomic>
 #include <chrono>
 #include <string>
@@ -15,8 +16,9 @@ namespace nurbsd::hal {
 // A daemon side in a thread: answers commands with `handler` and publishes status every 20 ms.
 class DdsTestDaemon {
  public:
-  DdsTestDaemon(dds_domainid_t domain, std::string machine, DdsCommandChannel::Handler handler)
-      : dds_(domain), channel_(dds_, machine), status_(dds_, machine), handler_(std::move(handler)) {
+  DdsTestDaemon(dds_domainid_t domain, std::string machine, DdsCommandChannel::Handler handler,
+                const DdsSecurity& security = DdsSecurity::insecure(), AdmissionLimits limits = {})
+      : dds_(domain, security), channel_(dds_, machine, limits), status_(dds_, machine), handler_(std::move(handler)) {
     thread_ = std::thread([this] {
       StatusSample s;
       s.state = "idle";

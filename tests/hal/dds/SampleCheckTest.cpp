@@ -22,11 +22,11 @@ TEST(SampleCheck, TextOverItsBoundOrWithControlCharactersIsRefused) {
 }
 
 TEST(SampleCheck, CommandFieldsHaveTheirOwnBounds) {
-  CommandSample c{"mill", 1, "load", std::string(SampleLimits::argument_chars, 'a'), "me"};
+  CommandSample c{"mill", 1, "load", std::string(SampleLimits::argument_chars, 'a'), "me", 0, {}};
   EXPECT_EQ(command_problem(c), "");
   c.argument.push_back('a');
   EXPECT_EQ(command_problem(c), "argument is longer than 1024 bytes");
-  c = {std::string(65, 'm'), 1, "load", "", "me"};
+  c = {std::string(65, 'm'), 1, "load", "", "me", 0, {}};
   EXPECT_EQ(command_problem(c), "machine is longer than 64 bytes");
 }
 

@@ -141,7 +141,10 @@ def main():
                            stdout=sim_log, stderr=subprocess.STDOUT)
     time.sleep(0.5)
     daemon = subprocess.Popen([args.nurbsd, "--machine", str(MACHINE), "--bus", "socketcan:vcan0", "--programs",
-                               str(programs), "--domain", str(args.domain)], stdout=daemon_log, stderr=subprocess.STDOUT)
+                               str(programs), "--domain", str(args.domain),
+                               # Inside the test VM on its loopback only; this test is about CAN, not DDS
+                               # Security (tests/integration/test_daemon_security.py is).
+                               "--insecure"], stdout=daemon_log, stderr=subprocess.STDOUT)
     jobs = {}
     try:
         client = Client(args.domain, name="e2e-python-client")
