@@ -19,6 +19,13 @@ namespace {
 // Refusals of one kind are logged at their first and then every 1000th: a flood must not flood the journal.
 bool worth_logging(std::uint64_t count) { return count == 1 || count % 1000 == 0; }
 
+bool is_stop(const void* sample) {
+  const auto* command = static_cast<const nurbsd_v2_Command*>(sample);
+  return std::strcmp(command->verb, "abort") == 0 || std::strcmp(command->verb, "pause") == 0;
+}
+
+constexpr std::size_t batch = 16;
+
 }  // namespace
 
 DdsCommandChannel::DdsCommandChannel(const DdsDomain& domain, std::string machine, AdmissionLimits limits)
@@ -26,34 +33,44 @@ DdsCommandChannel::DdsCommandChannel(const DdsDomain& domain, std::string machin
       reader_(domain, domain.make_command_reader(machine_)),
       writer_(domain.make_reply_writer(machine_)),
       admission_(limits) {
-  waiting_.reserve(DdsDomain::command_reader_samples);
+  stops_ = dds_check(dds_create_querycondition(reader_.get(), DDS_ANY_STATE, is_stop), "creating the stop condition");
+  waiting_.reserve(DdsDomain::command_reader_samples + batch);
 }
 
 void DdsCommandChannel::wait(std::chrono::nanoseconds timeout) { reader_.wait(timeout); }
 
-std::size_t DdsCommandChannel::serve(const Handler& handle) {
-  waiting_.clear();
-  reader_.take_each<nurbsd_v2_Command>([&](const nurbsd_v2_Command& raw, const dds_sample_info_t& info) {
-    if (machine_ != bounded_copy(raw.machine, SampleLimits::machine_chars)) return;  // mis-keyed
-    waiting_.push_back({CommandSample{bounded_copy(raw.machine, SampleLimits::machine_chars), raw.id,
-                                      bounded_copy(raw.verb, SampleLimits::verb_chars),
-                                      bounded_copy(raw.argument, SampleLimits::argument_chars),
-                                      bounded_copy(raw.client, SampleLimits::client_chars), raw.lifetime_ms,
-                                      writer_identity(reader_.get(), info.publication_handle)},
-                        info.source_timestamp});
-  });
-  // What stops motion goes ahead of everything else that waited.
-  std::stable_partition(waiting_.begin(), waiting_.end(),
-                        [](const Waiting& w) { return stops_motion(w.command.verb); });
+void DdsCommandChannel::take_into_waiting(dds_entity_t from, std::size_t max) {
+  reader_.take_each<nurbsd_v2_Command>(
+      [&](const nurbsd_v2_Command& raw, const dds_sample_info_t& info) {
+        if (machine_ != bounded_copy(raw.machine, SampleLimits::machine_chars)) return;  // mis-keyed
+        waiting_.push_back({CommandSample{bounded_copy(raw.machine, SampleLimits::machine_chars), raw.id,
+                                          bounded_copy(raw.verb, SampleLimits::verb_chars),
+                                          bounded_copy(raw.argument, SampleLimits::argument_chars),
+                                          bounded_copy(raw.client, SampleLimits::client_chars), raw.lifetime_ms,
+                                          writer_identity(reader_.get(), info.publication_handle)},
+                            info.source_timestamp});
+      },
+      from, max);
+}
+
+std::size_t DdsCommandChannel::serve(const Handler& handle, std::chrono::milliseconds budget) {
+  const auto until = std::chrono::steady_clock::now() + budget;
   std::size_t answered = 0;
-  for (const Waiting& w : waiting_) {
-    bool answer = true;
-    const Verdict verdict = admit_and_handle(w.command, w.written, handle, answer);
-    if (!answer) continue;
-    reply(w.command, verdict);
-    ++answered;
-    ++counts_.answered;
-  }
+  do {
+    // What stops motion first, then a batch of the rest; again until none wait or time is up.
+    waiting_.clear();
+    take_into_waiting(stops_, DdsDomain::command_reader_samples);
+    take_into_waiting(0, batch);
+    if (waiting_.empty()) break;
+    for (const Waiting& w : waiting_) {
+      bool answer = true;
+      const Verdict verdict = admit_and_handle(w.command, w.written, handle, answer);
+      if (!answer) continue;
+      reply(w.command, verdict);
+      ++answered;
+      ++counts_.answered;
+    }
+  } while (std::chrono::steady_clock::now() < until);
   return answered;
 }
 
@@ -90,6 +107,10 @@ Verdict DdsCommandChannel::admit_and_handle(const CommandSample& command, dds_ti
                      command.verb, counts_.rate_limited);
       }
       return {false, "rate limit: too many commands from " + command.sender + "; abort and pause still pass"};
+  }
+  if (stops_motion(command.verb)) {
+    spdlog::info("command {} from {}: {} taken {} ms after it was written", command.id, command.sender, command.verb,
+                 age_ms);
   }
   try {
     return handle(command);

@@ -3,7 +3,9 @@
 // loaned (no copies) and handed back to the middleware even when the visitor throws.
 #include <array>
 #include <chrono>
+#include <algorithm>
 #include <cstddef>
+#include <cstdint>
 
 #include "hal/dds/DdsDomain.hpp"
 
@@ -18,21 +20,27 @@ class DdsReader {
   // Blocks until samples may be waiting or `timeout` passed.
   void wait(std::chrono::nanoseconds timeout) const;
 
-  // Calls visit(const Sample&, const dds_sample_info_t&) for every valid sample waiting.
+  // Calls visit(const Sample&, const dds_sample_info_t&) for every valid sample waiting, or for
+  // the first `max` of them; `from` is this reader or a condition on it (only its samples).
   template <typename Sample, typename Visit>
-  void take_each(Visit&& visit) const {
+  std::size_t take_each(Visit&& visit, dds_entity_t from = 0, std::size_t max = SIZE_MAX) const {
     constexpr std::size_t batch = 16;
-    for (;;) {
+    const dds_entity_t source = from != 0 ? from : reader_.get();
+    std::size_t taken = 0;
+    while (taken < max) {
       std::array<void*, batch> samples{};
       std::array<dds_sample_info_t, batch> infos{};
-      const dds_return_t count = dds_take(reader_.get(), samples.data(), infos.data(), batch, batch);
-      if (count <= 0) return;
-      const Loan loan{reader_.get(), samples.data(), count};
+      const std::size_t want = std::min(batch, max - taken);
+      const dds_return_t count = dds_take(source, samples.data(), infos.data(), want, static_cast<uint32_t>(want));
+      if (count <= 0) break;
+      taken += static_cast<std::size_t>(count);
+      const Loan loan{source, samples.data(), count};
       for (dds_return_t i = 0; i < count; ++i) {
         if (infos[i].valid_data) visit(*static_cast<const Sample*>(samples[i]), infos[i]);
       }
-      if (static_cast<std::size_t>(count) < batch) return;
+      if (static_cast<std::size_t>(count) < want) break;
     }
+    return taken;
   }
 
  private:

@@ -25,6 +25,15 @@ foreach(case commands two_daemons status_rate shutdown nurbsctl krl)
   math(EXPR dds_domain "${dds_domain} + 1")
 endforeach()
 
+# DDS Security end to end: a cell of its own, the daemons secured as shipped, independent clients.
+add_test(NAME daemon_security
+  COMMAND ${python} ${CMAKE_CURRENT_SOURCE_DIR}/test_daemon_security.py
+    --daemon $<TARGET_FILE:nurbsd-scripted> --nurbsctl $<TARGET_FILE:nurbsctl> --nurbsd $<TARGET_FILE:nurbsd>
+    --domain ${dds_domain})
+set_tests_properties(daemon_security PROPERTIES LABELS integration TIMEOUT 300
+  ENVIRONMENT "CYCLONEDDS_URI=${NURBSD_DDS_LOOPBACK};PYTHONDONTWRITEBYTECODE=1")
+math(EXPR dds_domain "${dds_domain} + 1")
+
 # tools/run-job (what the main job runs once the motion pipeline is wired), on the stand-in.
 add_test(NAME run_job_script
   COMMAND ${PROJECT_SOURCE_DIR}/tools/run-job ${CMAKE_CURRENT_SOURCE_DIR}/jobs/frame-only.toml

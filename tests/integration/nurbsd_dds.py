@@ -5,6 +5,7 @@ topics nurbsd_v2_*, one partition per machine), not taken from nurbsd's code: if
 matching what the daemon speaks, these tests fail.
 """
 import argparse
+import ctypes
 import os
 import random
 import signal
@@ -24,13 +25,23 @@ from cyclonedds.idl import IdlStruct
 from cyclonedds.pub import DataWriter, Publisher
 from cyclonedds.sub import DataReader, Subscriber
 from cyclonedds.topic import Topic
+from cyclonedds.internal import dds_c_t, load_cyclonedds
 from cyclonedds.util import duration
+
+
+def publication_matched(writer):
+    """How many readers `writer` is matched with (the C API: the binding has no call for it)."""
+    status = dds_c_t.publication_matched_status()
+    load_cyclonedds().dds_get_publication_matched_status(ctypes.c_int32(writer._ref), ctypes.byref(status))
+    return status.current_count
 
 
 # Other test runs on this host (other checkouts) may use the same domain ids: a discovery tag of
 # this test process, inherited by the daemons and nurbsctl it starts, keeps them apart.
-os.environ["CYCLONEDDS_URI"] = (os.environ.get("CYCLONEDDS_URI", "")
-                                + f",<Discovery><Tag>nurbsd-test-{os.getpid()}</Tag></Discovery>").lstrip(",")
+# A helper process started by a test (security_probe.py) keeps its test's tag.
+if "<Tag>nurbsd-test-" not in os.environ.get("CYCLONEDDS_URI", ""):
+    os.environ["CYCLONEDDS_URI"] = (os.environ.get("CYCLONEDDS_URI", "")
+                                    + f",<Discovery><Tag>nurbsd-test-{os.getpid()}</Tag></Discovery>").lstrip(",")
 
 
 @dataclass
@@ -122,6 +133,10 @@ class Client:
             self.writers[machine] = DataWriter(
                 publisher, self.command_topic,
                 qos=Qos(self.reliable, Policy.Durability.Volatile, Policy.History.KeepAll))
+            # A command written before the daemon's reader matched is lost (volatile): wait for it.
+            deadline = time.monotonic() + 5.0
+            while publication_matched(self.writers[machine]) == 0 and time.monotonic() < deadline:
+                time.sleep(0.01)
         return self.writers[machine]
 
     def poll(self):
