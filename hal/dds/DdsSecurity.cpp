@@ -39,6 +39,12 @@ DdsSecurity DdsSecurity::from_identity(const std::filesystem::path& folder) {
     const std::filesystem::path file = security.folder_ / name;
     if (!std::ifstream(file)) throw std::runtime_error("identity " + folder.string() + ": cannot read " + file.string());
   }
+  // Like ssh with its keys: a private key that others may read is no secret any more.
+  const auto key = std::filesystem::status(security.folder_ / "identity.key").permissions();
+  using std::filesystem::perms;
+  if ((key & (perms::group_all | perms::others_all)) != perms::none) {
+    throw std::runtime_error("identity " + folder.string() + ": identity.key may be read by others than its owner (chmod 0600 it)");
+  }
   // The permissions are signed in clear text (smime -text): what the grant says is what we read.
   const std::string permissions = read_text(security.folder_ / "permissions.xml");
   std::smatch found;

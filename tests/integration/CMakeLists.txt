@@ -34,6 +34,9 @@ set_tests_properties(daemon_security PROPERTIES LABELS integration TIMEOUT 300
   ENVIRONMENT "CYCLONEDDS_URI=${NURBSD_DDS_LOOPBACK};PYTHONDONTWRITEBYTECODE=1")
 math(EXPR dds_domain "${dds_domain} + 1")
 
+add_test(NAME nurbsd_service_unit COMMAND ${python} ${CMAKE_CURRENT_SOURCE_DIR}/test_nurbsd_service.py)
+set_tests_properties(nurbsd_service_unit PROPERTIES LABELS unit ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1")
+
 # tools/run-job (what the main job runs once the motion pipeline is wired), on the stand-in.
 add_test(NAME run_job_script
   COMMAND ${PROJECT_SOURCE_DIR}/tools/run-job ${CMAKE_CURRENT_SOURCE_DIR}/jobs/frame-only.toml
