@@ -1,7 +1,7 @@
 """DDS Security end to end: a cell made by tools/nurbsd-cell, daemons secured as shipped, and
 independent Python clients (Cyclone's own plugins), one identity per process, on loopback.
 
-  gantry-xyz: the shipped nurbsd --bus sim (real-time loop, simulated drives)
+  gantry-xyz: nurbsd-sim, the shipped daemon with simulated drives (real-time loop)
   lathe:      nurbsd-scripted
   alice operates gantry-xyz, bob operates lathe, olga observes; old's certificate has expired;
   mallory's identity and permissions come from a CA of her own.
@@ -45,7 +45,7 @@ class SecuredCell(unittest.TestCase):
         cls.logs = {}
         cls.daemons = {}
         for name, binary, machine_file, env in (
-                (GANTRY, ARGS.nurbsd, ROOT / "machines" / "gantry-xyz.toml", {}),
+                (GANTRY, ARGS.nurbsd_sim, ROOT / "machines" / "gantry-xyz.toml", {}),
                 (LATHE, ARGS.daemon, lathe_file, {"NURBSD_SCRIPTED_LINE_MS": "50"})):
             cls.logs[name] = cls.root / f"{name}.log"
             with open(cls.logs[name], "wb") as log:
