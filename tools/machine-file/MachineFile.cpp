@@ -1,14 +1,17 @@
-#include "MachineFile.hpp"
+#include "tools/machine-file/MachineFile.hpp"
 
 #include <toml++/toml.h>
 
 #include <charconv>
 #include <cmath>
+#include <fstream>
 #include <string>
 #include <limits>
+#include <sstream>
 
 #include "kinematics/GantryXyz.hpp"
-#include "kinematics/MachineTableReader.hpp"
+#include "tools/machine-file/KinematicsReader.hpp"
+#include "tools/machine-file/MachineTableReader.hpp"
 
 namespace nurbsd::machine {
 
@@ -17,16 +20,16 @@ namespace {
 const toml::table& section(const std::filesystem::path& file, const toml::table& root, const std::string& key,
                            const std::string& expected) {
   const toml::table* t = root[key].as_table();
-  if (!t) kinematics::MachineTableReader(file, root, "").fail(key, "missing; expected a [" + key + "] table with " + expected);
+  if (!t) MachineTableReader(file, root, "").fail(key, "missing; expected a [" + key + "] table with " + expected);
   return *t;
 }
 
 void read_path(const std::filesystem::path& file, const toml::table& root, MachineFile& m) {
   const toml::table& cycle = section(file, root, "cycle", "hz");
-  m.cycle_hz = kinematics::MachineTableReader(file, cycle, "[cycle]").positive("hz", "the interpolation rate (Hz)");
+  m.cycle_hz = MachineTableReader(file, cycle, "[cycle]").positive("hz", "the interpolation rate (Hz)");
   m.limits.cycle_s = 1.0 / m.cycle_hz;
   const toml::table& path = section(file, root, "path", "tolerance_mm, max_feed_mm_s, max_accel_mm_s2, max_jerk_mm_s3");
-  const kinematics::MachineTableReader r(file, path, "[path]");
+  const MachineTableReader r(file, path, "[path]");
   m.limits.tolerance_mm = r.positive("tolerance_mm", "the chord tolerance (mm)");
   m.limits.max_feed_mm_s = r.positive("max_feed_mm_s", "the path speed limit (mm/s)");
   m.limits.max_accel_mm_s2 = r.positive("max_accel_mm_s2", "the path acceleration limit (mm/s^2)");
@@ -48,7 +51,7 @@ void read_path(const std::filesystem::path& file, const toml::table& root, Machi
 void read_work_offsets(const std::filesystem::path& file, const toml::table& root, MachineFile& m) {
   const toml::table* offsets = root["work_offsets"].as_table();
   if (!offsets) return;  // G54 at the machine origin; others refused by the interpreter
-  const kinematics::MachineTableReader r(file, *offsets, "[work_offsets]");
+  const MachineTableReader r(file, *offsets, "[work_offsets]");
   for (const auto& [key, value] : *offsets) {
     const std::string name(key.str());
     int code = 0;
@@ -65,10 +68,10 @@ void read_tools(const std::filesystem::path& file, const toml::table& root, Mach
   if (!node) return;
   const toml::array* tools = node->as_array();
   if (!tools || !tools->is_array_of_tables())
-    kinematics::MachineTableReader(file, root, "").fail("tools", "expected [[tools]] tables: number, length_mm, diameter_mm");
+    MachineTableReader(file, root, "").fail("tools", "expected [[tools]] tables: number, length_mm, diameter_mm");
   for (std::size_t i = 0; i < tools->size(); ++i) {
     const toml::table& entry = *(*tools)[i].as_table();
-    const kinematics::MachineTableReader r(file, entry, "[[tools]] #" + std::to_string(i + 1));
+    const MachineTableReader r(file, entry, "[[tools]] #" + std::to_string(i + 1));
     const double number = r.number("number", "the tool number (1, 2, ...)");
     if (!(number >= 1 && number <= 99999) || number != std::floor(number))
       r.fail("number", "expected a whole tool number from 1 to 99999");
@@ -86,7 +89,7 @@ void read_tools(const std::filesystem::path& file, const toml::table& root, Mach
 void read_homes(const std::filesystem::path& file, const toml::table& root, MachineFile& m) {
   const toml::table* homes = root["homes"].as_table();
   if (!homes) return;
-  const kinematics::MachineTableReader r(file, *homes, "[homes]");
+  const MachineTableReader r(file, *homes, "[homes]");
   m.interpreter.g28_home_mm = r.vector3_or("g28_mm", Eigen::Vector3d::Zero());
   m.interpreter.g30_home_mm = r.vector3_or("g30_mm", Eigen::Vector3d::Zero());
 }
@@ -110,7 +113,7 @@ void read_axis_limits(MachineFile& m) {
 void read_orientation_mode(const std::filesystem::path& file, const toml::table& root, MachineFile& m) {
   const toml::table* kin = root["kinematics"].as_table();
   if (!kin || !kin->contains("orientation_mode")) return;
-  const kinematics::MachineTableReader r(file, *kin, "[kinematics]");
+  const MachineTableReader r(file, *kin, "[kinematics]");
   const std::string expected = "\"fixed_orient\" or \"x_tangent_pose\"";
   const std::string mode = r.string("orientation_mode", expected);
   if (m.kind != "serial_6r") r.fail("orientation_mode", "only a robot (kind = \"serial_6r\") has a tool orientation");
@@ -119,21 +122,51 @@ void read_orientation_mode(const std::filesystem::path& file, const toml::table&
   else r.fail("orientation_mode", "expected " + expected + ", got \"" + mode + "\"");
 }
 
+// The one place a machine file is parsed; `source` names it in errors.
+toml::table parse(std::string_view text, const std::filesystem::path& source) {
+  try {
+    return toml::parse(text, source.string());
+  } catch (const toml::parse_error& e) {
+    throw MachineFileError(source.string() + ":" + std::to_string(e.source().begin.line) + ":" +
+                           std::to_string(e.source().begin.column) + ": " + std::string(e.description()));
+  }
+}
+
+std::string read_text(const std::filesystem::path& file) {
+  std::ifstream in(file);
+  if (!in) throw MachineFileError(file.string() + ": cannot open the machine file");
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+kinematics::MachineKinematics read_name_kind_kinematics(const std::filesystem::path& file, const toml::table& root,
+                                                        std::string& name, std::string& kind) {
+  const MachineTableReader top(file, root, "");
+  name = top.string("name", "the machine name (a string)");
+  kind = top.string("kind", "\"gantry_xyz\" or \"serial_6r\"");
+  kinematics::MachineKinematics k = read_kinematics(file, root, kind);
+  k.name = name;
+  return k;
+}
+
+// [bus] and [[drives]] are hal's sections: its reader checks them, as MachineFileErrors here.
+void read_bus(const std::filesystem::path& file, const toml::table& root, MachineFile& m) {
+  if (!root.contains("bus") && !root.contains("drives")) return;
+  try {
+    m.bus = hal::read_bus_config(root, file.string());
+  } catch (const std::runtime_error& e) {
+    throw MachineFileError(e.what());
+  }
+}
+
 }  // namespace
 
 MachineFile load_machine_file(const std::filesystem::path& file) {
+  const toml::table root = parse(read_text(file), file);
   MachineFile m;
   m.path = file;
-  toml::table root;
-  try {
-    root = toml::parse_file(file.string());
-  } catch (const toml::parse_error& e) {
-    throw MachineFileError(file.string() + ":" + std::to_string(e.source().begin.line) + ":" +
-                           std::to_string(e.source().begin.column) + ": " + std::string(e.description()));
-  }
-  m.kinematics = kinematics::load_kinematics(file);
-  m.name = m.kinematics.name;
-  m.kind = m.kinematics.kind;
+  m.kinematics = read_name_kind_kinematics(file, root, m.name, m.kind);
   read_path(file, root, m);
   read_work_offsets(file, root, m);
   read_tools(file, root, m);
@@ -142,7 +175,17 @@ MachineFile load_machine_file(const std::filesystem::path& file) {
   read_orientation_mode(file, root, m);
   if (const std::string err = planner::check_limits(m.limits); !err.empty())
     throw MachineFileError(file.string() + ": [path]: " + err);
+  read_bus(file, root, m);
   return m;
+}
+
+kinematics::MachineKinematics parse_machine_kinematics(std::string_view text, const std::filesystem::path& source) {
+  std::string name, kind;
+  return read_name_kind_kinematics(source, parse(text, source), name, kind);
+}
+
+kinematics::MachineKinematics load_machine_kinematics(const std::filesystem::path& file) {
+  return parse_machine_kinematics(read_text(file), file);
 }
 
 }  // namespace nurbsd::machine

@@ -1,9 +1,10 @@
 #pragma once
-// The planning side of one job, on its own thread: interpreter -> PathPlanner (lookahead) ->
-// PathInterpolator, run a fixed lead ahead of the real-time loop, whose setpoints go through the
-// follower's SPSC queue. Operator actions (feed hold, resume, abort, override) are posted by the
-// daemon thread and applied on the planning thread at the interpolator's time, so they act on the
-// path a lead (a few tens of ms) after the command. The producer of the queue is this thread only.
+// The planning side of one job, on its own thread: the machine's ProgramTrajectory (interpreter ->
+// lookahead -> interpolator, as nurbs-plan and the dry run run it), run a fixed lead ahead of the
+// real-time loop, whose setpoints go through the follower's SPSC queue. Operator actions (feed
+// hold, resume, abort, override) are posted by the daemon thread and applied on the planning thread
+// at the interpolator's time, so they act on the path a lead (a few tens of ms) after the command.
+// The producer of the queue is this thread only.
 #include <condition_variable>
 #include <cstdint>
 #include <functional>
@@ -15,13 +16,12 @@
 #include <thread>
 
 #include "hal/SpscQueue.hpp"
-#include "interp/ProgramSource.hpp"
-#include "planner/blending/LineRunFitter.hpp"
-#include "planner/trajectory/PathInterpolator.hpp"
-#include "planner/trajectory/PathPlanner.hpp"
 #include "tools/machine-file/MachineFile.hpp"
+#include "tools/machine-file/ProgramTrajectory.hpp"
 #include "tools/nurbsd/MotionSetpoint.hpp"
+#include "tools/nurbsd/PlannerFaultHook.hpp"
 #include "tools/nurbsd/ProgramPath.hpp"
+#include "tools/nurbsd/SetpointFollower.hpp"
 
 namespace nurbsd::daemon {
 
@@ -34,6 +34,11 @@ class JobPlanner {
     double feed_override = 1.0;
     // Where a robot's joints stand (KRL programs start there); empty: from start_machine.
     std::optional<kinematics::JointVector> start_joints;
+    // The real-time side watching this thread: progress stamps, a failure at once, the abort it asks
+    // for after a drive fault. May be null (no watch).
+    SetpointFollower* follower = nullptr;
+    // Tests only (nurbsd's environment NURBSD_TEST_PLANNER_FAULT): fail on purpose at a plan time.
+    PlannerFaultHook fault_hook;
   };
 
   // Keeps references to machine and queue; `primed` is called once the first lead is queued (or the
@@ -62,19 +67,21 @@ class JobPlanner {
   // One more setpoint into the queue (false: the queue is full).
   bool produce();
   void apply(const Request& r);
+  // Stamps progress for the watchdog and plans the abort the real-time side asks for.
+  void answer_watch();
+  std::int64_t now_ns() const;
+  double plan_time() { return motion_.trajectory().time(); }
 
   const machine::MachineFile& machine_;
   std::istringstream text_;
-  interp::ProgramSource source_;
-  planner::LineRunFitter fitter_;  // runs of short lines as curves, between the program and the planner
-  planner::PathPlanner planner_;
-  planner::PathInterpolator interpolator_;
+  machine::ProgramTrajectory motion_;
   hal::SpscQueue<MotionSetpoint>& queue_;
   Options options_;
   std::function<void()> primed_;
   std::size_t produced_ = 0;
   bool pushed_last_ = false;
   std::optional<MotionSetpoint> unsent_;  // produced, but the queue was full
+  std::stop_token stop_;
 
   mutable std::mutex mutex_;
   std::condition_variable changed_;
