@@ -34,6 +34,7 @@ DdsCommandChannel::DdsCommandChannel(const DdsDomain& domain, std::string machin
       writer_(domain.make_reply_writer(machine_)),
       admission_(limits) {
   stops_ = dds_check(dds_create_querycondition(reader_.get(), DDS_ANY_STATE, is_stop), "creating the stop condition");
+  if (!domain.security().secure()) v1_notice_ = std::make_unique<RetiredContractNotice>(domain, machine_);
   waiting_.reserve(DdsDomain::command_reader_samples + batch);
 }
 
@@ -55,7 +56,7 @@ void DdsCommandChannel::take_into_waiting(dds_entity_t from, std::size_t max) {
 
 std::size_t DdsCommandChannel::serve(const Handler& handle, std::chrono::milliseconds budget) {
   const auto until = std::chrono::steady_clock::now() + budget;
-  std::size_t answered = 0;
+  std::size_t answered = v1_notice_ ? v1_notice_->serve() : 0;
   do {
     // What stops motion first, then a batch of the rest; again until none wait or time is up.
     waiting_.clear();

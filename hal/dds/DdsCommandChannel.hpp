@@ -8,6 +8,7 @@
 #include <chrono>
 #include <cstddef>
 #include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -15,6 +16,7 @@
 #include "hal/dds/DdsDomain.hpp"
 #include "hal/dds/DdsReader.hpp"
 #include "hal/dds/DdsSamples.hpp"
+#include "hal/dds/RetiredContractNotice.hpp"
 
 namespace nurbsd::hal {
 
@@ -54,6 +56,7 @@ class DdsCommandChannel {
   dds_entity_t stops_ = 0;  // query condition on reader_: abort and pause
   DdsEntity writer_;
   CommandAdmission admission_;
+  std::unique_ptr<RetiredContractNotice> v1_notice_;  // insecure domains only
   std::vector<Waiting> waiting_;
   Counts counts_;
 };

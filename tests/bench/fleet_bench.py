@@ -21,6 +21,7 @@ from pathlib import Path
 HERE = Path(__file__).resolve().parent
 ROOT = HERE.parents[1]
 sys.path.insert(0, str(ROOT / "tests" / "integration"))
+from nurbsd_dds import machine_file_named  # noqa: E402  (sets the discovery tag too)
 
 LOOPBACK = ('<CycloneDDS><Domain id="any"><General><Interfaces><NetworkInterface name="lo"/></Interfaces>'
             '<AllowMulticast>false</AllowMulticast></General><Discovery><ParticipantIndex>auto</ParticipantIndex>'
@@ -92,12 +93,12 @@ def main():
                    check=True, capture_output=True)
     programs = root / "programs"
     programs.mkdir()
-    machine_text = (ROOT / "machines" / "gantry-xyz.toml").read_text()
+
     daemons = []
     try:
         for m in machines:
             machine_file = root / f"{m}.toml"
-            machine_file.write_text(machine_text.replace('name = "gantry-xyz"', f'name = "{m}"', 1))
+            machine_file.write_text(machine_file_named(m))
             log = open(root / f"{m}.log", "wb")
             daemons.append(subprocess.Popen(
                 [args.nurbsd_sim, "--machine", machine_file, "--programs", programs, "--bus", "sim",

@@ -3,7 +3,7 @@ import sys
 import time
 import unittest
 
-from nurbsd_dds import OneDaemonTestCase, test_arguments
+from nurbsd_dds import ALL_STATES, OneDaemonTestCase, test_arguments
 
 ARGS, UNITTEST_ARGV = test_arguments()
 MACHINE = "mill"
@@ -81,6 +81,53 @@ class DaemonCommands(OneDaemonTestCase):
             self.client.send(MACHINE, "load", "a" * 5000)
         self.refuse("load", "square.ngc\nFAKE LOG LINE", "malformed command: argument holds control character 0x0a")
         self.accept("load", "square.ngc")  # still answering
+
+    def test_a_v1_client_is_told_to_upgrade(self):
+        from dataclasses import dataclass
+        import random
+        import cyclonedds.idl.annotations as annotate
+        import cyclonedds.idl.types as types
+        from cyclonedds.core import Policy, Qos
+        from cyclonedds.idl import IdlStruct
+        from cyclonedds.pub import DataWriter
+        from cyclonedds.sub import DataReader
+        from cyclonedds.topic import Topic
+
+        @dataclass
+        @annotate.final
+        class V1Command(IdlStruct, typename="nurbsd::Command"):
+            machine: str
+            annotate.key("machine")
+            id: types.uint64
+            verb: str
+            argument: str
+            client: str
+
+        @dataclass
+        @annotate.final
+        class V1Reply(IdlStruct, typename="nurbsd::Reply"):
+            machine: str
+            annotate.key("machine")
+            id: types.uint64
+            accepted: bool
+            message: str
+
+        p = self.client.participant
+        qos = Qos(self.client.reliable, Policy.History.KeepLast(16))
+        writer = DataWriter(p, Topic(p, "nurbsd_command", V1Command), qos=qos)
+        replies = DataReader(p, Topic(p, "nurbsd_reply", V1Reply),
+                             qos=Qos(self.client.reliable, Policy.Durability.TransientLocal, Policy.History.KeepAll))
+        command_id = random.getrandbits(64)
+        deadline = time.monotonic() + 10
+        got = []
+        while time.monotonic() < deadline and not got:
+            writer.write(V1Command(machine=MACHINE, id=command_id, verb="start", argument="", client="v1"))
+            time.sleep(0.2)
+            got = [r for r in replies.take(N=100) if r.sample_info.valid_data and r.id == command_id]
+        self.assertTrue(got, "no v1 reply")
+        self.assertFalse(got[0].accepted)
+        self.assertIn("speaks DDS contract v2", got[0].message)
+        self.assertEqual(self.client.wait_state(MACHINE, ALL_STATES).state, "idle")
 
     def test_one_reply_per_id(self):
         verbs = [("load", "cell/short.ngc"), ("home", ""), ("override", "3"), ("start", ""), ("pause", ""),

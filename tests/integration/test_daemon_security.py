@@ -16,7 +16,7 @@ import time
 import unittest
 from pathlib import Path
 
-from nurbsd_dds import test_arguments
+from nurbsd_dds import machine_file_named, test_arguments
 
 ARGS, UNITTEST_ARGV = test_arguments()
 HERE = Path(__file__).resolve().parent
@@ -41,7 +41,7 @@ class SecuredCell(unittest.TestCase):
         shutil.copy(ROOT / "machines" / "samples" / "sample-mix.ngc", programs)
         (programs / "square.ngc").write_text("".join(f"G1 X{i} Y{i} F600\n" for i in range(1, 11)))
         lathe_file = cls.root / "lathe.toml"
-        lathe_file.write_text(f'name = "{LATHE}"\nkind = "gantry_xyz"\n')
+        lathe_file.write_text(machine_file_named(LATHE))
         cls.logs = {}
         cls.daemons = {}
         for name, binary, machine_file, env in (
