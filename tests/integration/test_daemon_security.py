@@ -53,16 +53,21 @@ class SecuredCell(unittest.TestCase):
                     [binary, "--machine", str(machine_file), "--programs", str(programs), "--domain",
                      str(ARGS.domain), "--bus", "sim", "--identity", str(cls.cell / f"nurbsd-{name}")],
                     stdout=log, stderr=subprocess.STDOUT, env=dict(os.environ, **env))
+        cls.addClassCleanup(cls.stop_daemons)  # also when a daemon does not come up
         for name in (GANTRY, LATHE):
             seen = cls.probe("olga", name, "status", status_only=True, timeout=30)
             assert seen.get("status") == "idle", f"{name} not up: {seen}\n{cls.logs[name].read_text()}"
 
     @classmethod
-    def tearDownClass(cls):
+    def stop_daemons(cls):
         codes = {}
         for name, daemon in cls.daemons.items():
             daemon.terminate()
-            codes[name] = daemon.wait(30)
+            try:
+                codes[name] = daemon.wait(30)
+            except subprocess.TimeoutExpired:
+                daemon.kill()
+                codes[name] = "killed"
         shutil.rmtree(cls.root, ignore_errors=True)
         assert all(c == 0 for c in codes.values()), codes
 
