@@ -49,4 +49,6 @@ nurbs_plan_test(nurbs_plan_krl_tests unit NurbsPlanKrlTest.cpp)
 nurbs_plan_test(nurbs_plan_corpus_tests corpus NurbsPlanCorpusTest.cpp)
 # Dense CAM output (rounded 0.01 mm chords) fitted into curves, measured from nurbs-plan's CSV (issue #4).
 nurbs_plan_test(nurbs_plan_camfit_tests unit NurbsPlanCamFitTest.cpp)
+# The setpoints at every cycle rate: the four places of issue #13 where they broke a limit the plan kept.
+nurbs_plan_test(nurbs_plan_cycle_limits_tests unit NurbsPlanCycleLimitsTest.cpp)
 add_subdirectory(nurbsd)
