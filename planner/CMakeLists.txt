@@ -19,6 +19,7 @@ add_library(nurbsd_planner
   limits/ChordErrorLimit.cpp
   limits/CurveSpeedLimit.cpp
   limits/JunctionSpeedLimit.cpp
+  limits/KinkSpeedLimit.cpp
   limits/MotionLimits.cpp
   limits/MoveSpeedLimits.cpp
   limits/OrientationSpeedLimit.cpp
@@ -43,6 +44,7 @@ add_library(nurbsd_planner
   orientation/ZAxisOrientation.cpp
   # Joint-space moves (PTP) and the speed the joints allow along a path.
   joints/JointMove.cpp
+  joints/JointJunctionLimit.cpp
   joints/JointSpeedLimit.cpp
   joints/SetpointJoints.cpp
   # From a path source to setpoints: the planning side and the real-time side.

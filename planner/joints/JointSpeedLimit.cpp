@@ -230,6 +230,7 @@ std::vector<SpeedLimitInterval> JointSpeedLimit::limits(const ArcLengthTable& ta
     started_ = true;
   }
   Sample prev = sample(move, intervals.front().u0, q_);
+  entry_ = {prev.dq, prev.ddq};
   // The same pose solved from the last joints gives them back, unless the orientation jumps here.
   const kinematics::JointVector jump = (prev.q - q_).cwiseAbs();
   if (int j = 0; jump.maxCoeff(&j) > kJointTolerance) {
@@ -259,6 +260,7 @@ std::vector<SpeedLimitInterval> JointSpeedLimit::limits(const ArcLengthTable& ta
     out.push_back({in.s1 - move.s_origin, interval_limit(move, peaks.dq, peaks.ddq, where)});
   }
   out.back().s_end = table.length();
+  exit_ = {prev.dq, prev.ddq};
   q_ = prev.q;
   started_ = true;
   return out;

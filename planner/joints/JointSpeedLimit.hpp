@@ -30,6 +30,7 @@
 
 #include "kinematics/Kinematics.hpp"
 #include "planner/arclength/ArcLengthTable.hpp"
+#include "planner/joints/JointJunctionLimit.hpp"
 #include "planner/trajectory/PathError.hpp"
 #include "planner/limits/PathSpeedLimit.hpp"
 #include "planner/orientation/RotationalInterpolation.hpp"
@@ -58,6 +59,10 @@ class JointSpeedLimit {
 
   // The joints at the end of the last move (the seed of the next).
   const kinematics::JointVector& joints() const { return q_; }
+  // q'(s) and q''(s) where the last move given to limits() starts and ends: what its junctions with
+  // its neighbours are limited by (JointJunctionLimit).
+  const JointRates& entry_rates() const { return entry_; }
+  const JointRates& exit_rates() const { return exit_; }
   // The robot stands at q, where something else (a joint move, KRL PTP) took it: the next move starts there.
   void stand_at(const kinematics::JointVector& q) {
     q_ = q;
@@ -103,6 +108,7 @@ class JointSpeedLimit {
   Eigen::Quaterniond fixed_orientation_;
   JointSpeedLimitOptions options_;
   kinematics::JointVector q_;
+  JointRates entry_, exit_;
   bool started_ = false;  // q_ is the start or the end of a move (not the zero seed)
 };
 

@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "planner/limits/AxisJerkLimit.hpp"
+#include "planner/limits/KinkSpeedLimit.hpp"
 
 namespace nurbsd::planner {
 
@@ -32,30 +33,43 @@ double curvature_step_limit(const ArcLengthTable& from, const ArcLengthTable& to
 }  // namespace
 
 double junction_speed_limit(const ArcLengthTable& from, const ArcLengthTable& to, const MotionLimits& limits) {
-  const double inf = std::numeric_limits<double>::infinity();
-  const Eigen::Vector3d t_in = from.curve().derivatives(from.curve().u_end(), 1).d1.normalized();
-  const Eigen::Vector3d t_out = to.curve().derivatives(to.curve().u_begin(), 1).d1.normalized();
+  const ArcLengthDerivatives in = arc_length_derivatives(from.curve().derivatives(from.curve().u_end(), 3));
+  const ArcLengthDerivatives out = arc_length_derivatives(to.curve().derivatives(to.curve().u_begin(), 3));
+  const Eigen::Vector3d& t_in = in.tangent;
+  const Eigen::Vector3d& t_out = out.tangent;
   const Eigen::Vector3d turn = t_out - t_in;
   const double kink = turn.norm();  // 2 sin(theta/2)
   const double bend = curvature_step_limit(from, to, limits);
-  if (kink < 1e-7) return bend < limits.max_accel_mm_s2 * limits.cycle_s ? 0.0 : bend;
   const double cycle = limits.cycle_s;
+  // Slower than one cycle of full path acceleration: not worth passing, and a clean stop.
+  const double stop_below = limits.max_accel_mm_s2 * cycle;
+  if (kink < 1e-7) return bend < stop_below ? 0.0 : bend;
   const double shorter = std::min(from.length(), to.length());
-  double v = std::min(bend, 2.0 * limits.tolerance_mm / (cycle * 0.5 * kink));
+  const KinkPath path{cycle, limits.max_accel_mm_s2, limits.max_jerk_mm_s3};
+  // The chord between the two setpoints around the corner cuts it by at most (v_hi T / 2) sin(theta/2),
+  // v_hi = v + A T the fastest the path moves in the cycle that straddles it.
+  double v = std::min(bend, 2.0 * limits.tolerance_mm / (cycle * 0.5 * kink) - path.accel * cycle);
   // Among segments shorter than one cycle's step at full feed several kinks fall in each cycle and
   // the setpoints average them (CAM output rounded to 1e-4 mm kinks at every point): the one-kink
-  // jerk bound does not describe that motion, the acceleration bounds below still do.
-  if (shorter >= limits.max_feed_mm_s * cycle) v = std::min(v, limits.max_jerk_mm_s3 * cycle * cycle / kink);
+  // jerk bounds do not describe that motion, the acceleration bounds below still do.
+  const bool one_kink = shorter >= limits.max_feed_mm_s * cycle;
+  if (one_kink) v = std::min(v, limits.max_jerk_mm_s3 * cycle * cycle / kink);
   for (std::size_t i = 0; i < 3; ++i) {
-    const double share = std::abs(turn[i]);
-    const double a = limits.axes[i].max_accel;
-    if (share < 1e-15 || !std::isfinite(a)) continue;
-    v = std::min({v, a * cycle / share, std::sqrt(a * shorter / share)});
+    const auto k = static_cast<Eigen::Index>(i);
+    const double share = std::abs(turn[k]);
+    const AxisLimit& axis = limits.axes[i];
+    if (share < 1e-15 || !std::isfinite(axis.max_accel)) continue;
+    // Each axis's velocity steps by v |dT_i| between two setpoints; what the path's own acceleration
+    // and the curvature on either side add to the same differences is budgeted (KinkSpeedLimit).
+    const CoordinateKink step{share, std::max(std::abs(t_in[k]), std::abs(t_out[k])),
+                              std::max(std::abs(in.curvature[k]), std::abs(out.curvature[k]))};
+    v = std::min({v, kink_speed_limit(step, axis.max_accel, one_kink ? axis.max_jerk : std::numeric_limits<double>::infinity(), path),
+                  std::sqrt(axis.max_accel * shorter / share)});
   }
   // Past one kink the path jerk bound above keeps every axis too (|dT_i| <= |dT|, J < J_i). Kinks
   // closer than one cycle's step act as a curve of curvature k = |dT| / l whose k n is about dT / l
   // and, like a circle's, (k n)' = -k^2 t.
-  if (shorter < limits.max_feed_mm_s * cycle) {
+  if (!one_kink) {
     for (std::size_t i = 0; i < 3; ++i) {
       const auto k = static_cast<Eigen::Index>(i);
       const double share = std::abs(turn[k]);
@@ -65,8 +79,7 @@ double junction_speed_limit(const ArcLengthTable& from, const ArcLengthTable& to
       v = std::min(v, axis_jerk_speed_limit(bent, limits.max_accel_mm_s2, limits.max_jerk_mm_s3, limits.axes[i].max_jerk));
     }
   }
-  // Slower than one cycle of full path acceleration: not worth passing, and a clean stop.
-  return v < limits.max_accel_mm_s2 * cycle ? 0.0 : v;
+  return v < stop_below ? 0.0 : v;
 }
 
 }  // namespace nurbsd::planner

@@ -53,6 +53,11 @@ void PathSpeedLimit::append(const PathSegment& seg) {
   ++segments_;
 }
 
+void PathSpeedLimit::limit_last_junction(double v) {
+  if (!(v >= 0.0)) throw std::invalid_argument(fmt::format("junction speed limit must be >= 0, got {}", v));
+  if (!sections_.empty() && sections_.back().segment_end) sections_.back().junction = std::min(sections_.back().junction, v);
+}
+
 void PathSpeedLimit::drop_before(double s) {
   while (!sections_.empty() && sections_.front().s_end <= s) {
     if (sections_.front().segment_end && segments_ > 0) --segments_;

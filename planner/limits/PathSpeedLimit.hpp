@@ -47,6 +47,9 @@ class PathSpeedLimit {
 
   // Adds a segment at the end of the path (check_segment must pass; throws otherwise).
   void append(const PathSegment& segment);
+  // Lowers the junction at the end of the last segment to v (what only the next segment shows, such
+  // as the step of a robot's joint rates into it); nothing when that segment is gone already.
+  void limit_last_junction(double v);
   // Forgets the sections that end at or before s.
   void drop_before(double s);
   // Forgets the path beyond s (s inside or at the end of a section).

@@ -12,6 +12,7 @@ namespace nurbsd::planner {
 namespace {
 
 constexpr double tol = 1e-9;  // relative slack for rounding in speed comparisons
+constexpr double passed_mm = 1e-9;  // a boundary this close ahead of a plan's origin counts as behind it
 
 // Highest speed at one end of a stretch of length d whose other end is at lo, both at zero
 // acceleration; shaved so that the ramp recomputed from the two speeds still fits in d.
@@ -45,6 +46,8 @@ LookaheadPlanner::LookaheadPlanner(const LookaheadLimits& limits, double s_start
   if (!(limits.v_max > 0.0 && limits.a_max > 0.0 && limits.j_max > 0.0 && std::isfinite(limits.v_max) &&
         std::isfinite(limits.a_max) && std::isfinite(limits.j_max)))
     throw std::invalid_argument("lookahead limits v_max, a_max, j_max must be finite and > 0");
+  if (!(limits.cycle_s >= 0.0 && std::isfinite(limits.cycle_s)))
+    throw std::invalid_argument("lookahead cycle must be finite and >= 0");
 }
 
 void LookaheadPlanner::append(const PathSegment& segment) { path_.append(segment); }
@@ -256,16 +259,28 @@ bool LookaheadPlanner::fits_limits(const SCurveProfile& piece, double s0, double
     double v = std::max(piece.speed_at_length(a), piece.speed_at_length(b));
     if (peak_a <= b && peak_b >= a) v = piece.peak_speed();
     if (exceeds(v, PathSpeedLimit::cap(sec, override))) return false;
-    if (sec.s_end < s1 && exceeds(piece.speed_at_length(sec.s_end - s0), sec.junction)) return false;
+    // A piece that ends within rounding of a junction has reached it: the next plan starts past it
+    // (plan_window), so its speed there is the junction's to allow. A released ramp that ended a
+    // nanometre short of a G61 corner at a^2/j went through it unchecked.
+    if (sec.s_end < s1 + passed_mm && exceeds(piece.speed_at_length(std::min(sec.s_end - s0, piece.length())), sec.junction))
+      return false;
   }
   return true;
+}
+
+double LookaheadPlanner::departure_time(double t) const {
+  const double c = limits_.cycle_s;
+  if (!(c > 0.0)) return t;
+  // Within rounding after a cycle is at that cycle: the setpoint there is at rest on the stop.
+  return std::max(t, c * std::ceil(t / c - 1e-9));
 }
 
 LookaheadPlanner::WindowResult LookaheadPlanner::plan_window(const Origin& o, SpeedPlan& out) {
   const double a_max = limits_.a_max, j_max = limits_.j_max;
   WindowResult result;
-  // A boundary within rounding behind the origin was passed already (at a speed it allowed).
-  const std::size_t k0 = path_.section_at(o.s + 1e-9);
+  // A boundary within rounding behind the origin was passed already (at a speed it allowed:
+  // fits_limits checks the pieces that end there).
+  const std::size_t k0 = path_.section_at(o.s + passed_mm);
   if (k0 >= path_.size()) {  // at the end of the known path: only standing still fits
     result.ok = o.v == 0.0;
     return result;
@@ -355,6 +370,7 @@ LookaheadPlanner::WindowResult LookaheadPlanner::plan_window(const Origin& o, Sp
       if (std::abs(piece.length() - length) > 1e-9 * length + 1e-12)
         throw std::logic_error(fmt::format("lookahead: piece length {} for a span of {} (v0={} v1={} top={})",
                                            piece.length(), length, fwd_[q], fwd_[q + 1], v_top));
+      if (fwd_[q] == 0.0) t = departure_time(t);
       out.push_back({t, pos_[ia], piece});
       t += piece.duration();
       if (!exceeds(piece.peak_speed(), lowest)) continue;

@@ -37,6 +37,11 @@ struct LookaheadLimits {
   double a_max = 0.0;  // mm/s^2
   double j_max = 0.0;  // mm/s^3
   std::size_t min_window_segments = 200;
+  // The interpolator's cycle, when it samples the plan at multiples of it (0: not known). A stop is
+  // then a true one: the plan leaves it no earlier than the first cycle at or after it arrives, so
+  // a setpoint lies at rest on the stop. Two setpoints around a stop of no duration would cut a
+  // corner and step each axis's velocity between them, as a pass at speed does.
+  double cycle_s = 0.0;
 };
 
 class LookaheadPlanner {
@@ -47,6 +52,9 @@ class LookaheadPlanner {
   // Adds a segment at the end of the known path (throws std::invalid_argument on a bad one). It
   // takes part from the next plan() on.
   void append(const PathSegment& segment);
+  // Lowers the junction at the end of the last segment appended, before the next is (the plan stops
+  // at the end of what is known, so no plan has passed it yet).
+  void limit_last_junction(double v) { path_.limit_last_junction(v); }
   // True while the known path ahead of the state at `now` is shorter than twice the stopping
   // distance from v_max or holds fewer than min_window_segments segments.
   bool wants_segments(double now) const;
@@ -95,6 +103,8 @@ class LookaheadPlanner {
   bool plan_transition(const Origin& o, SpeedPlan& out);
   // Whether the piece, placed at s0, stays within the limits with the feed scaled by override.
   bool fits_limits(const SCurveProfile& piece, double s0, double override) const;
+  // When a piece that starts at rest at time t may start (see LookaheadLimits::cycle_s).
+  double departure_time(double t) const;
 
   LookaheadLimits limits_;
   PathSpeedLimit path_;

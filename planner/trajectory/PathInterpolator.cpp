@@ -47,6 +47,7 @@ bool PathInterpolator::step(const std::deque<PlannedSegment>& segments, const Sp
     const double local = std::clamp(x.s - seg.s_begin, 0.0, seg.length());
     const double u = local >= seg.length() ? seg.curve->u_end() : seg.predictor->next(local).u;
     out.segment = seg.index;
+    out.feed_mm_s = seg.feed_mm_s;
     out.curve = seg.curve.get();
     out.u = u;
     const double fraction = local / seg.length();

@@ -25,6 +25,7 @@ struct PathSetpoint {
   double fraction = 0.0;  // of the segment's length, s / L (a joint move's joints: joint_move->at(fraction))
   const JointMove* joint_move = nullptr;  // a joint-space move's (PTP), valid until the next step; null: Cartesian
   int line = 0;     // source line of the segment
+  double feed_mm_s = 0.0;  // the segment's programmed feed (PlannedSegment::feed_mm_s)
   std::size_t segment = 0;       // PlannedSegment::index
   const Curve* curve = nullptr;  // the segment's curve, valid until the next step
   double u = 0.0;                // its parameter here

@@ -14,7 +14,8 @@ namespace {
 LookaheadLimits lookahead_limits(const PathPlannerOptions& o) {
   if (const std::string err = check_limits(o.limits); !err.empty()) throw std::invalid_argument(err);
   if (!(o.plan_step_s > 0.0)) throw std::invalid_argument("plan step must be > 0 s");
-  return {o.limits.max_feed_mm_s, o.limits.max_accel_mm_s2, o.limits.max_jerk_mm_s3, o.min_window_segments};
+  return {o.limits.max_feed_mm_s, o.limits.max_accel_mm_s2, o.limits.max_jerk_mm_s3, o.min_window_segments,
+          o.limits.cycle_s};
 }
 
 }  // namespace
@@ -111,7 +112,9 @@ void PathPlanner::append_spliced() {
                                                           piece.max_orientation_speed_rad_s, joints_ ? &*joints_ : nullptr),
                        piece.junction_v_max};
     limits.limits.back().s_end = limits.length;  // the coarse table's length may differ in the last digits
+    if (joints_) limit_joint_junction(seg);
     seg.s_begin = s_next_;
+    seg.feed_mm_s = piece.feed_mm_s;
     seg.index = stats_.segments;
     lookahead_.append(limits);
     s_next_ += limits.length;
@@ -121,6 +124,21 @@ void PathPlanner::append_spliced() {
   }
   spliced_.clear();
   stats_.blends = splice_.blends();
+}
+
+void PathPlanner::limit_joint_junction(const PlannedSegment& seg) {
+  // A joint move starts and ends at rest; a Cartesian move's joint rates join the last one's.
+  if (seg.joint_move) {
+    joint_exit_.reset();
+    return;
+  }
+  if (joint_exit_) {
+    const KinkPath path{options_.limits.cycle_s, options_.limits.max_accel_mm_s2, options_.limits.max_jerk_mm_s3};
+    const double v = joint_junction_speed_limit(*joint_exit_, joints_->entry_rates(), options_.kinematics->joints(), path);
+    // As at a corner: slower than one cycle of full path acceleration is a stop.
+    lookahead_.limit_last_junction(v < path.accel * path.cycle_s ? 0.0 : v);
+  }
+  joint_exit_ = joints_->exit_rates();
 }
 
 void PathPlanner::publish() {

@@ -69,6 +69,8 @@ class PathPlanner {
   void release(std::size_t n_segments, std::size_t m_pieces);
 
   const PathPlannerStats& stats() const { return stats_; }
+  // The feed override in effect (set_override).
+  double override_factor() const { return lookahead_.override_factor(); }
 
   // Operator actions at plan time `now`, where an interpolator running on the planning thread
   // stands (the daemon hands its setpoints on): the lookahead re-plans from `now` (feed hold,
@@ -91,6 +93,9 @@ class PathPlanner {
   // The last move ends at rest (a stop, a dwell, the end).
   void flush_pending();
   void append_spliced();
+  // On a robot: the junction into seg (whose joint limits were just measured) from the step of the
+  // joints' rates there, onto the last segment the lookahead has.
+  void limit_joint_junction(const PlannedSegment& seg);
   void publish();
   bool republish(bool replanned, double now);
   // A hold or an override of 0 stops the motion until the operator lets it go on.
@@ -100,6 +105,8 @@ class PathPlanner {
   PathPlannerOptions options_;
   LookaheadPlanner lookahead_;
   std::optional<JointSpeedLimit> joints_;  // with options.kinematics
+  // The joint rates where the last segment appended ends (none after a joint move).
+  std::optional<JointRates> joint_exit_;
   std::deque<PlannedSegment> segments_;
   SpeedPlan pieces_;
   // Moves into segments, corners into blends; holds the last move until the next shows its junction.
