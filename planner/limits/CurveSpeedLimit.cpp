@@ -7,6 +7,7 @@
 #include "planner/limits/AxisJerkLimit.hpp"
 #include "planner/limits/CentripetalLimit.hpp"
 #include "planner/limits/ChordErrorLimit.hpp"
+#include "planner/limits/JunctionSpeedLimit.hpp"
 
 namespace nurbsd::planner {
 
@@ -52,6 +53,23 @@ AxisShares axis_shares(const Curve& curve, const ArcLengthInterval& in) {
   return shares;
 }
 
+// At a breakpoint inside the curve (a knot of a quadratic NURBS is C1 only) the curvature can step:
+// the intervals on either side get the jerk bound of that step, as a tangent join between two curves
+// does (curvature_step_speed_limit). The two sides are evaluated a hair off the knot.
+void limit_curvature_steps(const ArcLengthTable& table, const MotionLimits& limits, std::vector<SpeedLimitInterval>& out) {
+  const auto& intervals = table.intervals();
+  const Curve& curve = table.curve();
+  const double hair = 1e-9 * (curve.u_end() - curve.u_begin());
+  for (std::size_t k = 0; k + 1 < intervals.size(); ++k) {
+    if (intervals[k].span == intervals[k + 1].span) continue;
+    const double u = intervals[k].u1;
+    const double v = curvature_step_speed_limit(arc_length_derivatives(curve.derivatives(u - hair, 3)),
+                                                arc_length_derivatives(curve.derivatives(u + hair, 3)), limits);
+    out[k].v_max = std::min(out[k].v_max, v);
+    out[k + 1].v_max = std::min(out[k + 1].v_max, v);
+  }
+}
+
 }  // namespace
 
 std::vector<SpeedLimitInterval> curve_speed_limits(const ArcLengthTable& table, const MotionLimits& limits) {
@@ -82,6 +100,7 @@ std::vector<SpeedLimitInterval> curve_speed_limits(const ArcLengthTable& table, 
     out.push_back({in.s1 - table.intervals().front().s0, v});
   }
   out.back().s_end = table.length();
+  limit_curvature_steps(table, limits, out);
   return out;
 }
 

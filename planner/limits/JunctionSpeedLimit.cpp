@@ -15,12 +15,27 @@ namespace {
 // jerk: the axis's acceleration steps by v^2 |d(k n)_i| within the cycle that straddles the join,
 // a third difference of its positions of at most v^2 |d(k n)_i| / T, next to |t_i| J from the
 // path's own jerk at that moment. Lines into arcs and arcs into NURBS have such a step.
-double curvature_step_limit(const ArcLengthTable& from, const ArcLengthTable& to, const MotionLimits& limits) {
+double curvature_step_limit(const ArcLengthDerivatives& in, const ArcLengthDerivatives& out, const MotionLimits& limits) {
+  return curvature_step_speed_limit(in, out, limits);
+}
+
+// Tangent and curvature where a curve starts (at_end false) or ends. A curve whose first or last
+// control points coincide (LinuxCNC's G5.2 examples) has C'(u) = 0 there: its direction is the limit
+// from inside, taken a hair in.
+ArcLengthDerivatives end_derivatives(const Curve& curve, bool at_end) {
+  const double u = at_end ? curve.u_end() : curve.u_begin();
+  CurveDerivatives d = curve.derivatives(u, 3);
+  if (!(d.d1.norm() > 1e-12 * (1.0 + d.point.norm()))) {
+    const double hair = 1e-7 * (curve.u_end() - curve.u_begin());
+    d = curve.derivatives(at_end ? u - hair : u + hair, 3);
+  }
+  return arc_length_derivatives(d);
+}
+
+}  // namespace
+
+double curvature_step_speed_limit(const ArcLengthDerivatives& in, const ArcLengthDerivatives& out, const MotionLimits& limits) {
   double v = std::numeric_limits<double>::infinity();
-  if (std::none_of(limits.axes.begin(), limits.axes.end(), [](const AxisLimit& a) { return std::isfinite(a.max_jerk); }))
-    return v;
-  const ArcLengthDerivatives in = arc_length_derivatives(from.curve().derivatives(from.curve().u_end(), 3));
-  const ArcLengthDerivatives out = arc_length_derivatives(to.curve().derivatives(to.curve().u_begin(), 3));
   for (std::size_t i = 0; i < 3; ++i) {
     const auto k = static_cast<Eigen::Index>(i);
     const double step = std::abs(out.curvature[k] - in.curvature[k]);
@@ -30,20 +45,18 @@ double curvature_step_limit(const ArcLengthTable& from, const ArcLengthTable& to
   return v;
 }
 
-}  // namespace
-
 double junction_speed_limit(const ArcLengthTable& from, const ArcLengthTable& to, const MotionLimits& limits) {
-  const ArcLengthDerivatives in = arc_length_derivatives(from.curve().derivatives(from.curve().u_end(), 3));
-  const ArcLengthDerivatives out = arc_length_derivatives(to.curve().derivatives(to.curve().u_begin(), 3));
+  const ArcLengthDerivatives in = end_derivatives(from.curve(), true);
+  const ArcLengthDerivatives out = end_derivatives(to.curve(), false);
   const Eigen::Vector3d& t_in = in.tangent;
   const Eigen::Vector3d& t_out = out.tangent;
   const Eigen::Vector3d turn = t_out - t_in;
   const double kink = turn.norm();  // 2 sin(theta/2)
-  const double bend = curvature_step_limit(from, to, limits);
+  const double bend = curvature_step_limit(in, out, limits);
   const double cycle = limits.cycle_s;
   // Slower than one cycle of full path acceleration: not worth passing, and a clean stop.
   const double stop_below = limits.max_accel_mm_s2 * cycle;
-  if (kink < 1e-7) return bend < stop_below ? 0.0 : bend;
+  if (kink < 1e-7) return !(bend >= stop_below) ? 0.0 : bend;
   const double shorter = std::min(from.length(), to.length());
   const KinkPath path{cycle, limits.max_accel_mm_s2, limits.max_jerk_mm_s3};
   // The chord between the two setpoints around the corner cuts it by at most (v_hi T / 2) sin(theta/2),
@@ -79,7 +92,8 @@ double junction_speed_limit(const ArcLengthTable& from, const ArcLengthTable& to
       v = std::min(v, axis_jerk_speed_limit(bent, limits.max_accel_mm_s2, limits.max_jerk_mm_s3, limits.axes[i].max_jerk));
     }
   }
-  return v < stop_below ? 0.0 : v;
+  // Not a number (a direction that could not be found) is no licence to pass: a stop.
+  return !(v >= stop_below) ? 0.0 : v;
 }
 
 }  // namespace nurbsd::planner

@@ -16,9 +16,15 @@
 // setpoint at rest on the corner: LookaheadLimits::cycle_s).
 
 #include "planner/arclength/ArcLengthTable.hpp"
+#include "planner/limits/AxisJerkLimit.hpp"
 #include "planner/limits/MotionLimits.hpp"
 
 namespace nurbsd::planner {
+
+// Where the curvature k n steps from in to out along a tangent path (a line into an arc, a knot of a
+// quadratic NURBS): the speed that keeps each axis's jerk by the third differences (+inf for axes
+// without a jerk limit).
+double curvature_step_speed_limit(const ArcLengthDerivatives& in, const ArcLengthDerivatives& out, const MotionLimits& limits);
 
 // Speed limit (mm/s, +inf for a tangent join without a curvature step) where `from` ends and `to` begins.
 double junction_speed_limit(const ArcLengthTable& from, const ArcLengthTable& to, const MotionLimits& limits);

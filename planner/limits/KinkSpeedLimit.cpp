@@ -18,6 +18,7 @@ double quadratic_bound(double a, double b, double c) {
 
 double kink_speed_limit(const CoordinateKink& k, double max_accel, double max_jerk, const KinkPath& path) {
   const double inf = std::numeric_limits<double>::infinity();
+  if (std::isnan(k.step) || std::isnan(k.rate) || std::isnan(k.curvature)) return 0.0;  // unknown: a stop
   if (!(k.step > 0.0)) return inf;
   const double t = path.cycle_s;
   double w = inf;  // v_hi

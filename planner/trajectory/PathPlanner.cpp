@@ -142,10 +142,13 @@ void PathPlanner::limit_joint_junction(const PlannedSegment& seg) {
 }
 
 void PathPlanner::publish() {
-  // Pieces that ended by the last publication went out then; no re-plan reaches behind `now`.
+  // Pieces that end by the last one published went out already; no re-plan reaches behind `now`.
+  // (Not "by the last publication's clock": a piece that straddled that clock was not published, and
+  // a re-plan since may have cut it short of the clock; republish() once lost the 30 ms of motion
+  // between an override's `now` and the planning clock ahead of it, and the setpoints jumped 4 mm.)
   for (const PlannedPiece& p : lookahead_.pieces()) {
     if (p.t_end() > clock_) break;
-    if (p.t_end() <= published_clock_ && published_clock_ >= 0.0) continue;
+    if (p.t_end() <= published_until_ && published_clock_ >= 0.0) continue;
     pieces_.push_back(p);
     published_until_ = p.t_end();
   }
