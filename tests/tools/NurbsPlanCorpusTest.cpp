@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <fstream>
 #include <regex>
+#include <set>
 
 #include "RunNurbsPlan.hpp"
 #include "interp/CurveBuilder.hpp"
@@ -37,6 +38,20 @@ TEST_P(CorpusPlan, PlansOrIsRefusedAtTheRightPlace) {
   if (GetParam() == "G5-Curva_Stella-1_G5.ngc") {  // G2.2 is no G code (the file means G5.2)
     EXPECT_NE(r.status, 0);
     EXPECT_NE(r.out.find(GetParam() + ":12:1: error: G2.2 is not a G code"), std::string::npos) << r.out;
+    return;
+  }
+  // nurbs-plan measures its own setpoints and refuses a plan that breaks a limit (issue #13); these
+  // do, and say so at a line naming the limit. On the four tridents the parameter predictor sends the
+  // setpoints back and forth by up to 0.4 mm per cycle right after the G1 into a G5.2 whose first
+  // control point repeats the start (C'(u) = 0 there); on Chitarra-3 a jerk step inside the curve.
+  // Before, nurbs-plan printed these plans as fine and exited 0. Left for the predictor's fix: when one
+  // of them plans within every limit, this list must shrink.
+  static const std::set<std::string> known_excess = {"G5-Curva_Chitarra-3_G5.ngc", "G5-trident-xy-yz-zx.ngc",
+                                                     "G5-trident-xy.ngc", "G5-trident-yz.ngc", "G5-trident-zx.ngc"};
+  if (known_excess.count(GetParam())) {
+    EXPECT_NE(r.status, 0) << "plans within every limit now: take it off the list\n" << r.out;
+    EXPECT_TRUE(std::regex_search(r.out, std::regex(GetParam() + R"(:[0-9]+:1: error: the setpoints exceed the [A-Za-z0-9_]+ (speed|acceleration|jerk) limit)")))
+        << r.out;
     return;
   }
   ASSERT_EQ(r.status, 0) << r.out;

@@ -15,20 +15,23 @@ double distance_to_chord(const Eigen::Vector3d& p, const Eigen::Vector3d& a, con
 
 }  // namespace
 
-void ChordErrorMeter::add(const planner::PathSetpoint& sp) {
+double ChordErrorMeter::add(const planner::PathSetpoint& sp) {
+  double error = 0.0;
   if (have_previous_ && sp.curve) {
     const bool same = sp.segment == segment_;
     const double u0 = same ? u_ : sp.curve->u_begin();
     constexpr int samples = 8;
     for (int i = same ? 1 : 0; i < samples; ++i) {
       const double u = u0 + (sp.u - u0) * i / samples;
-      max_ = std::max(max_, distance_to_chord(sp.curve->point(u), point_, sp.machine));
+      error = std::max(error, distance_to_chord(sp.curve->point(u), point_, sp.machine));
     }
   }
   have_previous_ = true;
   segment_ = sp.segment;
   u_ = sp.u;
   point_ = sp.machine;
+  max_ = std::max(max_, error);
+  return error;
 }
 
 }  // namespace nurbsd::plan

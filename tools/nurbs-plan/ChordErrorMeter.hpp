@@ -12,7 +12,8 @@ namespace nurbsd::plan {
 
 class ChordErrorMeter {
  public:
-  void add(const planner::PathSetpoint& setpoint);
+  // The next setpoint; returns the chord error of the cycle that ends there.
+  double add(const planner::PathSetpoint& setpoint);
   double max_error() const { return max_; }
 
  private:

@@ -9,14 +9,15 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <map>
 #include <optional>
 
-#include "ChordErrorMeter.hpp"
 #include "MachineFile.hpp"
 #include "MachinePlannerOptions.hpp"
 #include "OperatorSchedule.hpp"
 #include "ProgressBar.hpp"
 #include "SetpointCsv.hpp"
+#include "SetpointLimitMeter.hpp"
 #include "interp/GcodeInterpreter.hpp"
 #include "interp/ProgramCheck.hpp"
 #include "interp/ProgramPathSource.hpp"
@@ -51,6 +52,8 @@ plan::OperatorSchedule operator_schedule(const Arguments& a) {
 struct Summary {
   std::size_t blocks = 0, moves = 0, cycles = 0, lines_fitted = 0, fitted_curves = 0;
   double length = 0.0, duration = 0.0, peak_feed = 0.0, chord_error = 0.0;
+  std::map<std::string, plan::LimitReading> limits;  // worst measured ratio of each limit kind
+  std::string exceeded;  // the worst limit kind the setpoints exceed, if any
 };
 
 std::string json_string(const std::string& s) {
@@ -72,6 +75,16 @@ void apply_overrides(const Arguments& a, machine::MachineFile& m) {
   if (a.fit_tolerance) m.fit.tolerance_mm = *a.fit_tolerance;
   if (const std::string err = planner::check_limits(m.limits); !err.empty())
     throw machine::MachineFileError("nurbs-plan: error: " + err);
+}
+
+// {"joint_a6 acceleration": {"ratio": 0.98, "line": 12, "t": 1.234}, ...}: the worst of each kind.
+std::string limits_json(const std::map<std::string, plan::LimitReading>& limits) {
+  std::string out = "{";
+  for (const auto& [kind, r] : limits) {
+    if (out.size() > 1) out += ", ";
+    out += fmt::format("{}: {{\"ratio\": {:.6f}, \"line\": {}, \"t\": {:.6f}}}", json_string(kind), r.ratio, r.line, r.t);
+  }
+  return out + "}";
 }
 
 // The next setpoint; a path the machine cannot follow is reported at its program line.
@@ -97,7 +110,8 @@ Summary plan(const Arguments& a, const machine::MachineFile& m, plan::OperatorSc
   std::vector<std::string> refused;
   std::optional<plan::SetpointCsv> rows;
   if (csv) rows.emplace(*csv, m.kinematics), rows->write_header();
-  plan::ChordErrorMeter meter;
+  plan::SetpointLimitMeter meter(m.kinematics, m.limits);
+  double override_factor = 1.0;
   plan::ProgressBar progress(fs::file_size(a.program));
   Summary s;
   planner::PathSetpoint sp;
@@ -120,7 +134,13 @@ Summary plan(const Arguments& a, const machine::MachineFile& m, plan::OperatorSc
                                    e.what());
       }
     }
-    meter.add(sp);
+    if (const double f = trajectory.planner().override_factor(); f != override_factor) meter.set_override(override_factor = f);
+    try {
+      meter.add(sp);
+    } catch (const std::runtime_error& e) {
+      throw interp::ProgramError(interp::SourceLocation{std::make_shared<const std::string>(a.program), sp.line, 1},
+                                 e.what());
+    }
     s.peak_feed = std::max(s.peak_feed, sp.path.v);
     if ((s.cycles & 1023) == 0) progress.update(static_cast<std::uintmax_t>(std::max<std::streamoff>(in.tellg(), 0)), sp.t);
     if (sp.last) s.duration = sp.t;
@@ -133,7 +153,12 @@ Summary plan(const Arguments& a, const machine::MachineFile& m, plan::OperatorSc
   s.lines_fitted = fitter.stats().lines_fitted;
   s.fitted_curves = fitter.stats().curves;
   s.length = trajectory.planner().stats().path_length_mm;
-  s.chord_error = meter.max_error();
+  s.chord_error = meter.max_chord_error();
+  s.limits = meter.readings();
+  // Without the joints' limits (to compare) the joints' readings are reported, not enforced: a robot's
+  // Cartesian plan may break them, which is what the comparison shows.
+  const bool joints = !(a.no_joint_limits && m.kinematics.kinematics->cartesian_dof() == 6);
+  if (const auto worst = meter.worst_exceeded(joints); worst != meter.readings().end()) s.exceeded = worst->first;
   if (const auto& st = trajectory.planner().stats(); st.failed_replans > 0)
     std::cerr << fmt::format("nurbs-plan: warning: {} of {} lookahead re-plans failed and kept the previous plan{}{}\n",
                              st.failed_replans, st.failed_replans + st.replans, st.first_failure.empty() ? "" : "; first: ",
@@ -190,14 +215,24 @@ int run(const Arguments& a) {
     std::cout << fmt::format(
         "{{\"program\": {}, \"machine\": {}, \"blocks\": {}, \"moves\": {}, \"path_length_mm\": {:.6f}, "
         "\"duration_s\": {:.6f}, \"cycles\": {}, \"cycle_hz\": {}, \"peak_feed_mm_s\": {:.6f}, "
-        "\"tolerance_mm\": {}, \"max_chord_error_mm\": {:.9f}, \"lines_fitted\": {}, \"fitted_curves\": {}}}\n",
+        "\"tolerance_mm\": {}, \"max_chord_error_mm\": {:.9f}, \"lines_fitted\": {}, \"fitted_curves\": {}, "
+        "\"limits_ok\": {}, \"limits\": {}}}\n",
         json_string(a.program), json_string(machine.name), s.blocks, s.moves, s.length, s.duration, s.cycles,
-        machine.cycle_hz, s.peak_feed, machine.limits.tolerance_mm, s.chord_error, s.lines_fitted, s.fitted_curves);
+        machine.cycle_hz, s.peak_feed, machine.limits.tolerance_mm, s.chord_error, s.lines_fitted, s.fitted_curves,
+        s.exceeded.empty() ? "true" : "false", limits_json(s.limits));
   else
     std::cout << fmt::format("{}: {} blocks, {} moves, {:.3f} mm in {:.3f} s ({} cycles at {} Hz), peak feed {:.3f} mm/s, "
                              "max chord error {:.6f} mm (tolerance {} mm)\n",
                              a.program, s.blocks, s.moves, s.length, s.duration, s.cycles, machine.cycle_hz,
                              s.peak_feed, s.chord_error, machine.limits.tolerance_mm);
+  if (!s.exceeded.empty()) {
+    // The plan's own setpoints break a limit: never a plan to run.
+    const plan::LimitReading& r = s.limits.at(s.exceeded);
+    std::cerr << fmt::format("{}:{}:1: error: the setpoints exceed the {} limit: {:.6g} {} where {:.6g} {} is allowed "
+                             "(ratio {:.6f}) at t = {:.6f} s\n",
+                             a.program, r.line, s.exceeded, r.value, r.unit, r.limit, r.unit, r.ratio, r.t);
+    return 1;
+  }
   if (!a.plot.empty()) {
     // Debian's python3: python3-matplotlib is installed for it (tools/install-deps.sh).
     const std::string cmd = fmt::format("/usr/bin/python3 '{}' '{}' '{}'", NURBSD_PLOT_SCRIPT, csv_path, a.plot);
@@ -231,7 +266,8 @@ int main(int argc, char** argv) {
   app.add_flag("--json", a.json, "print a JSON summary on stdout");
   app.add_flag("--check", a.check, "only validate the program");
   app.add_flag("--no-joint-limits", a.no_joint_limits,
-               "plan a robot's Cartesian path only, as if its joints had no speed or acceleration limits (to compare)");
+               "plan a robot's Cartesian path only, as if its joints had no speed or acceleration limits (to compare: the joints' "
+               "measured ratios are reported, not enforced)");
   app.add_option("--plot", a.plot, "draw the path and the speed over time (PNG)");
   app.add_option("--hold-at", a.hold_at, "feed hold at plan time T s (repeatable)");
   app.add_option("--resume-at", a.resume_at, "resume after a hold at plan time T s (repeatable)");
