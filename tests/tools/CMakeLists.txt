@@ -52,3 +52,11 @@ nurbs_plan_test(nurbs_plan_camfit_tests unit NurbsPlanCamFitTest.cpp)
 # The setpoints at every cycle rate: the four places of issue #13 where they broke a limit the plan kept.
 nurbs_plan_test(nurbs_plan_cycle_limits_tests unit NurbsPlanCycleLimitsTest.cpp)
 add_subdirectory(nurbsd)
+
+# Property: random programs on the three shipped machines at random cycle rates keep every limit on the
+# setpoints (issue #13). A short run here; tools/plan-limits-soak runs the long one.
+add_executable(plan_limits_property_tests PlanLimitsPropertyTest.cpp)
+target_link_libraries(plan_limits_property_tests PRIVATE nurbsd_setpoint_meter nurbsd_machine_file nurbsd_interp
+  nurbsd_planner GTest::gtest_main fmt::fmt)
+target_compile_definitions(plan_limits_property_tests PRIVATE NURBSD_MACHINES_DIR="${PROJECT_SOURCE_DIR}/machines")
+gtest_discover_tests(plan_limits_property_tests PROPERTIES LABELS unit)
