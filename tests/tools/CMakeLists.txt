@@ -51,6 +51,12 @@ nurbs_plan_test(nurbs_plan_corpus_tests corpus NurbsPlanCorpusTest.cpp)
 nurbs_plan_test(nurbs_plan_camfit_tests unit NurbsPlanCamFitTest.cpp)
 # The setpoints at every cycle rate: the four places of issue #13 where they broke a limit the plan kept.
 nurbs_plan_test(nurbs_plan_cycle_limits_tests unit NurbsPlanCycleLimitsTest.cpp)
+# A machine file's kinematics read into the typed models of kinematics/, and its errors.
+add_executable(machine_kinematics_tests MachineKinematicsTest.cpp)
+target_link_libraries(machine_kinematics_tests PRIVATE nurbsd_machine_file GTest::gtest_main)
+target_compile_definitions(machine_kinematics_tests PRIVATE NURBSD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(machine_kinematics_tests PROPERTIES LABELS unit)
+
 add_subdirectory(nurbsd)
 
 # Property: random programs on the three shipped machines at random cycle rates keep every limit on the

@@ -27,15 +27,12 @@
 
 #include <fmt/format.h>
 
-#include "MachineFile.hpp"
-#include "MachinePlannerOptions.hpp"
 #include "SetpointLimitMeter.hpp"
 #include "interp/ProgramError.hpp"
-#include "interp/ProgramPathSource.hpp"
 #include "interp/ProgramSource.hpp"
-#include "planner/blending/LineRunFitter.hpp"
 #include "planner/trajectory/PathError.hpp"
-#include "planner/trajectory/Trajectory.hpp"
+#include "tools/machine-file/MachineFile.hpp"
+#include "tools/machine-file/ProgramTrajectory.hpp"
 
 namespace nurbsd::test {
 namespace {
@@ -291,12 +288,10 @@ std::string ur5_machine_file() {
   return path.string();
 }
 
-const machine::MachineFile& machine_file(const std::string& name) {
-  static std::map<std::string, machine::MachineFile> loaded;
-  auto it = loaded.find(name);
-  if (it == loaded.end())
-    it = loaded.emplace(name, machine::load_machine_file(name == "ur5" ? ur5_machine_file() : std::string(NURBSD_MACHINES_DIR) + "/" + name + ".toml")).first;
-  return it->second;
+// A fresh copy per case (a machine description owns its kinematics), with the case's cycle and fitting.
+machine::MachineFile machine_file(const std::string& name) {
+  static const std::string ur5 = ur5_machine_file();
+  return machine::load_machine_file(name == "ur5" ? ur5 : std::string(NURBSD_MACHINES_DIR) + "/" + name + ".toml");
 }
 
 enum class Outcome { kept, refused, invalid, failed };
@@ -310,11 +305,10 @@ struct Result {
 
 Result run(const Case& c) {
   Result res;
-  const machine::MachineFile& m = machine_file(c.machine);
-  planner::MotionLimits limits = m.limits;
-  limits.cycle_s = 1.0 / c.cycle_hz;
-  planner::LineRunFitterOptions fit = m.fit;
-  if (c.fit_tolerance_mm >= 0.0) fit.tolerance_mm = c.fit_tolerance_mm;
+  machine::MachineFile m = machine_file(c.machine);
+  m.cycle_hz = c.cycle_hz;
+  m.limits.cycle_s = 1.0 / c.cycle_hz;
+  if (c.fit_tolerance_mm >= 0.0) m.fit.tolerance_mm = c.fit_tolerance_mm;
   const std::string name = c.krl ? "prop.src" : "prop.ngc";
   const std::string text = c.program();
   {
@@ -324,14 +318,10 @@ Result run(const Case& c) {
   }
   try {
     std::istringstream in(text);
-    const Eigen::Vector3d start = interp::start_position(m.interpreter);
-    interp::ProgramSource source(in, name, {&m.interpreter, &m.kinematics, limits, {}}, start);
-    machine::set_tool_orientation(source, m);
-    planner::LineRunFitter fitter(source, fit);
-    planner::PathPlannerOptions options = machine::planner_options(m);
-    options.limits = limits;
-    planner::Trajectory trajectory(fitter, options, start);
-    plan::SetpointLimitMeter meter(m.kinematics, limits);
+    // As nurbs-plan plans it: the one pipeline.
+    machine::ProgramTrajectory motion(in, name, m, machine::ProgramTrajectory::machine_start(m));
+    planner::Trajectory& trajectory = motion.trajectory();
+    plan::SetpointLimitMeter meter(m.kinematics, m.limits);
     planner::PathSetpoint sp;
     std::size_t next_action = 0;
     // Far more than any of these programs needs at 33 Hz (a few seconds): a plan that never ends fails.

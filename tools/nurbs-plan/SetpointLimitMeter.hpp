@@ -16,7 +16,7 @@
 #include <string>
 
 #include "ChordErrorMeter.hpp"
-#include "kinematics/KinematicsFactory.hpp"
+#include "kinematics/MachineKinematics.hpp"
 #include "planner/limits/MotionLimits.hpp"
 #include "planner/trajectory/PathInterpolator.hpp"
 
