@@ -12,6 +12,8 @@ debian_packages=(
   libeigen3-dev libfmt-dev libspdlog-dev libtomlplusplus-dev libcli11-dev
   liburdfdom-dev liburdfdom-headers-dev
   cyclonedds-dev cyclonedds-tools
+  openssl  # tools/nurbsd-cell: the DDS Security PKI of a cell
+  libssl-dev  # the subject of a peer's certificate (hal/dds/security)
   libgtest-dev libgmock-dev libbenchmark-dev
   liborocos-kdl-dev libkdl-parser-dev
   libocct-foundation-dev libocct-modeling-data-dev libocct-modeling-algorithms-dev
@@ -22,6 +24,7 @@ debian_packages=(
   python3 python3-venv python3-dev python3-matplotlib
   libboost-dev nlohmann-json3-dev  # nurbsd-web: Boost.Beast HTTP server, JSON for the page's API
   chromium chromium-driver  # nurbsd-web's browser tests (Selenium drives Debian's Chromium)
+  linuxcnc-uspace  # rs274, LinuxCNC's standalone interpreter: the G-code test peer (tests/interp)
 )
 
 missing=()

@@ -2,8 +2,9 @@
 shipped `nurbsd-sim --bus sim`. What the page shows is checked against what an independent DDS
 client (the Python Cyclone binding, nurbsd_dds.Client) sees the daemon do.
 
-Runs nurbsd-web with --insecure: DDS Security (issue #16) has no identity flags yet, and this test
-is about the pendant, on a loopback-only domain of its own.
+Runs nurbsd-web and the daemon --insecure (NURBSD_INSECURE=1 from CMake): this test is about the
+page and its relay, not DDS Security (daemon_security tests that), on a loopback-only domain of
+its own.
 """
 import argparse
 import http.client

@@ -52,7 +52,7 @@ DdsBridge::~DdsBridge() {
 }
 
 void DdsBridge::follow_status() {
-  hal::DdsStatusReader reader(domain_);
+  hal::DdsStatusReader reader(domain_, domain_.security().machines());
   while (!stop_.load()) {
     std::vector<hal::ReceivedStatus> taken;
     try {
@@ -69,6 +69,7 @@ void DdsBridge::follow_status() {
         Machine& m = machines_[r.status.machine];
         if (!m.present) spdlog::info("machine '{}' is on the domain ({})", r.status.machine, r.status.state);
         m.status = r.status;
+        m.daemon = r.daemon;
         m.heard = now;
         m.present = true;
       }
@@ -98,6 +99,12 @@ std::optional<hal::StatusSample> DdsBridge::status(const std::string& machine) {
   return it->second.status;
 }
 
+std::string DdsBridge::daemon_of(const std::string& machine) {
+  std::lock_guard lock(machines_mutex_);
+  const auto it = machines_.find(machine);
+  return it == machines_.end() || !it->second.present ? std::string() : it->second.daemon;
+}
+
 RelayResult DdsBridge::relay(const std::string& machine, const std::string& verb, const std::string& argument,
                              std::chrono::milliseconds timeout) {
   std::shared_ptr<Relay> relay;
@@ -108,6 +115,13 @@ RelayResult DdsBridge::relay(const std::string& machine, const std::string& verb
     relay = slot;
   }
   std::lock_guard lock(relay->mutex);
+  const std::string daemon = daemon_of(machine);
+  if (relay->client && !daemon.empty() && !relay->client->daemon_identity().empty() &&
+      relay->client->daemon_identity() != daemon) {
+    spdlog::info("machine '{}': now {} writes its status (was {}): commands go there", machine, daemon,
+                 relay->client->daemon_identity());
+    relay->client.reset();
+  }
   if (!relay->client) relay->client = std::make_unique<hal::DdsMachineClient>(domain_, machine, client_name_);
   // After a daemon restart this follows the new daemon's status until our writer matches it.
   if (!relay->client->wait_for_daemon(timeout)) return {false, false, "no nurbsd for machine '" + machine + "'"};

@@ -3,6 +3,8 @@
 // into the StatusHub (a machine silent for `silence` is published as "no daemon", so the page
 // shows a daemon restart and follows the new one), and relays the page's commands to a machine
 // through one DdsMachineClient per machine, each command answered by the daemon's own reply.
+// A client follows one daemon; when another one now writes the machine's status (a restarted
+// daemon, a new GUID on an insecure domain), the relay starts a client for that one.
 #include <array>
 #include <atomic>
 #include <chrono>
@@ -42,6 +44,7 @@ class DdsBridge {
  private:
   struct Machine {
     hal::StatusSample status;
+    std::string daemon;  // who wrote it (see hal::ReceivedStatus::daemon)
     std::chrono::steady_clock::time_point heard;
     bool present = false;
   };
@@ -51,6 +54,7 @@ class DdsBridge {
   };
 
   void follow_status();
+  std::string daemon_of(const std::string& machine);
 
   const hal::DdsDomain& domain_;
   StatusHub& hub_;

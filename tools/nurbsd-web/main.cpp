@@ -1,6 +1,6 @@
 // nurbsd-web: a web pendant for nurbsd. A DDS client like nurbsctl that serves one page, pushes
 // every machine's status to it as server-sent events and relays its commands to the daemon.
-//   nurbsd-web --machine-file machines/gantry-xyz.toml --programs DIR --insecure [--port 8080]
+//   nurbsd-web --machine-file machines/gantry-xyz.toml --programs DIR --identity DIR [--port 8080]
 #include <unistd.h>
 
 #include <csignal>
@@ -13,6 +13,7 @@
 #include <spdlog/spdlog.h>
 
 #include "hal/dds/DdsDomain.hpp"
+#include "hal/dds/DdsSecurity.hpp"
 #include "tools/nurbsd-web/DdsBridge.hpp"
 #include "tools/nurbsd-web/HttpServer.hpp"
 #include "tools/nurbsd-web/PendantApi.hpp"
@@ -51,6 +52,7 @@ int main(int argc, char** argv) {
   std::string machine_file;
   std::string assets = NURBSD_WEB_ASSETS;
   int domain = -1;
+  std::string identity;
   bool insecure = false;
   app.add_option("--bind", bind, "address to listen on; other than loopback needs --token-file")
       ->capture_default_str();
@@ -60,24 +62,25 @@ int main(int argc, char** argv) {
   app.add_option("--machine-file", machine_file, "machine file, for the toolpath preview")->required();
   app.add_option("--assets", assets, "folder of the page")->capture_default_str();
   app.add_option("--domain", domain, "DDS domain id (default: from CYCLONEDDS_URI, else 0)")->check(CLI::Range(0, 232));
-  app.add_flag("--insecure", insecure,
-               "speak DDS without DDS Security (needed until the identity flags of issue #16 exist)");
+  app.add_option("--identity", identity, "DDS Security identity folder (tools/nurbsd-cell)")->envname("NURBSD_IDENTITY");
+  app.add_flag("--insecure", insecure, "no DDS Security (only a daemon run --insecure answers; tests only)")
+      ->envname("NURBSD_INSECURE");
   CLI11_PARSE(app, argc, argv);
   spdlog::set_pattern("nurbsd-web: %l: %v");
 
   try {
-    if (!insecure) {
-      fmt::print(stderr, "nurbsd-web: DDS Security identity flags are not there yet: run with --insecure "
-                         "to command the daemon over plain DDS\n");
-      return 1;
-    }
+    const nurbsd::hal::DdsSecurity security = nurbsd::hal::DdsSecurity::from_command_line("nurbsd-web", identity, insecure);
     std::string token;
     if (!token_file.empty()) token = read_token(token_file);
     if (!is_loopback(bind) && token.empty()) {
       fmt::print(stderr, "nurbsd-web: listening on {} (not loopback) needs a login: --token-file FILE\n", bind);
       return 1;
     }
-    spdlog::warn("DDS without security (--insecure): anyone on the DDS domain can see and command machines");
+    if (security.secure()) {
+      spdlog::info("DDS Security: {}", security.describe());
+    } else {
+      spdlog::warn("DDS Security OFF (--insecure): any process on the domain may see and command machines");
+    }
 
     // Every thread (DDS's too) inherits this mask, so SIGINT/SIGTERM reach only the waiter below.
     sigset_t signals;
@@ -87,7 +90,7 @@ int main(int argc, char** argv) {
     pthread_sigmask(SIG_BLOCK, &signals, nullptr);
 
     nurbsd::web::StatusHub hub;
-    nurbsd::hal::DdsDomain dds(domain < 0 ? DDS_DOMAIN_DEFAULT : static_cast<dds_domainid_t>(domain));
+    nurbsd::hal::DdsDomain dds(domain < 0 ? DDS_DOMAIN_DEFAULT : static_cast<dds_domainid_t>(domain), security);
     nurbsd::web::DdsBridge bridge(dds, hub, client_name());
     nurbsd::web::PendantOptions options;
     options.assets = assets;
