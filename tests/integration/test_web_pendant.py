@@ -225,9 +225,17 @@ class WebPendantTest(unittest.TestCase):
         first = [self.text(driver, f"pos-p{a}") for a in "xyz"]
         wait.until(lambda d: [self.text(d, f"pos-p{a}") for a in "xyz"] != first)
         # The daemon's program coordinates, and machine ones from the dry run's work offset (G54 here).
-        shown = [float(self.text(driver, f"pos-p{a}")) for a in "xyz"]
-        machine = [float(self.text(driver, f"pos-m{a}")) for a in "xyz"]
-        self.assertLess(max(abs(a - b) for a, b in zip(shown, self.dds_status().position)), 10.0)  # what moved between the two reads, at 10 %
+        # The page's reading lies between the daemon's just before and just after it (each Selenium
+        # round trip takes a while on a loaded machine, so one script reads all six at once).
+        before = list(self.dds_status().position)
+        shown, machine = driver.execute_script(
+            "const read = (kind) => ['x', 'y', 'z'].map(a => parseFloat(document.getElementById(`pos-${kind}${a}`).textContent));"
+            "return [read('p'), read('m')];")
+        after = list(self.dds_status().position)
+        for axis, (s, b, a) in enumerate(zip(shown, before, after)):
+            # 2 mm: the display's rounding and the page's few ms behind the observer, at up to 250 mm/s.
+            self.assertTrue(min(b, a) - 2.0 <= s <= max(b, a) + 2.0,
+                            f"axis {'xyz'[axis]}: page {shown}, daemon before {before}, after {after}")
         self.assertNotEqual(machine, shown)
         # The highlight is on the daemon's line, and moves.
         line = wait.until(lambda d: self.current_line(d))
