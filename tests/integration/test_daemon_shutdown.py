@@ -1,4 +1,5 @@
 """SIGTERM stops nurbsd in order; bad command lines and a machine file nurbsd cannot run stop it at once."""
+import re
 import subprocess
 import sys
 import tempfile
@@ -52,7 +53,9 @@ class Shutdown(unittest.TestCase):
         self.assertEqual(daemon.stop(), 0)
         lines = log.splitlines()
         self.assertTrue(lines[0].startswith("<4>DDS Security OFF (--insecure)"), lines[0])  # NURBSD_INSECURE, logged
-        self.assertTrue(lines[1].startswith("<6>machine 'mill' ("), lines[1])
+        # Then the start-up lines (the run marker's state directory, the machine), each with its priority.
+        self.assertTrue(any(line.startswith("<6>machine 'mill' (") for line in lines[1:]), log)
+        self.assertTrue(all(re.match(r"<[0-7]>", line) for line in lines), log)
         self.assertTrue(any(line.startswith("<4>command ") and "start refused" in line for line in lines), log)
 
     def run_daemon(self, binary, *args):
