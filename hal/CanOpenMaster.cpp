@@ -47,7 +47,7 @@ void CanOpenMaster::dispatch(const CanFrame& f, const CycleContext& context) {
     raise({DriveFault::Kind::emergency, e->node, e->code, e->error_register, 0, context.cycle});
 }
 
-void CanOpenMaster::apply_requests() {
+void CanOpenMaster::apply_requests(const CycleContext& context) {
   const int r = requests_.exchange(0, std::memory_order_acq_rel);
   if (r & fault_reset_bit) {
     drives_.reset_faults();
@@ -58,6 +58,8 @@ void CanOpenMaster::apply_requests() {
   if (r & disable_bit) drives_.disable();
   if (r & quick_stop_bit) drives_.quick_stop();
   if (r & enable_bit) drives_.enable();
+  // Last, so that a reset asked for in the same cycle cannot clear it.
+  if (r & emergency_stop_bit) raise({DriveFault::Kind::emergency_stop, 0, 0, 0, 0, context.cycle});
 }
 
 void CanOpenMaster::read(const CycleContext& context) noexcept {
@@ -65,7 +67,7 @@ void CanOpenMaster::read(const CycleContext& context) noexcept {
     heartbeat_.arm(context.wake_time_ns);
     armed_ = true;
   }
-  apply_requests();
+  apply_requests(context);
   CanFrame frame;
   for (std::size_t n = 0; n < max_frames_per_cycle_ && bus_.receive(frame); ++n) dispatch(frame, context);
 

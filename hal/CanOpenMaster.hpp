@@ -36,6 +36,9 @@ class CanOpenMaster final : public CycleHardware {
   void request_quick_stop() { requests_.fetch_or(quick_stop_bit); }
   void request_disable() { requests_.fetch_or(disable_bit); }
   void request_fault_reset() { requests_.fetch_or(fault_reset_bit); }
+  // E-stop: latched as a fault (DriveFault::Kind::emergency_stop) at the start of the next cycle,
+  // whose RPDOs already carry every drive's quick stop. Lock-free: any thread, a signal handler.
+  void request_emergency_stop() noexcept { requests_.fetch_or(emergency_stop_bit); }
 
   // From any thread: true once a fault stopped the machine; fault() is then stable until a reset.
   bool has_fault() const { return has_fault_.load(std::memory_order_acquire); }
@@ -50,9 +53,9 @@ class CanOpenMaster final : public CycleHardware {
   std::uint64_t frames_received() const { return frames_received_; }
 
  private:
-  static constexpr int enable_bit = 1, quick_stop_bit = 2, disable_bit = 4, fault_reset_bit = 8;
+  static constexpr int enable_bit = 1, quick_stop_bit = 2, disable_bit = 4, fault_reset_bit = 8, emergency_stop_bit = 16;
   void dispatch(const CanFrame& frame, const CycleContext& context);
-  void apply_requests();
+  void apply_requests(const CycleContext& context);
   void raise(const DriveFault& fault);
   // Hands the latched fault to other threads once.
   void publish_fault();

@@ -20,6 +20,7 @@ const char* to_string(DriveFault::Kind kind) {
     case DriveFault::Kind::bus_off: return "CAN bus off";
     case DriveFault::Kind::target_out_of_range: return "target out of range";
     case DriveFault::Kind::send_failed: return "CAN send failed";
+    case DriveFault::Kind::emergency_stop: return "e-stop";
   }
   return "unknown";
 }

@@ -17,6 +17,7 @@ struct DriveFault {
     bus_off,
     target_out_of_range,  // value: the drive index; the joint target does not fit INTEGER32 counts
     send_failed,          // the bus refused SYNC or RPDO frames; value: frames refused
+    emergency_stop,       // the operator's e-stop
   };
   Kind kind = Kind::none;
   std::uint8_t node = 0;

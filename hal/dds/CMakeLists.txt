@@ -6,6 +6,7 @@ add_library(nurbsd_dds
   DdsReader.cpp
   SampleCheck.cpp
   DdsCommandChannel.cpp
+  DdsEmergencyStopListener.cpp
   DdsStatusPublisher.cpp
   DdsStatusReader.cpp
   DdsMachineClient.cpp

@@ -1,6 +1,8 @@
 #include "hal/dds/DdsCommandChannel.hpp"
 
+#include <algorithm>
 #include <cstring>
+#include <vector>
 #include <exception>
 
 #include <spdlog/spdlog.h>
@@ -18,12 +20,17 @@ DdsCommandChannel::DdsCommandChannel(const DdsDomain& domain, std::string machin
 void DdsCommandChannel::wait(std::chrono::nanoseconds timeout) { reader_.wait(timeout); }
 
 std::size_t DdsCommandChannel::serve(const Handler& handle) {
-  std::size_t answered = 0;
+  std::vector<CommandSample> waiting;
   reader_.take_each<nurbsd_Command>([&](const nurbsd_Command& raw, const dds_sample_info_t&) {
     if (raw.machine == nullptr || machine_ != raw.machine) return;  // another daemon's command
-    const CommandSample command{
-        bounded_copy(raw.machine, SampleLimits::machine_chars), raw.id, bounded_copy(raw.verb, SampleLimits::verb_chars),
-        bounded_copy(raw.argument, SampleLimits::argument_chars), bounded_copy(raw.client, SampleLimits::client_chars)};
+    waiting.push_back({bounded_copy(raw.machine, SampleLimits::machine_chars), raw.id,
+                       bounded_copy(raw.verb, SampleLimits::verb_chars),
+                       bounded_copy(raw.argument, SampleLimits::argument_chars),
+                       bounded_copy(raw.client, SampleLimits::client_chars)});
+  });
+  // An e-stop overtakes every command that waits with it; the others keep their order.
+  std::stable_partition(waiting.begin(), waiting.end(), [](const CommandSample& c) { return c.verb == "estop"; });
+  for (const CommandSample& command : waiting) {
     Verdict verdict;
     if (const std::string problem = command_problem(command); !problem.empty()) {
       spdlog::warn("command {}: malformed sample refused: {}", command.id, problem);
@@ -37,9 +44,8 @@ std::size_t DdsCommandChannel::serve(const Handler& handle) {
       }
     }
     reply(command.id, verdict);
-    ++answered;
-  });
-  return answered;
+  }
+  return waiting.size();
 }
 
 void DdsCommandChannel::reply(std::uint64_t id, const Verdict& verdict) {

@@ -69,7 +69,7 @@ class DaemonCommands(OneDaemonTestCase):
     def test_unknown_verb(self):
         for verb in ("home", "LOAD", "start now", ""):
             self.refuse(verb, "", "unknown verb")
-        self.refuse("start", "fast", "start takes no argument")
+        self.refuse("start", "fast", "start: expected a line number")
 
     def test_malformed_program(self):
         self.refuse("load", "empty.ngc", "empty.ngc: empty program")

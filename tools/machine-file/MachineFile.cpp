@@ -5,6 +5,8 @@
 #include <charconv>
 #include <limits>
 
+#include <fmt/format.h>
+
 #include "kinematics/GantryXyz.hpp"
 #include "kinematics/MachineTableReader.hpp"
 
@@ -102,6 +104,37 @@ void read_orientation_mode(const std::filesystem::path& file, const toml::table&
   else r.fail("orientation_mode", "expected " + expected + ", got \"" + mode + "\"");
 }
 
+// [[joints]] soft_min / soft_max, inside each joint's hard travel; the travel where not given.
+SoftLimits read_soft_limits(const std::filesystem::path& file, const toml::table& root,
+                            const kinematics::MachineKinematics& kinematics) {
+  std::vector<SoftLimit> joints;
+  const auto limits = kinematics.kinematics->joints();
+  const toml::array* tables = root["joints"].as_array();
+  for (std::size_t j = 0; j < limits.size(); ++j) {
+    const kinematics::JointLimit& hard = limits[j];
+    SoftLimit limit{hard.min, hard.max, false};
+    const toml::table* t = tables && j < tables->size() ? (*tables)[j].as_table() : nullptr;
+    if (t) {
+      const kinematics::MachineTableReader r(file, *t, "[[joints]][" + std::to_string(j) + "]");
+      const char* unit = kinematics::user_unit(hard);
+      auto bound = [&](const char* key, double& value) {
+        if (!r.has(key)) return;
+        const double v = kinematics::from_user_units(hard, r.number(key, fmt::format("a number ({})", unit)));
+        if (v < hard.min - 1e-12 || v > hard.max + 1e-12)
+          r.fail(key, fmt::format("expected a soft limit inside the travel {:.6g}..{:.6g} {}",
+                                  kinematics::to_user_units(hard, hard.min), kinematics::to_user_units(hard, hard.max), unit));
+        value = v;
+        limit.from_file = true;
+      };
+      bound("soft_min", limit.min);
+      bound("soft_max", limit.max);
+      if (!(limit.min < limit.max)) r.fail(r.has("soft_max") ? "soft_max" : "soft_min", "expected soft_min below soft_max");
+    }
+    joints.push_back(limit);
+  }
+  return SoftLimits(std::move(joints));
+}
+
 }  // namespace
 
 MachineFile load_machine_file(const std::filesystem::path& file) {
@@ -122,6 +155,7 @@ MachineFile load_machine_file(const std::filesystem::path& file) {
   read_tools(file, root, m);
   read_axis_limits(m);
   read_orientation_mode(file, root, m);
+  m.soft_limits = read_soft_limits(file, root, m.kinematics);
   if (const std::string err = planner::check_limits(m.limits); !err.empty())
     throw MachineFileError(file.string() + ": [path]: " + err);
   return m;

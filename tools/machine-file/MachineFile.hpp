@@ -12,6 +12,7 @@
 #include "planner/blending/LineRunFitter.hpp"
 #include "planner/limits/MotionLimits.hpp"
 #include "planner/orientation/OrientationMode.hpp"
+#include "tools/machine-file/SoftLimits.hpp"
 
 namespace nurbsd::machine {
 
@@ -28,6 +29,8 @@ struct MachineFile {
   kinematics::MachineKinematics kinematics;
   // A robot's tool orientation along G-code moves ([kinematics] orientation_mode).
   planner::OrientationMode orientation_mode = planner::OrientationMode::fixed_orient;
+  // [[joints]] soft_min / soft_max, one per joint (the hard travel where not given).
+  SoftLimits soft_limits;
 };
 
 // Throws MachineFileError.

@@ -12,6 +12,7 @@
 #include <vector>
 #include <optional>
 #include <string>
+#include <thread>
 
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
@@ -105,9 +106,10 @@ void print_summary(const StatusSample& end, const std::string& file, Clock::dura
              end.error.empty() ? "" : ", error: " + end.error);
 }
 
-Exit run(DdsMachineClient& client, const std::string& file, std::chrono::milliseconds timeout) {
+Exit run(DdsMachineClient& client, const std::string& file, const std::string& start_argument,
+         std::chrono::milliseconds timeout) {
   if (const Exit e = command(client, "load", file, timeout, true); e != ok) return e;
-  if (const Exit e = command(client, "start", "", timeout, true); e != ok) return e;
+  if (const Exit e = command(client, "start", start_argument, timeout, start_argument.empty()); e != ok) return e;
   const bool tty = ::isatty(STDOUT_FILENO) != 0;
   const auto started = Clock::now();
   nurbsd::ctl::JobWatch job;
@@ -148,6 +150,51 @@ Exit run(DdsMachineClient& client, const std::string& file, std::chrono::millise
   }
 }
 
+
+// Waits until the machine leaves `state` (a jog or an MDI ends); prints where it stands.
+Exit follow_until_not(DdsMachineClient& client, const std::string& state, std::chrono::milliseconds timeout) {
+  const auto began = Clock::now();
+  auto last_heard = began;
+  bool seen = false;
+  for (;;) {
+    if (interrupted.exchange(false)) command(client, "abort", "", timeout, true);
+    const auto status = client.next_status(100ms);
+    if (!status) {
+      if (Clock::now() - last_heard > timeout) {
+        fmt::print(stderr, "nurbsctl: nurbsd went silent for {} ms\n", timeout.count());
+        return no_daemon;
+      }
+      continue;
+    }
+    last_heard = Clock::now();
+    if (status->state == state) {
+      seen = true;
+      continue;
+    }
+    // The reply comes before the status that shows the new state: give that a moment.
+    if (!seen && status->state != "fault" && Clock::now() - began < 500ms) continue;
+    fmt::print("{}", nurbsd::ctl::status_report(*status));
+    return status->state == "fault" ? job_fault : ok;
+  }
+}
+
+// A continuous jog: the command repeated as its dead-man keep-alive until `hold_s` passed or Ctrl-C;
+// then the daemon stops it on its ramp by itself.
+Exit jog(DdsMachineClient& client, const std::string& argument, double hold_s, bool incremental,
+         std::chrono::milliseconds timeout) {
+  if (const Exit e = command(client, "jog", argument, timeout); e != ok) return e;
+  if (!incremental) {
+    const auto until = Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(hold_s));
+    while (!interrupted.load() && Clock::now() < until) {
+      std::this_thread::sleep_for(40ms);  // well inside the daemon's 120 ms keep-alive
+      const auto reply = client.request("jog", argument, timeout);
+      if (!reply) return no_daemon;
+      if (!reply->accepted) break;  // at the soft limit, or stopped: the daemon said why in its status
+    }
+    interrupted.store(false);
+  }
+  return follow_until_not(client, "jogging", timeout);
+}
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -167,14 +214,40 @@ int main(int argc, char** argv) {
   app.add_subcommand("load", "validate and load a program (path relative to the daemon's program directory)")
       ->add_option("FILE", file)
       ->required();
-  app.add_subcommand("start", "start the loaded program");
+  int start_line = 0;
+  bool start_check = false;
+  auto* start_cmd = app.add_subcommand("start", "start the loaded program (--line N: from line N, after a safe approach)");
+  start_cmd->add_option("--line", start_line, "run from this line: modal state from the lines before, then a safe "
+                                              "approach (gantry: up in Z, across, down; robot: PTP)")
+      ->check(CLI::PositiveNumber);
+  start_cmd->add_flag("--check", start_check, "with --line: only validate and show the approach; nothing moves");
   app.add_subcommand("pause", "decelerate along the path and hold");
   app.add_subcommand("resume", "continue a paused job");
   app.add_subcommand("abort", "stop the job along the path; it ends");
   app.add_subcommand("override", "feed override factor, 0 to 2")->add_option("X", factor)->required();
   app.add_subcommand("reset", "leave fault (or a finished job) for idle");
+  app.add_subcommand("estop", "e-stop: every drive to quick stop at once, no planning; fault until reset");
+  std::string jog_axis;
+  double jog_speed = 0.0, jog_for_s = 1e9;
+  std::optional<double> jog_distance;
+  std::string jog_frame;
+  auto* jog_cmd = app.add_subcommand("jog", "move one axis or joint by hand: continuous while nurbsctl runs "
+                                             "(its keep-alive; Ctrl-C or --for ends it), or by --distance");
+  jog_cmd->add_option("AXIS", jog_axis, "X, Y, Z; on a robot also A1..A6 (joints)")->required();
+  jog_cmd->add_option("SPEED", jog_speed, "mm/s or deg/s; its sign is the direction of a continuous jog")->required();
+  jog_cmd->add_option("--distance", jog_distance, "incremental jog by this much (mm or deg, signed)");
+  jog_cmd->add_option("--frame", jog_frame, "robot X/Y/Z: base (default) or tool")->check(CLI::IsMember({"base", "tool"}));
+  jog_cmd->add_option("--for", jog_for_s, "continuous jog: stop sending the keep-alive after this many seconds")
+      ->check(CLI::PositiveNumber);
+  std::vector<std::string> mdi_lines;
+  app.add_subcommand("mdi", "run program lines (G-code, or KRL on a robot) from where the machine stands; "
+                            "modal state carries over")
+      ->add_option("LINE", mdi_lines, "one or more lines; each argument is a line")
+      ->required();
   app.add_subcommand("status", "show the machine's status")->add_flag("--watch", watch_flag, "follow it until Ctrl-C");
-  app.add_subcommand("run", "load, start and follow a program until it ends")->add_option("FILE", file)->required();
+  auto* run_cmd = app.add_subcommand("run", "load, start and follow a program until it ends");
+  run_cmd->add_option("FILE", file)->required();
+  run_cmd->add_option("--line", start_line, "start at this line (as start --line)")->check(CLI::PositiveNumber);
   CLI11_PARSE(app, argc, argv);
 
   spdlog::set_pattern("nurbsctl: %l: %v");
@@ -202,7 +275,21 @@ int main(int argc, char** argv) {
       fmt::print("{}", nurbsd::ctl::status_report(*client.last_status()));
       return ok;
     }
-    if (verb == "run") return run(client, file, timeout);
+    const std::string start_argument =
+        start_line > 0 ? std::to_string(start_line) + (start_check ? " check" : "") : std::string{};
+    if (verb == "run") return run(client, file, start_argument, timeout);
+    if (verb == "start") return command(client, verb, start_argument, timeout);
+    if (verb == "jog") {
+      std::string argument = (jog_frame.empty() ? "" : jog_frame + " ") + jog_axis + " " + fmt::format("{}", jog_speed);
+      if (jog_distance) argument += fmt::format(" {}", *jog_distance);
+      return jog(client, argument, jog_for_s, jog_distance.has_value(), timeout);
+    }
+    if (verb == "mdi") {
+      std::string lines;
+      for (const auto& l : mdi_lines) lines += (lines.empty() ? "" : " | ") + l;
+      if (const Exit e = command(client, "mdi", lines, timeout); e != ok) return e;
+      return follow_until_not(client, "mdi", timeout);
+    }
     return command(client, verb, verb == "load" ? file : factor, timeout);
   } catch (const std::exception& e) {
     fmt::print(stderr, "nurbsctl: {}\n", e.what());

@@ -6,8 +6,10 @@ add_library(nurbsd_daemon STATIC
   FeedOverride.cpp
   JobDaemon.cpp
   JobStateMachine.cpp
+  JogCommand.cpp
   JournalLog.cpp
   MachineName.cpp
+  MdiSession.cpp
   ProgramPath.cpp
 )
 target_include_directories(nurbsd_daemon PUBLIC ${PROJECT_SOURCE_DIR})
@@ -16,6 +18,8 @@ target_link_libraries(nurbsd_daemon PUBLIC nurbsd_dds spdlog::spdlog fmt::fmt PR
 # The motion pipeline behind a job: planning thread -> SPSC queue -> real-time loop -> CANopen.
 add_library(nurbsd_motion STATIC
   JobPlanner.cpp
+  JogProgram.cpp
+  RunFromLine.cpp
   MotionJobExecutor.cpp
   ProgramDryRun.cpp
   SetpointFollower.cpp

@@ -9,6 +9,7 @@
 
 #include "hal/dds/DdsCommandChannel.hpp"
 #include "hal/dds/DdsDomain.hpp"
+#include "hal/dds/DdsEmergencyStopListener.hpp"
 #include "hal/dds/DdsStatusPublisher.hpp"
 #include "tools/nurbsd/JobDaemon.hpp"
 #include "tools/nurbsd/JournalLog.hpp"
@@ -81,6 +82,9 @@ int run_daemon(int argc, char** argv, const ExecutorFactory& make_executor) {
       spdlog::critical("machine '{}': no job executor: {}", options.machine, why);
       return 1;
     }
+    // An e-stop reaches the drives from its own thread, whatever the command thread is doing.
+    JobExecutor* stoppable = executor.get();
+    hal::DdsEmergencyStopListener estop(dds, options.machine, [stoppable] { stoppable->trip_emergency_stop(); });
     JobDaemon daemon(options.machine, std::move(program_path), *executor);
     spdlog::info("machine '{}' ({}) on bus {}, programs in {}: ready", options.machine,
                  options.machine_file.string(), options.bus.to_string(), program_directory);

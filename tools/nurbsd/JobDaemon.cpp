@@ -3,13 +3,38 @@
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
 
+#include <sstream>
+
 #include "tools/nurbsd/FeedOverride.hpp"
 
 namespace nurbsd::daemon {
 
 namespace {
 
-bool takes_argument(JobVerb verb) { return verb == JobVerb::load || verb == JobVerb::override_feed; }
+bool takes_argument(JobVerb verb) {
+  return verb == JobVerb::load || verb == JobVerb::override_feed || verb == JobVerb::jog || verb == JobVerb::mdi;
+}
+// `start LINE [check]`: run from a line (check: validate and describe only).
+bool may_take_argument(JobVerb verb) { return verb == JobVerb::start; }
+
+struct StartAt {
+  int line = 0;
+  bool check = false;
+  std::string error;
+};
+
+StartAt parse_start_at(const std::string& argument) {
+  std::istringstream in(argument);
+  StartAt s;
+  std::string extra;
+  if (!(in >> s.line) || s.line < 1) return {0, false, "start: expected a line number >= 1, got '" + argument + "'"};
+  if (in >> extra) {
+    if (extra != "check") return {0, false, "start: after the line only 'check' may follow, got '" + extra + "'"};
+    s.check = true;
+  }
+  if (in >> extra) return {0, false, "start: expected LINE [check], got '" + argument + "'"};
+  return s;
+}
 
 }  // namespace
 
@@ -20,9 +45,12 @@ hal::Verdict JobDaemon::handle(const hal::CommandSample& command) {
   const std::optional<JobVerb> verb = parse_verb(command.verb);
   hal::Verdict verdict;
   if (!verb) {
-    verdict = {false, "unknown verb '" + command.verb + "' (expected load, start, pause, resume, abort, override, reset)"};
-  } else if (takes_argument(*verb) != !command.argument.empty()) {
+    verdict = {false, "unknown verb '" + command.verb +
+                          "' (expected load, start, pause, resume, abort, override, reset, estop, jog, mdi)"};
+  } else if (!may_take_argument(*verb) && takes_argument(*verb) != !command.argument.empty()) {
     verdict = {false, command.verb + (takes_argument(*verb) ? " needs an argument" : " takes no argument")};
+  } else if (*verb == JobVerb::start && !command.argument.empty() && !parse_start_at(command.argument).error.empty()) {
+    verdict = {false, parse_start_at(command.argument).error};
   } else if (std::string why = job_.refusal(*verb); !why.empty()) {
     verdict = {false, command.verb + " refused in state " + std::string(to_string(job_.state())) + ": " + why};
   } else {
@@ -55,7 +83,30 @@ hal::Verdict JobDaemon::decide(JobVerb verb, const hal::CommandSample& command) 
       feed_override_ = factor.factor;
       return {true, fmt::format("feed override x{:.2f}, state {}", factor.factor, to_string(job_.state()))};
     }
-    case JobVerb::start: return act(verb, executor_.start());
+    case JobVerb::estop: {
+      // Acts whatever the state; the executor's stop needs no planning and cannot be refused.
+      const ExecutorResult stopped = executor_.emergency_stop();
+      job_.accept(verb);
+      return {true, stopped.ok ? "e-stop: every drive to quick stop; fault until reset"
+                               : "e-stop latched (" + stopped.message + "); fault until reset"};
+    }
+    case JobVerb::jog: {
+      const bool keep_alive = job_.state() == JobState::jogging;
+      const ExecutorResult jogged = executor_.jog(command.argument);
+      if (!jogged.ok) return {false, jogged.message};
+      if (!keep_alive) job_.accept(verb);
+      return {true, jogged.message.empty() ? "now " + std::string(to_string(job_.state())) : jogged.message};
+    }
+    case JobVerb::mdi: return act(verb, executor_.mdi(command.argument));
+    case JobVerb::start: {
+      if (command.argument.empty()) return act(verb, executor_.start());
+      const StartAt at = parse_start_at(command.argument);
+      if (!at.error.empty()) return {false, at.error};
+      const ExecutorResult started = executor_.start_at(at.line, at.check);
+      if (!started.ok || at.check) return {started.ok, started.message};
+      job_.accept(verb);
+      return {true, started.message + "; now " + std::string(to_string(job_.state()))};
+    }
     case JobVerb::pause: return act(verb, executor_.pause());
     case JobVerb::resume: return act(verb, executor_.resume());
     case JobVerb::abort: return act(verb, executor_.abort());
@@ -90,7 +141,8 @@ bool JobDaemon::poll() {
 }
 
 void JobDaemon::shutdown() {
-  if (job_.state() == JobState::running || job_.state() == JobState::paused) {
+  const JobState s = job_.state();
+  if (s == JobState::running || s == JobState::paused || s == JobState::jogging || s == JobState::mdi) {
     spdlog::info("stopping: aborting job '{}'", program_);
     const ExecutorResult aborted = executor_.abort();
     if (aborted.ok) {

@@ -52,6 +52,28 @@ class JobExecutor {
   virtual ExecutorResult set_feed_override(double factor) = 0;
   // Clears a fault (drives re-enabled, bus restarted); no job is loaded afterwards.
   virtual ExecutorResult reset() = 0;
+  // E-stop: every drive to quick stop at the next cycle, without planning; the job is dropped and
+  // the fault ("e-stop") latched until reset. Never refused by the daemon.
+  virtual ExecutorResult emergency_stop() { return ExecutorResult::failure("this executor has no drives to stop"); }
+  // The same stop from any thread (the daemon's e-stop listener, ahead of every queue); only
+  // requests the quick stop, which emergency_stop() then latches.
+  virtual void trip_emergency_stop() noexcept {}
+  // Starts the loaded (G-code) program at `line`: the modal state from the lines before, a safe
+  // approach to where the line starts (RunFromLine.hpp), then the program from there. check: only
+  // validates both and says what the approach does; nothing moves.
+  virtual ExecutorResult start_at(int line, bool check) {
+    return ExecutorResult::failure("start at line " + std::to_string(line) + ": this executor cannot");
+  }
+  // Moving by hand, from where the machine stands (a loaded program stays loaded):
+  // `jog` argument (JogCommand.hpp); a repeated continuous jog is its keep-alive.
+  virtual ExecutorResult jog(const std::string& argument) {
+    return ExecutorResult::failure("jog '" + argument + "': this executor cannot jog");
+  }
+  // One or more program lines separated by '|', validated as LOAD validates a program, modal state
+  // kept from the MDI commands before.
+  virtual ExecutorResult mdi(const std::string& lines) {
+    return ExecutorResult::failure("mdi '" + lines + "': this executor cannot run MDI");
+  }
   // Fills `snapshot` with the current progress and any fault.
   virtual void poll(ExecutorSnapshot& snapshot) = 0;
   // Daemon exit: stops motion along the path, disables the drives.

@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 
 #include "tools/machine-file/MachinePlannerOptions.hpp"
+#include "tools/nurbsd/ProgramDryRun.hpp"
 
 namespace nurbsd::daemon {
 
@@ -23,7 +24,8 @@ JobPlanner::JobPlanner(const ProgramText& program, const machine::MachineFile& m
                        std::function<void()> primed)
     : machine_(machine),
       text_(program.text),
-      source_(text_, program.name, {&machine.interpreter, &machine.kinematics, machine.limits, options.start_joints},
+      settings_(settings_at(machine, start_machine)),
+      source_(text_, program.name, {&settings_, &machine.kinematics, machine.limits, options.start_joints},
               start_machine),
       fitter_(source_, machine.fit),
       planner_(fitter_, machine::planner_options(machine)),
@@ -112,6 +114,8 @@ bool JobPlanner::produce() {
       for (int c = 0; c < 3; ++c) m.machine[std::size_t(c)] = p[c], m.program[std::size_t(c)] = p[c] - (sp.machine[c] - sp.program[c]);
     }
     m.last = sp.last && planner_.finished();
+    if (m.line < options_.first_line && !m.last) return true;  // planned through, not sent
+    options_.first_line = 0;
     unsent_ = m;
   }
   if (!queue_.push(*unsent_)) return false;

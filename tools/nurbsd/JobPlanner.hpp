@@ -34,6 +34,9 @@ class JobPlanner {
     double feed_override = 1.0;
     // Where a robot's joints stand (KRL programs start there); empty: from start_machine.
     std::optional<kinematics::JointVector> start_joints;
+    // Run from a line: the setpoints before this line's first are planned, not sent (the machine
+    // stands where that line starts, at rest, after an approach).
+    std::int32_t first_line = 0;
   };
 
   // Keeps references to machine and queue; `primed` is called once the first lead is queued (or the
@@ -65,6 +68,7 @@ class JobPlanner {
 
   const machine::MachineFile& machine_;
   std::istringstream text_;
+  interp::InterpreterSettings settings_;  // the machine's, starting where it stands
   interp::ProgramSource source_;
   planner::LineRunFitter fitter_;  // runs of short lines as curves, between the program and the planner
   planner::PathPlanner planner_;

@@ -2,7 +2,9 @@
 // The job life cycle of one machine, as pure logic (the daemon asks it, then does the work):
 //
 //   idle -> loaded -> running <-> paused -> done | aborted       (load again from done/aborted)
-//   any state -> fault when the executor reports one; fault is left only by reset -> idle
+//   at rest (idle, loaded, done, aborted) -> jogging | mdi -> back at rest (loaded if a program
+//   is loaded, else idle) when the motion ends or is aborted
+//   any state -> fault when the executor reports one or on estop; fault is left only by reset -> idle
 //
 // Every verb that does not fit the current state is refused with the reason.
 #include <optional>
@@ -11,8 +13,8 @@
 
 namespace nurbsd::daemon {
 
-enum class JobState { idle, loaded, running, paused, done, aborted, fault };
-enum class JobVerb { load, start, pause, resume, abort, override_feed, reset };
+enum class JobState { idle, loaded, running, paused, done, aborted, fault, jogging, mdi };
+enum class JobVerb { load, start, pause, resume, abort, override_feed, reset, estop, jog, mdi };
 
 std::string_view to_string(JobState state);
 std::string_view to_string(JobVerb verb);
@@ -29,14 +31,18 @@ class JobStateMachine {
   std::string refusal(JobVerb verb) const;
   // Takes the transition of `verb`, which must fit (throws std::logic_error otherwise).
   void accept(JobVerb verb);
-  // The executor says the job ended by itself: running or paused -> done. False when no job was active.
+  // The executor says the job ended by itself: running or paused -> done, jogging or mdi -> back at
+  // rest. False when no job was active.
   bool job_finished();
   // The executor, a drive or the bus failed: any state -> fault. A later fault keeps the first error.
   void fault(std::string error);
 
  private:
+  // Where a jog or an MDI returns to: loaded while a program waits for start, else idle.
+  JobState rest() const;
   JobState state_ = JobState::idle;
   std::string fault_error_;
+  bool program_loaded_ = false;  // a program stays loaded through jogs and MDI
 };
 
 }  // namespace nurbsd::daemon

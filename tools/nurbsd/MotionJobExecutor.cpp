@@ -12,6 +12,8 @@
 #include "hal/CanBusSpec.hpp"
 #include "hal/DriveStartup.hpp"
 #include "interp/ProgramPathSource.hpp"
+#include "tools/nurbsd/JogProgram.hpp"
+#include "tools/nurbsd/RunFromLine.hpp"
 
 namespace nurbsd::daemon {
 
@@ -51,7 +53,8 @@ void check_joints_match(const machine::MachineFile& machine, const hal::BusConfi
 MotionJobExecutor::MotionJobExecutor(const std::filesystem::path& machine_file, const BusSpec& bus, Options options)
     : machine_(machine::load_machine_file(machine_file)),
       bus_config_(hal::read_bus_config(toml::parse_file(machine_file.string()), machine_file.string())),
-      options_(options) {
+      options_(options),
+      mdi_(machine_.kind == "serial_6r") {
   check_joints_match(machine_, bus_config_);
   const Eigen::Vector3d start = interp::start_position(machine_.interpreter);
   offset_mm_ = start - machine_.interpreter.start_mm;
@@ -113,6 +116,8 @@ bool MotionJobExecutor::moving() const {
 void MotionJobExecutor::drop_job() {
   follower_->cancel();
   job_.reset();
+  jog_.reset();
+  after_approach_.reset();
 }
 
 ExecutorResult MotionJobExecutor::load(const ProgramText& program) {
@@ -121,25 +126,156 @@ ExecutorResult MotionJobExecutor::load(const ProgramText& program) {
   if (!plan.ok()) return ExecutorResult::failure(plan.error);
   spdlog::info("program '{}': {} blocks, {} moves, {:.3f} mm in {:.3f} s ({} cycles), reachable", program.name,
                plan.blocks, plan.moves, plan.length_mm, plan.duration_s, plan.cycles);
-  loaded_ = Loaded{program, plan};
+  loaded_ = Loaded{program, plan, machine_position()};
   return ExecutorResult::success();
 }
 
 ExecutorResult MotionJobExecutor::start() {
   if (!loaded_) return ExecutorResult::failure("no program is loaded");
+  if ((machine_position() - loaded_->at).norm() > at_start_mm) {
+    // Jogged or moved by MDI since LOAD: the program starts from here, so it is validated from here.
+    DryRun plan = dry_run(loaded_->program, machine_, machine_position(), joint_position());
+    if (!plan.ok()) return ExecutorResult::failure("from where the machine stands now: " + plan.error);
+    loaded_->plan = plan;
+    loaded_->at = machine_position();
+  }
+  return run_job(loaded_->program, loaded_->plan);
+}
+
+ExecutorResult MotionJobExecutor::start_at(int line, bool check) {
+  if (!loaded_) return ExecutorResult::failure("no program is loaded");
+  // The lines before are taken as run from the machine's program start ([path].start_mm), where a
+  // full run of the program starts after power-on.
+  const Eigen::Vector3d origin = interp::start_position(machine_.interpreter);
+  const RunFromLine r = run_from_line(loaded_->program, line, machine_, origin);
+  if (!r.ok()) return ExecutorResult::failure(r.error);
+  // Where the full run stands when the line starts, and how fast it goes there.
+  const DryRun full = dry_run(loaded_->program, machine_, origin, {}, line);
+  if (!full.ok() || !full.probe_point) return ExecutorResult::failure(full.ok() ? "the program ends before that line" : full.error);
+  const bool at_rest = full.probe_speed_mm_s < 1e-9 && (*full.probe_point - r.point).norm() < 1e-6;
+  const DryRun approach = dry_run(r.approach, machine_, machine_position(), joint_position());
+  if (!approach.ok())
+    return ExecutorResult::failure(fmt::format("the approach to line {} ({}): {}", line, r.approach_summary, approach.error));
+  DryRun rest;
+  if (!at_rest) {
+    rest = dry_run(r.program, machine_, r.point);
+    if (!rest.ok()) return ExecutorResult::failure(rest.error);
+  }
+  const std::string how = at_rest ? "the full run's own setpoints from there"
+                                  : fmt::format("from rest (the full run passes there at {:.3f} mm/s)", full.probe_speed_mm_s);
+  const std::string summary = fmt::format("line {}: approach {} ({:.3f} mm, {:.2f} s), then {}", line, r.approach_summary,
+                                          approach.length_mm, approach.duration_s, how);
+  if (check) return {true, summary};
+  if (ExecutorResult started = run_job(r.approach, approach); !started.ok) return started;
+  after_approach_ = at_rest ? AfterApproach{Loaded{loaded_->program, full, origin}, line}
+                            : AfterApproach{Loaded{r.program, rest, r.point}, 0};
+  spdlog::info("start at {}", summary);
+  return {true, summary};
+}
+
+ExecutorResult MotionJobExecutor::run_job(const ProgramText& program, const DryRun& plan, std::int32_t first_line,
+                                         std::optional<Eigen::Vector3d> start) {
   if (!fault_.empty()) return ExecutorResult::failure("fault: " + fault_);
-  if (moving()) return ExecutorResult::failure("the last job is still coming to a stop");
+  if (moving()) return ExecutorResult::failure("the last motion is still coming to a stop");
   if (!follower_->report().enabled) return ExecutorResult::failure("the drives are not enabled");
   drop_job();
+  running_ = program;
   const auto lead = follower_->queue().capacity() / 4;
   ++job_id_;
   follower_->begin(job_id_);
   SetpointFollower* follower = follower_.get();
-  job_ = std::make_unique<JobPlanner>(loaded_->program, machine_, machine_position(), follower_->queue(),
-                                      JobPlanner::Options{job_id_, lead, feed_override_, joint_position()},
-                                      [follower] { follower->primed(); });
-  job_length_mm_ = loaded_->plan.length_mm;
+  const bool from_start = !start.has_value();
+  job_ = std::make_unique<JobPlanner>(
+      running_, machine_, start.value_or(machine_position()), follower_->queue(),
+      JobPlanner::Options{job_id_, lead, feed_override_, from_start ? std::optional(joint_position()) : std::nullopt, first_line},
+      [follower] { follower->primed(); });
+  job_length_mm_ = plan.length_mm;
   return ExecutorResult::success();
+}
+
+ExecutorResult MotionJobExecutor::emergency_stop() {
+  // The stop first (the next cycle acts on it), then the job: nothing waits for the planner before.
+  master_->request_emergency_stop();
+  jog_.reset();
+  drop_job();
+  if (fault_.empty()) fault_ = "e-stop";
+  spdlog::warn("e-stop: every drive to quick stop");
+  return ExecutorResult::success();
+}
+
+ExecutorResult MotionJobExecutor::jog(const std::string& argument) {
+  const JogParse parsed = parse_jog(argument);
+  if (!parsed.command) return ExecutorResult::failure(parsed.error);
+  const JogCommand& command = *parsed.command;
+  const auto now = std::chrono::steady_clock::now();
+  if (jog_ && moving()) {
+    if (jog_->command.text == command.text && command.continuous() && !jog_->stopping) {
+      jog_->alive_until = now + JogCommand::keep_alive;
+      return ExecutorResult::success();
+    }
+    return ExecutorResult::failure(jog_->stopping ? "the jog is stopping: its keep-alive came too late"
+                                                  : "another jog is moving: let it stop first");
+  }
+  if (!fault_.empty()) return ExecutorResult::failure("fault: " + fault_);
+  if (moving()) return ExecutorResult::failure("the last motion is still coming to a stop");
+  const kinematics::JointVector q = joint_position();
+  JogProgram jog = jog_program(command, machine_, q);
+  if (!jog.ok()) return ExecutorResult::failure(jog.error);
+  DryRun plan;
+  if (jog.cartesian_robot && command.continuous()) {
+    // As far as the robot can go along the line (reach, travel, soft limits, singularities), to 1 mm.
+    const double speed = std::abs(command.speed);
+    auto try_length = [&](double length) {
+      ProgramText p = robot_line_program(machine_, q, jog.direction, length, speed);
+      DryRun d = dry_run(p, machine_, machine_position(), q);
+      if (d.ok()) jog.program = std::move(p);
+      return d;
+    };
+    double good = 0.0, bad = 1000.0;
+    DryRun far = try_length(bad);
+    if (far.ok()) {
+      plan = far;
+    } else {
+      while (bad - good > 1.0) {
+        const double mid = 0.5 * (good + bad);
+        if (DryRun d = try_length(mid); d.ok()) {
+          good = mid;
+          plan = d;
+        } else {
+          bad = mid;
+        }
+      }
+      if (good == 0.0) return ExecutorResult::failure("jog " + argument + ": the robot cannot move that way: " + far.error);
+    }
+  } else {
+    plan = dry_run(jog.program, machine_, machine_position(), q);
+    if (!plan.ok()) return ExecutorResult::failure("jog " + argument + ": " + plan.error);
+  }
+  if (ExecutorResult r = run_job(jog.program, plan); !r.ok) return r;
+  jog_ = Jog{command, now + JogCommand::keep_alive, false};
+  spdlog::info("jog '{}': {:.3f} {} planned", argument, plan.length_mm, "mm of path");
+  return ExecutorResult::success();
+}
+
+ExecutorResult MotionJobExecutor::mdi(const std::string& lines) {
+  if (!fault_.empty()) return ExecutorResult::failure("fault: " + fault_);
+  if (moving()) return ExecutorResult::failure("the last motion is still coming to a stop");
+  const MdiSession::Program m = mdi_.program(lines);
+  if (!m.error.empty()) return ExecutorResult::failure(m.error);
+  const DryRun plan = dry_run(m.program, machine_, machine_position(), joint_position());
+  if (!plan.ok()) return ExecutorResult::failure(mdi_.locate(plan.error));
+  if (ExecutorResult r = run_job(m.program, plan); !r.ok) return r;
+  mdi_.accept(lines);
+  return ExecutorResult::success();
+}
+
+void MotionJobExecutor::watch_dead_man() {
+  if (!jog_ || !jog_->command.continuous() || jog_->stopping || !moving()) return;
+  if (std::chrono::steady_clock::now() <= jog_->alive_until) return;
+  jog_->stopping = true;
+  // Planned to its end already (close to the soft limit) it stops there on its ramp anyway.
+  if (const ExecutorResult r = act(JobPlanner::Action::abort); !r.ok) spdlog::info("jog: dead-man released: {}", r.message);
+  else spdlog::info("jog: dead-man released: stopping on the ramp");
 }
 
 ExecutorResult MotionJobExecutor::act(JobPlanner::Action action, double factor) {
@@ -153,6 +289,8 @@ ExecutorResult MotionJobExecutor::resume() { return act(JobPlanner::Action::resu
 
 ExecutorResult MotionJobExecutor::abort() {
   if (!moving()) return ExecutorResult::success();
+  if (jog_) jog_->stopping = true;
+  after_approach_.reset();
   return act(JobPlanner::Action::abort);
 }
 
@@ -178,11 +316,22 @@ ExecutorResult MotionJobExecutor::reset() {
 }
 
 void MotionJobExecutor::poll(ExecutorSnapshot& snapshot) {
+  watch_dead_man();
+  if (after_approach_ && job_ && follower_->phase() == SetpointFollower::Phase::ended && fault_.empty()) {
+    // The approach is at the line's start, at rest: the program from its line on.
+    const AfterApproach next = std::move(*after_approach_);
+    after_approach_.reset();
+    const ExecutorResult r = next.first_line > 0
+                                 ? run_job(next.program.program, next.program.plan, next.first_line, next.program.at)
+                                 : run_job(next.program.program, next.program.plan);
+    if (!r.ok) fault_ = "start at a line: " + r.message;
+  }
   const SetpointFollower::Report r = follower_->report();
   const auto phase = follower_->phase();
   if (fault_.empty()) {
     if (master_->has_fault()) {
-      fault_ = hal::describe(master_->fault());
+      const hal::DriveFault f = master_->fault();
+      fault_ = f.kind == hal::DriveFault::Kind::emergency_stop ? "e-stop" : hal::describe(f);
       drop_job();
     } else if (job_ && phase == SetpointFollower::Phase::failed) {
       const MotionSetpoint at = follower_->refused();

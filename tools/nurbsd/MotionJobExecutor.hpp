@@ -20,7 +20,9 @@
 #include "tools/machine-file/MachineFile.hpp"
 #include "tools/nurbsd/BusSpec.hpp"
 #include "tools/nurbsd/JobExecutor.hpp"
+#include "tools/nurbsd/JogCommand.hpp"
 #include "tools/nurbsd/JobPlanner.hpp"
+#include "tools/nurbsd/MdiSession.hpp"
 #include "tools/nurbsd/ProgramDryRun.hpp"
 #include "tools/nurbsd/SetpointFollower.hpp"
 #include "tools/nurbsd/SimulatedDrives.hpp"
@@ -49,6 +51,11 @@ class MotionJobExecutor final : public JobExecutor {
   ExecutorResult abort() override;
   ExecutorResult set_feed_override(double factor) override;
   ExecutorResult reset() override;
+  ExecutorResult start_at(int line, bool check) override;
+  ExecutorResult emergency_stop() override;
+  void trip_emergency_stop() noexcept override { master_->request_emergency_stop(); }
+  ExecutorResult jog(const std::string& argument) override;
+  ExecutorResult mdi(const std::string& lines) override;
   void poll(ExecutorSnapshot& snapshot) override;
   void shutdown() override;
 
@@ -62,6 +69,12 @@ class MotionJobExecutor final : public JobExecutor {
   struct Loaded {
     ProgramText program;
     DryRun plan;
+    Eigen::Vector3d at = Eigen::Vector3d::Zero();  // where the machine stood when it was validated
+  };
+  struct Jog {
+    JogCommand command;
+    std::chrono::steady_clock::time_point alive_until;  // a continuous jog stops after this
+    bool stopping = false;
   };
   // The machine's position from the joints the loop reports (machine coordinates).
   Eigen::Vector3d machine_position() const;
@@ -70,6 +83,12 @@ class MotionJobExecutor final : public JobExecutor {
   // Leaves the job: its planner thread is stopped and the loop follows nothing.
   void drop_job();
   bool moving() const;
+  // Runs `program` (validated: plan) as the next job from where the machine stands.
+  // first_line / start: run from a line of a program planned from where it started.
+  ExecutorResult run_job(const ProgramText& program, const DryRun& plan, std::int32_t first_line = 0,
+                         std::optional<Eigen::Vector3d> start = {});
+  // A continuous jog whose keep-alive stopped: the jerk-limited stop on its path.
+  void watch_dead_man();
   ExecutorResult act(JobPlanner::Action action, double factor = 1.0);
   bool wait_enabled(std::chrono::milliseconds timeout) const;
 
@@ -83,6 +102,14 @@ class MotionJobExecutor final : public JobExecutor {
   std::unique_ptr<hal::RealtimeLoop> loop_;
 
   std::optional<Loaded> loaded_;
+  ProgramText running_;         // the job's program (the planner reads it while it runs)
+  std::optional<Jog> jog_;      // the job is this jog
+  struct AfterApproach {
+    Loaded program;
+    std::int32_t first_line = 0;  // > 0: the whole program planned from its start, sent from this line
+  };
+  std::optional<AfterApproach> after_approach_;  // run from a line: the program, once the approach job ended
+  MdiSession mdi_;
   std::unique_ptr<JobPlanner> job_;
   std::uint32_t job_id_ = 0;
   double job_length_mm_ = 0.0;

@@ -13,8 +13,15 @@
 
 namespace nurbsd::daemon {
 
+interp::InterpreterSettings settings_at(const machine::MachineFile& machine, const Eigen::Vector3d& start_machine) {
+  interp::InterpreterSettings settings = machine.interpreter;
+  const auto g54 = settings.work_offsets.find(54);
+  settings.start_mm = start_machine - (g54 == settings.work_offsets.end() ? Eigen::Vector3d::Zero() : g54->second);
+  return settings;
+}
+
 DryRun dry_run(const ProgramText& program, const machine::MachineFile& machine, const Eigen::Vector3d& start_machine,
-               const std::optional<kinematics::JointVector>& start_joints) {
+               const std::optional<kinematics::JointVector>& start_joints, std::int32_t probe_line) {
   DryRun result;
   {
     // The interpreter alone first: its errors come at once, without planning up to them.
@@ -28,24 +35,36 @@ DryRun dry_run(const ProgramText& program, const machine::MachineFile& machine, 
   std::istringstream text(program.text);
   const planner::PathPlannerOptions options = machine::planner_options(machine);
   const kinematics::Kinematics& k = *machine.kinematics.kinematics;
-  kinematics::JointVector q = kinematics::JointVector::Zero(k.joint_count()), solved = q;
+  kinematics::JointVector q = kinematics::JointVector::Zero(k.joint_count()), solved = q, first = q;
   std::size_t blocks = 0, moves = 0;
   try {
-    interp::ProgramSource source(text, program.name, {&machine.interpreter, &machine.kinematics, machine.limits, start_joints},
+    const interp::InterpreterSettings settings = settings_at(machine, start_machine);
+    interp::ProgramSource source(text, program.name, {&settings, &machine.kinematics, machine.limits, start_joints},
                                  start_machine);
     machine::set_tool_orientation(source, machine);
     planner::LineRunFitter fitter(source, machine.fit);  // as the job will run it
     planner::Trajectory trajectory(fitter, options, start_machine);
     planner::PathSetpoint sp;
     bool seeded = false;
+    Eigen::Vector3d last_point = start_machine;
+    double last_speed = 0.0;
     while (trajectory.next(sp)) {
       ++result.cycles;
+      if (probe_line > 0 && !result.probe_point && sp.line >= probe_line) {
+        result.probe_point = last_point;
+        result.probe_speed_mm_s = last_speed;
+      }
+      last_point = sp.machine;
+      last_speed = sp.path.v;
       // The first point is solved from the zero seed; then each from the last, as the loop does.
       const kinematics::IkResult r =
           planner::setpoint_joints(sp, k, machine.kinematics.tool_orientation, seeded ? q : solved, solved);
       if (!r)
         return {fmt::format("{}:{}:1: the machine cannot reach ({:.3f}, {:.3f}, {:.3f}) mm: {}", program.name,
                             sp.line, sp.machine.x(), sp.machine.y(), sp.machine.z(), kinematics::describe(r, k))};
+      if (!seeded) first = solved;
+      if (const auto beyond = machine.soft_limits.check(solved, first))
+        return {fmt::format("{}:{}:1: {}", program.name, sp.line, machine.soft_limits.describe(*beyond, machine.kinematics))};
       q = solved;
       seeded = true;
       if (sp.last) result.duration_s = sp.t;

@@ -1,8 +1,8 @@
 #pragma once
 // LOAD's validation: the whole program is interpreted, planned with the machine's limits and
 // interpolated cycle by cycle (as nurbs-plan does), and every setpoint is put through the
-// machine's inverse kinematics (reachability, joint travel). Nothing moves; the first problem is
-// reported at its source, file:line:col.
+// machine's inverse kinematics (reachability, joint travel) and checked against the soft limits.
+// Nothing moves; the first problem is reported at its source, file:line:col.
 #include <cstddef>
 #include <optional>
 #include <string>
@@ -21,13 +21,22 @@ struct DryRun {
   std::size_t cycles = 0;
   std::size_t blocks = 0;
   std::size_t moves = 0;
+  // With a probe line: the last setpoint before that line's first (machine coordinates) and its speed.
+  std::optional<Eigen::Vector3d> probe_point;
+  double probe_speed_mm_s = 0.0;
 
   bool ok() const { return error.empty(); }
 };
 
+// The machine's interpreter settings with the program starting where the machine stands (start_mm
+// in G54 program coordinates): an axis a first move leaves out stays where it is, and G91 counts
+// from there, as on a controller.
+interp::InterpreterSettings settings_at(const machine::MachineFile& machine, const Eigen::Vector3d& start_machine);
+
 // start_machine: where the machine will start from (machine coordinates, mm); start_joints: a robot's
 // joints there, where a KRL program starts (empty: the inverse of start_machine).
+// probe_line > 0: fill probe_point / probe_speed_mm_s for where that line starts.
 DryRun dry_run(const ProgramText& program, const machine::MachineFile& machine, const Eigen::Vector3d& start_machine,
-               const std::optional<kinematics::JointVector>& start_joints = {});
+               const std::optional<kinematics::JointVector>& start_joints = {}, std::int32_t probe_line = 0);
 
 }  // namespace nurbsd::daemon

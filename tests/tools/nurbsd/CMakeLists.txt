@@ -5,6 +5,7 @@ add_executable(test_daemon_frame
   FeedOverrideTest.cpp
   JobDaemonTest.cpp
   JobWatchTest.cpp
+  OperatorStatesTest.cpp
 )
 target_link_libraries(test_daemon_frame PRIVATE nurbsd_scripted_executor nurbsctl_view GTest::gtest_main)
 gtest_discover_tests(test_daemon_frame PROPERTIES LABELS unit)
@@ -14,6 +15,13 @@ add_executable(motion_executor_tests MotionExecutorTest.cpp)
 target_link_libraries(motion_executor_tests PRIVATE nurbsd_motion GTest::gtest_main)
 target_compile_definitions(motion_executor_tests PRIVATE NURBSD_GANTRY_TOML="${PROJECT_SOURCE_DIR}/machines/gantry-xyz.toml")
 gtest_discover_tests(motion_executor_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 30)
+
+# The operator's verbs (e-stop, jogs, MDI, run from a line, soft limits) in-process on the gantry and the KR6.
+add_executable(operator_verbs_tests OperatorVerbsTest.cpp OperatorVerbsKr6Test.cpp)
+target_link_libraries(operator_verbs_tests PRIVATE nurbsd_motion GTest::gtest_main)
+target_compile_definitions(operator_verbs_tests PRIVATE NURBSD_GANTRY_TOML="${PROJECT_SOURCE_DIR}/machines/gantry-xyz.toml"
+  NURBSD_KR6_TOML="${PROJECT_SOURCE_DIR}/machines/kr6r900-can.toml")
+gtest_discover_tests(operator_verbs_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 30)
 
 # The KR6 in the daemon: LOAD's dry run refuses the joints' travel and the wrist singularity before
 # motion; the real-time follower solves each setpoint with the orientation it carries.

@@ -89,7 +89,7 @@ TEST_F(JobDaemonTest, RefusesEveryClassOfBadCommandWithTheReason) {
   expect_refused("load", "binary.ngc", "binary.ngc:2:4: control character 0x01");
   expect_refused("override", "2.5", "outside 0 to 2");
   expect_refused("override", "fast", "is not a number");
-  expect_refused("start", "now", "start takes no argument");
+  expect_refused("start", "now", "start: expected a line number");
   ASSERT_TRUE(send("load", "square.ngc").accepted);
   ASSERT_TRUE(send("start").accepted);
   expect_refused("load", "square.ngc", "load refused in state running: a job is active");

@@ -1,0 +1,111 @@
+// The operator's verbs on the KR6 R900 with CAN drives (machines/kr6r900-can.toml), simulated on the
+// loopback bus: a joint jog, a Cartesian jog in the tool frame, MDI in KRL with its modal $VEL.CP.
+// Where the robot ends is checked against the machine's own forward kinematics.
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <cmath>
+#include <thread>
+
+#include <fmt/format.h>
+
+#include "interp/krl/KukaFrame.hpp"
+#include "tools/nurbsd/MotionJobExecutor.hpp"
+
+namespace {
+
+using namespace std::chrono_literals;
+using nurbsd::daemon::ExecutorSnapshot;
+using nurbsd::daemon::MotionJobExecutor;
+
+class OperatorVerbsKr6 : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() { executor_ = new MotionJobExecutor(NURBSD_KR6_TOML, nurbsd::daemon::BusSpec::parse("sim")); }
+  static void TearDownTestSuite() {
+    delete executor_;
+    executor_ = nullptr;
+  }
+  static ExecutorSnapshot wait_end() {
+    const auto until = std::chrono::steady_clock::now() + 30s;
+    ExecutorSnapshot s;
+    do {
+      executor_->poll(s);
+      if (s.finished || !s.fault.empty()) return s;
+      std::this_thread::sleep_for(5ms);
+    } while (std::chrono::steady_clock::now() < until);
+    ADD_FAILURE() << "the motion did not end";
+    return s;
+  }
+  static nurbsd::kinematics::JointVector joints() {
+    ExecutorSnapshot s;
+    executor_->poll(s);
+    const auto& k = *executor_->machine().kinematics.kinematics;
+    nurbsd::kinematics::JointVector q(k.joint_count());
+    for (int j = 0; j < k.joint_count(); ++j) q[j] = nurbsd::kinematics::from_user_units(k.joints()[std::size_t(j)], s.joints.at(std::size_t(j)));
+    return q;
+  }
+  static Eigen::Isometry3d pose() { return executor_->machine().kinematics.kinematics->forward(joints()); }
+
+  static MotionJobExecutor* executor_;
+};
+
+MotionJobExecutor* OperatorVerbsKr6::executor_ = nullptr;
+
+TEST_F(OperatorVerbsKr6, JointJogMovesThatJointOnly) {
+  const auto q0 = joints();
+  ASSERT_TRUE(executor_->jog("A1 20 5").ok);
+  const auto s = wait_end();
+  ASSERT_TRUE(s.fault.empty()) << s.fault;
+  const auto q1 = joints();
+  EXPECT_NEAR((q1[0] - q0[0]) * 180.0 / M_PI, 5.0, 1e-6);
+  for (int j = 1; j < 6; ++j) EXPECT_NEAR(q1[j], q0[j], 1e-9) << "joint " << j + 1;
+  ASSERT_TRUE(executor_->jog("joint_a1 20 -5").ok);
+  ASSERT_TRUE(wait_end().fault.empty());
+  EXPECT_NEAR(joints()[0], q0[0], 1e-9);
+}
+
+TEST_F(OperatorVerbsKr6, CartesianJogInTheToolFrameMovesAlongToolAxesKeepingTheOrientation) {
+  const Eigen::Isometry3d before = pose();
+  ASSERT_TRUE(executor_->jog("tool Z 50 10").ok);
+  ASSERT_TRUE(wait_end().fault.empty());
+  const Eigen::Isometry3d after = pose();
+  const Eigen::Vector3d moved = after.translation() - before.translation();
+  const Eigen::Vector3d expected = before.linear() * Eigen::Vector3d(0, 0, 10);
+  EXPECT_LT((moved - expected).norm(), 1e-6) << moved.transpose();
+  EXPECT_LT(Eigen::AngleAxisd(after.linear().transpose() * before.linear()).angle(), 1e-9);
+  // And back in the base frame: tool Z is base -Z with the tool pointing down.
+  ASSERT_TRUE(executor_->jog("base Z 50 10").ok);
+  ASSERT_TRUE(wait_end().fault.empty());
+  EXPECT_LT((pose().translation() - before.translation()).norm(), 1e-6);
+}
+
+TEST_F(OperatorVerbsKr6, MdiInKrlRunsFromHereAndKeepsVelCp) {
+  const Eigen::Isometry3d start = pose();
+  // KRL's A B C are of KUKA's tool frame (X along the tool): the kinematics' tool frame turned by -90 deg about Y.
+  const Eigen::Vector3d abc = nurbsd::interp::krl::abc_deg_of(
+      start.linear() * Eigen::AngleAxisd(-M_PI / 2, Eigen::Vector3d::UnitY()).toRotationMatrix());
+  const Eigen::Vector3d p = start.translation() + Eigen::Vector3d(20, -10, 5);
+  const std::string lin = fmt::format("LIN {{X {:.6f}, Y {:.6f}, Z {:.6f}, A {:.6f}, B {:.6f}, C {:.6f}}}", p.x(), p.y(),
+                                      p.z(), abc.x(), abc.y(), abc.z());
+  // Without $VEL.CP the LIN is refused at its line, as LOAD would refuse it.
+  const auto refused = executor_->mdi(lin);
+  ASSERT_FALSE(refused.ok);
+  EXPECT_TRUE(refused.message.starts_with("mdi.src:1:")) << refused.message;
+  ASSERT_TRUE(executor_->mdi("$VEL.CP = 0.1 | " + lin).ok) ;
+  ASSERT_TRUE(wait_end().fault.empty());
+  EXPECT_LT((pose().translation() - p).norm(), 1e-6);
+  // $VEL.CP holds for the next MDI.
+  const Eigen::Vector3d s = start.translation();
+  const auto back = executor_->mdi(fmt::format("LIN {{X {:.6f}, Y {:.6f}, Z {:.6f}, A {:.6f}, B {:.6f}, C {:.6f}}}", s.x(),
+                                               s.y(), s.z(), abc.x(), abc.y(), abc.z()));
+  ASSERT_TRUE(back.ok) << back.message;
+  ASSERT_TRUE(wait_end().fault.empty());
+  EXPECT_LT((pose().translation() - s).norm(), 1e-6);
+  // An unknown joint and a statement KRL does not have are refused with the reason.
+  const auto axis = executor_->jog("A7 10 1");
+  EXPECT_FALSE(axis.ok);
+  EXPECT_NE(axis.message.find("unknown axis 'A7'"), std::string::npos) << axis.message;
+  EXPECT_FALSE(executor_->mdi("BAS(#INITMOV, 0)").ok);
+}
+
+}  // namespace

@@ -1,0 +1,126 @@
+#include "tools/nurbsd/RunFromLine.hpp"
+
+#include <cmath>
+#include <sstream>
+#include <vector>
+
+#include <fmt/format.h>
+
+#include "interp/GcodeInterpreter.hpp"
+#include "interp/ProgramSource.hpp"
+#include "interp/krl/KukaFrame.hpp"
+#include "kinematics/GantryXyz.hpp"
+#include "tools/nurbsd/MdiSession.hpp"
+#include "tools/nurbsd/ProgramDryRun.hpp"
+
+namespace nurbsd::daemon {
+
+namespace {
+
+RunFromLine refuse(std::string why) {
+  RunFromLine r;
+  r.error = std::move(why);
+  return r;
+}
+
+std::vector<std::string> split_lines(const std::string& text) {
+  std::vector<std::string> out;
+  std::istringstream in(text);
+  for (std::string line; std::getline(in, line);) out.push_back(line);
+  return out;
+}
+
+// Where the last move before the prefix's end leaves the tool (machine coordinates), and the feed.
+struct PrefixEnd {
+  std::optional<Eigen::Vector3d> point;
+  double feed_mm_s = 0.0;
+};
+
+PrefixEnd interpret_prefix(const std::string& prefix, const std::string& name, const interp::InterpreterSettings& settings) {
+  std::istringstream in(prefix);
+  interp::GcodeInterpreter interpreter(in, name, settings);
+  PrefixEnd end;
+  while (const auto block = interpreter.next_block()) {
+    const interp::MotionModal& m = block->modal;
+    std::optional<Eigen::Vector3d> p;
+    if (const auto* r = std::get_if<interp::RapidMove>(&block->payload)) p = r->end;
+    else if (const auto* l = std::get_if<interp::LinearMove>(&block->payload)) p = l->end;
+    else if (const auto* a = std::get_if<interp::ArcMove>(&block->payload)) p = a->end;
+    else if (const auto* n = std::get_if<interp::NurbsMove>(&block->payload)) p = n->control_points.back();
+    if (p) end.point = *p + m.work_offset_mm + m.tool_offset_mm;
+    end.feed_mm_s = m.feed_mm_s;
+  }
+  return end;
+}
+
+std::string g54_word(char axis, double machine, const machine::MachineFile& machine_file) {
+  const auto g54 = machine_file.interpreter.work_offsets.find(54);
+  const double offset = g54 == machine_file.interpreter.work_offsets.end() ? 0.0 : g54->second[axis - 'X'];
+  return fmt::format("{}{:.9f}", axis, machine - offset);
+}
+
+}  // namespace
+
+RunFromLine run_from_line(const ProgramText& program, int line, const machine::MachineFile& machine,
+                          const Eigen::Vector3d& started_at) {
+  if (interp::program_kind(program.name) != interp::ProgramKind::gcode)
+    return refuse("start at a line: only G-code programs (a KRL program starts from its beginning)");
+  const std::vector<std::string> lines = split_lines(program.text);
+  if (line < 2 || line > int(lines.size()))
+    return refuse(fmt::format("start at line {}: '{}' has lines 1 to {} (line 1 is a plain start)", line, program.name,
+                              lines.size()));
+  std::string prefix;
+  MdiSession modal(false);
+  for (int i = 0; i < line - 1; ++i) {
+    prefix += lines[std::size_t(i)] + "\n";
+    modal.accept(lines[std::size_t(i)]);
+  }
+  PrefixEnd end;
+  try {
+    end = interpret_prefix(prefix, program.name, settings_at(machine, started_at));
+  } catch (const std::exception& e) {
+    return refuse(e.what());
+  }
+  if (!end.point) return refuse(fmt::format("start at line {}: no move before it, so it starts where a plain start does", line));
+
+  RunFromLine r;
+  r.point = *end.point;
+  // The program: every line keeps its number; the modal state stands on the line before N.
+  std::string text;
+  for (int i = 0; i < line - 2; ++i) text += "\n";
+  text += modal.modal_text() + "\n";
+  // Line N in the motion mode the lines before left (an axis word alone moves in it).
+  const std::string& first = lines[std::size_t(line - 1)];
+  text += (names_motion(first) || modal.motion().empty() ? "" : modal.motion() + " ") + first + "\n";
+  for (std::size_t i = std::size_t(line); i < lines.size(); ++i) text += lines[i] + "\n";
+  r.program = {program.name, program.file, std::move(text)};
+
+  const Eigen::Vector3d& p = r.point;
+  if (const auto* g = dynamic_cast<const kinematics::GantryXyz*>(machine.kinematics.kinematics.get())) {
+    // The top of Z's soft travel, over every Z motor.
+    double top = INFINITY;
+    for (std::size_t j = 0; j < g->motors().size(); ++j) {
+      const auto& m = g->motors()[j];
+      if (m.axis != 2) continue;
+      const machine::SoftLimit s = machine.soft_limits.of(j, *g);
+      top = std::min(top, std::max(m.sign * s.min + m.offset, m.sign * s.max + m.offset));
+    }
+    const double feed = end.feed_mm_s > 0 ? end.feed_mm_s : machine.limits.max_feed_mm_s / 4;
+    r.approach = {"approach", {}, fmt::format("G21 G90 G17 G54 G49 G61\nG0 {}\nG0 {} {}\nG1 {} F{:.9f}\nM2\n",
+                                              g54_word('Z', top, machine), g54_word('X', p.x(), machine),
+                                              g54_word('Y', p.y(), machine), g54_word('Z', p.z(), machine), feed * 60.0)};
+    r.approach_summary = fmt::format("up to Z {:.3f}, across to X {:.3f} Y {:.3f}, down to Z {:.3f} at {:.1f} mm/s", top,
+                                     p.x(), p.y(), p.z(), feed);
+  } else {
+    const Eigen::Matrix3d kuka = machine.kinematics.tool_orientation.toRotationMatrix() *
+                                 Eigen::AngleAxisd(-M_PI / 2, Eigen::Vector3d::UnitY()).toRotationMatrix();
+    const Eigen::Vector3d abc = interp::krl::abc_deg_of(kuka);
+    r.approach = {"approach.src", {}, fmt::format("DEF approach()\nPTP {{X {:.9f}, Y {:.9f}, Z {:.9f}, A {:.9f}, B {:.9f}, "
+                                                  "C {:.9f}}}\nEND\n",
+                                                  p.x(), p.y(), p.z(), abc.x(), abc.y(), abc.z())};
+    r.approach_summary = fmt::format("PTP to ({:.3f}, {:.3f}, {:.3f}) mm", p.x(), p.y(), p.z());
+  }
+  return r;
+}
+
+}  // namespace nurbsd::daemon
