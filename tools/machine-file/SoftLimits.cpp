@@ -29,8 +29,10 @@ std::optional<SoftLimitViolation> SoftLimits::check(const kinematics::JointVecto
 std::string SoftLimits::describe(const SoftLimitViolation& v, const kinematics::MachineKinematics& kinematics) const {
   const kinematics::JointLimit& limit = kinematics.kinematics->joints()[v.joint];
   const std::string label = axis_label(kinematics, v.joint);
-  const std::string who = label == limit.name ? fmt::format("joint '{}'", label)
-                                              : fmt::format("axis {} (motor '{}')", label, limit.name);
+  const bool gantry = dynamic_cast<const kinematics::GantryXyz*>(kinematics.kinematics.get()) != nullptr;
+  const std::string who = !gantry             ? fmt::format("joint '{}'", label)
+                          : label == limit.name ? fmt::format("axis {}", label)
+                                                : fmt::format("axis {} (motor '{}')", label, limit.name);
   return fmt::format("{} at {:.3f} {} is beyond its soft limit {:.3f} {}", who, kinematics::to_user_units(limit, v.value),
                      kinematics::user_unit(limit), kinematics::to_user_units(limit, v.bound), kinematics::user_unit(limit));
 }

@@ -28,7 +28,7 @@ JobPlanner::JobPlanner(const ProgramText& program, const machine::MachineFile& m
       source_(text_, program.name, {&settings_, &machine.kinematics, machine.limits, options.start_joints},
               start_machine),
       fitter_(source_, machine.fit),
-      planner_(fitter_, machine::planner_options(machine)),
+      planner_(fitter_, planner_options_at(machine, program, options.start_joints)),
       interpolator_(machine.limits.cycle_s, start_machine),
       queue_(queue),
       options_(options),

@@ -152,7 +152,10 @@ ExecutorResult MotionJobExecutor::start_at(int line, bool check) {
   // Where the full run stands when the line starts, and how fast it goes there.
   const DryRun full = dry_run(loaded_->program, machine_, origin, {}, line);
   if (!full.ok() || !full.probe_point) return ExecutorResult::failure(full.ok() ? "the program ends before that line" : full.error);
-  const bool at_rest = full.probe_speed_mm_s < 1e-9 && (*full.probe_point - r.point).norm() < 1e-6;
+  // At rest there: the last sample before the line is within a cycle of the stop (jerk-limited:
+  // below j T^2 / 2 mm/s, within j T^3 / 6 mm of the point).
+  const double T = machine_.limits.cycle_s, j = machine_.limits.max_jerk_mm_s3;
+  const bool at_rest = full.probe_speed_mm_s <= j * T * T && (*full.probe_point - r.point).norm() <= j * T * T * T;
   const DryRun approach = dry_run(r.approach, machine_, machine_position(), joint_position());
   if (!approach.ok())
     return ExecutorResult::failure(fmt::format("the approach to line {} ({}): {}", line, r.approach_summary, approach.error));

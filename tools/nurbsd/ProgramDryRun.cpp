@@ -20,6 +20,14 @@ interp::InterpreterSettings settings_at(const machine::MachineFile& machine, con
   return settings;
 }
 
+planner::PathPlannerOptions planner_options_at(const machine::MachineFile& machine, const ProgramText& program,
+                                               const std::optional<kinematics::JointVector>& start_joints) {
+  planner::PathPlannerOptions options = machine::planner_options(machine);
+  if (options.kinematics && start_joints && interp::program_kind(program.name) == interp::ProgramKind::krl)
+    options.tool_orientation = Eigen::Quaterniond(options.kinematics->forward(*start_joints).linear()).normalized();
+  return options;
+}
+
 DryRun dry_run(const ProgramText& program, const machine::MachineFile& machine, const Eigen::Vector3d& start_machine,
                const std::optional<kinematics::JointVector>& start_joints, std::int32_t probe_line) {
   DryRun result;
@@ -33,7 +41,7 @@ DryRun dry_run(const ProgramText& program, const machine::MachineFile& machine, 
     }
   }
   std::istringstream text(program.text);
-  const planner::PathPlannerOptions options = machine::planner_options(machine);
+  const planner::PathPlannerOptions options = planner_options_at(machine, program, start_joints);
   const kinematics::Kinematics& k = *machine.kinematics.kinematics;
   kinematics::JointVector q = kinematics::JointVector::Zero(k.joint_count()), solved = q, first = q;
   std::size_t blocks = 0, moves = 0;

@@ -9,6 +9,7 @@
 
 #include <Eigen/Core>
 
+#include "planner/trajectory/PathPlanner.hpp"
 #include "tools/machine-file/MachineFile.hpp"
 #include "tools/nurbsd/ProgramPath.hpp"
 
@@ -32,6 +33,12 @@ struct DryRun {
 // in G54 program coordinates): an axis a first move leaves out stays where it is, and G91 counts
 // from there, as on a controller.
 interp::InterpreterSettings settings_at(const machine::MachineFile& machine, const Eigen::Vector3d& start_machine);
+
+// The planner's options for a program: the machine's, and for a KRL program on a robot standing at
+// start_joints, the tool orientation the robot has there (its drives' counts, not the nominal one),
+// so that the first motion starts from the joints as they are.
+planner::PathPlannerOptions planner_options_at(const machine::MachineFile& machine, const ProgramText& program,
+                                               const std::optional<kinematics::JointVector>& start_joints);
 
 // start_machine: where the machine will start from (machine coordinates, mm); start_joints: a robot's
 // joints there, where a KRL program starts (empty: the inverse of start_machine).

@@ -53,7 +53,8 @@ MotionJobExecutor* OperatorVerbsKr6::executor_ = nullptr;
 
 TEST_F(OperatorVerbsKr6, JointJogMovesThatJointOnly) {
   const auto q0 = joints();
-  ASSERT_TRUE(executor_->jog("A1 20 5").ok);
+  const auto a1 = executor_->jog("A1 20 5");
+  ASSERT_TRUE(a1.ok) << a1.message;
   const auto s = wait_end();
   ASSERT_TRUE(s.fault.empty()) << s.fault;
   const auto q1 = joints();
@@ -66,17 +67,19 @@ TEST_F(OperatorVerbsKr6, JointJogMovesThatJointOnly) {
 
 TEST_F(OperatorVerbsKr6, CartesianJogInTheToolFrameMovesAlongToolAxesKeepingTheOrientation) {
   const Eigen::Isometry3d before = pose();
-  ASSERT_TRUE(executor_->jog("tool Z 50 10").ok);
+  const auto tool = executor_->jog("tool Z 50 10");
+  ASSERT_TRUE(tool.ok) << tool.message;
   ASSERT_TRUE(wait_end().fault.empty());
   const Eigen::Isometry3d after = pose();
   const Eigen::Vector3d moved = after.translation() - before.translation();
   const Eigen::Vector3d expected = before.linear() * Eigen::Vector3d(0, 0, 10);
   EXPECT_LT((moved - expected).norm(), 1e-6) << moved.transpose();
   EXPECT_LT(Eigen::AngleAxisd(after.linear().transpose() * before.linear()).angle(), 1e-9);
-  // And back in the base frame: tool Z is base -Z with the tool pointing down.
-  ASSERT_TRUE(executor_->jog("base Z 50 10").ok);
+  // And up in the base frame: along base Z, whatever the tool's attitude (down, to the drives' counts).
+  const auto base = executor_->jog("base Z 50 10");
+  ASSERT_TRUE(base.ok) << base.message;
   ASSERT_TRUE(wait_end().fault.empty());
-  EXPECT_LT((pose().translation() - before.translation()).norm(), 1e-6);
+  EXPECT_LT((pose().translation() - after.translation() - Eigen::Vector3d(0, 0, 10)).norm(), 1e-6);
 }
 
 TEST_F(OperatorVerbsKr6, MdiInKrlRunsFromHereAndKeepsVelCp) {
@@ -91,7 +94,8 @@ TEST_F(OperatorVerbsKr6, MdiInKrlRunsFromHereAndKeepsVelCp) {
   const auto refused = executor_->mdi(lin);
   ASSERT_FALSE(refused.ok);
   EXPECT_TRUE(refused.message.starts_with("mdi.src:1:")) << refused.message;
-  ASSERT_TRUE(executor_->mdi("$VEL.CP = 0.1 | " + lin).ok) ;
+  const auto moved = executor_->mdi("$VEL.CP = 0.1 | " + lin);
+  ASSERT_TRUE(moved.ok) << moved.message;
   ASSERT_TRUE(wait_end().fault.empty());
   EXPECT_LT((pose().translation() - p).norm(), 1e-6);
   // $VEL.CP holds for the next MDI.

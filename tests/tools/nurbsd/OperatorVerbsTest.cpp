@@ -140,8 +140,12 @@ TEST_F(OperatorVerbs, EStopMidMovePutsEveryDriveInQuickStopWithinTwoCycles) {
     }
     if (sent && !stopped && c.statusword.size() == 4) {
       bool all = true;
-      for (const auto& [node, sw] : c.statusword)
-        all = all && nurbsd::hal::decode_statusword(sw) == nurbsd::hal::Cia402State::quick_stop_active;
+      // A drive standing still ends its quick stop at once (option code 2: then switch on disabled).
+      for (const auto& [node, sw] : c.statusword) {
+        const auto state = nurbsd::hal::decode_statusword(sw);
+        all = all && (state == nurbsd::hal::Cia402State::quick_stop_active ||
+                      state == nurbsd::hal::Cia402State::switch_on_disabled);
+      }
       if (all) stopped = k;
     }
   }
@@ -336,7 +340,7 @@ TEST_F(OperatorVerbs, RunFromALineMatchesTheFullRunFromThatLine) {
   std::int32_t worst = 0;
   for (std::size_t k = 0; k < std::min(a.size(), b.size()); ++k)
     worst = std::max({worst, std::abs(a[k].first - b[k].first), std::abs(a[k].second - b[k].second)});
-  EXPECT_EQ(worst, 0) << "counts";
+  EXPECT_EQ(worst, 0) << "counts; " << check.message;
   RecordProperty("run_from_line_worst_counts", worst);
   // Out of range and a KRL-only machine's refusal come with the reason.
   EXPECT_FALSE(executor_->start_at(99, true).ok);
