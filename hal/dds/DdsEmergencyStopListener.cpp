@@ -29,7 +29,11 @@ void DdsEmergencyStopListener::run(std::stop_token stop) {
   while (!stop.stop_requested()) {
     reader_.wait(idle_wait);
     reader_.take_each<nurbsd_Command>([&](const nurbsd_Command& c, const dds_sample_info_t&) {
-      if (c.machine == nullptr || c.verb == nullptr || machine_ != c.machine || std::strcmp(c.verb, "estop") != 0) return;
+      // Exactly what the command thread accepts as an e-stop (it answers and latches it), so that
+      // the stop and the reply agree.
+      if (c.machine == nullptr || c.verb == nullptr || machine_ != c.machine || std::strcmp(c.verb, "estop") != 0 ||
+          (c.argument != nullptr && c.argument[0] != '\0'))
+        return;
       trip_();
       spdlog::warn("command {}: e-stop tripped ahead of the command queue", c.id);
     });

@@ -105,7 +105,8 @@ class Operator(unittest.TestCase):
         for verb, argument in (("start", ""), ("jog", "X 10 1"), ("mdi", "G1 X1")):
             self.assertFalse(self.client.request(MACHINE, verb, argument).accepted, verb)
         self.assertTrue(self.client.request(MACHINE, "estop").accepted, "an e-stop is never refused")
-        self.assertTrue(self.client.request(MACHINE, "reset", timeout=20).accepted)
+        reply = self.client.request(MACHINE, "reset", timeout=20)
+        self.assertTrue(reply.accepted, reply.message)
         self.client.wait_state(MACHINE, {"idle"})
 
 

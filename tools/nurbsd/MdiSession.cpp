@@ -79,20 +79,10 @@ std::string MdiSession::modal_text() const {
     return out;
   }
   // In the order RS274/NGC executes them: units before anything that takes a length.
-  for (const char* g : {"units", "distance", "arc distance", "plane", "work offset", "tool length", "path", "feed"}) {
+  for (const char* g : {"units", "distance", "arc distance", "plane", "work offset", "tool length", "path", "motion", "feed"}) {
     if (auto it = groups_.find(g); it != groups_.end()) out += (out.empty() ? "" : " ") + it->second;
   }
   return out;
-}
-
-std::string MdiSession::motion() const {
-  const auto it = groups_.find("motion");
-  return it == groups_.end() ? std::string{} : it->second;
-}
-
-bool names_motion(const std::string& line) {
-  static const std::regex motion(R"(G\s*0*[0-3](?![0-9.]))");
-  return std::regex_search(code_of(line), motion);
 }
 
 MdiSession::Program MdiSession::program(const std::string& argument) const {

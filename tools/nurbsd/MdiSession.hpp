@@ -1,7 +1,7 @@
 #pragma once
 // MDI as a controller keeps it: each `mdi` command's lines (separated by '|') run as a small
 // program from where the machine stands, and the modal state they leave (G-code: units, distance
-// mode, plane, work offset, tool length offset, path mode, feed; KRL: the $ system variables
+// mode, plane, work offset, tool length offset, path mode, motion mode, feed; KRL: the $ system variables
 // assigned) holds for the next MDI command. The modal state is carried as a first line (G-code)
 // or the lines after DEF (KRL), so the interpreter validates MDI exactly as it validates LOAD;
 // error positions are given in the operator's lines (mdi:LINE:COL).
@@ -27,10 +27,9 @@ class MdiSession {
   std::string locate(const std::string& error) const;
   // `lines` ran: their modal settings hold for the next MDI command.
   void accept(const std::string& lines);
-  // The modal state as it is carried ("" at first). The motion mode is not in it (a G1 without an
-  // axis would be a move): motion() is the last G0..G3 seen.
+  // The modal state as it is carried ("" at first), the motion mode included (G0..G3 without an
+  // axis word do not move).
   std::string modal_text() const;
-  std::string motion() const;
 
  private:
   std::size_t carried_lines() const;
@@ -39,9 +38,6 @@ class MdiSession {
   std::map<std::string, std::string> groups_;  // G-code: modal group -> its words, e.g. "units" -> "G20"
   std::vector<std::string> assignments_;       // KRL: `$NAME = value` lines, the last per name
 };
-
-// Whether a G-code line names a motion code G0..G3 (outside comments).
-bool names_motion(const std::string& line);
 
 // The operator's lines of an MDI argument ('|'-separated), trimmed; blank ones dropped.
 std::vector<std::string> mdi_lines(const std::string& argument);

@@ -352,7 +352,7 @@ void MotionJobExecutor::poll(ExecutorSnapshot& snapshot) {
   snapshot.joints.assign(r.joints.begin(), r.joints.begin() + r.joint_count);
   if (followed) {
     snapshot.position = r.program;
-  } else if (r.line == 0) {
+  } else if (r.line == 0 || !job_) {  // at rest without a job (after a reset, an e-stop): where the drives stand
     const Eigen::Vector3d p = machine_position() - offset_mm_;
     snapshot.position = {p.x(), p.y(), p.z()};
   }

@@ -89,10 +89,7 @@ RunFromLine run_from_line(const ProgramText& program, int line, const machine::M
   std::string text;
   for (int i = 0; i < line - 2; ++i) text += "\n";
   text += modal.modal_text() + "\n";
-  // Line N in the motion mode the lines before left (an axis word alone moves in it).
-  const std::string& first = lines[std::size_t(line - 1)];
-  text += (names_motion(first) || modal.motion().empty() ? "" : modal.motion() + " ") + first + "\n";
-  for (std::size_t i = std::size_t(line); i < lines.size(); ++i) text += lines[i] + "\n";
+  for (std::size_t i = std::size_t(line - 1); i < lines.size(); ++i) text += lines[i] + "\n";
   r.program = {program.name, program.file, std::move(text)};
 
   const Eigen::Vector3d& p = r.point;

@@ -85,11 +85,11 @@ TEST(OperatorArguments, MdiCarriesTheModalStateOfGcode) {
   MdiSession s(false);
   EXPECT_EQ(mdi_lines(" G1 X1 |  | G0 Y2 "), (std::vector<std::string>{"G1 X1", "G0 Y2"}));
   s.accept("G20 G91 G1 X1 F30 | G18 (comment G17) G55 | G43 H2 | G64 P0.01");
-  EXPECT_EQ(s.modal_text(), "G20 G91 G18 G55 G43 H2 G64 P0.01 F30");
+  EXPECT_EQ(s.modal_text(), "G20 G91 G18 G55 G43 H2 G64 P0.01 G1 F30");
   s.accept("g21 g90 g61 g49 f600.5");
-  EXPECT_EQ(s.modal_text(), "G21 G90 G18 G55 G49 G61 F600.5");
+  EXPECT_EQ(s.modal_text(), "G21 G90 G18 G55 G49 G61 G1 F600.5");
   const auto p = s.program("G1 X10 | G1 Y5");
-  EXPECT_EQ(p.program.text, "G21 G90 G18 G55 G49 G61 F600.5\nG1 X10\nG1 Y5\n");
+  EXPECT_EQ(p.program.text, "G21 G90 G18 G55 G49 G61 G1 F600.5\nG1 X10\nG1 Y5\n");
   // Errors come back in the operator's own line numbers.
   EXPECT_EQ(s.locate("mdi:3:7: error: word Q is not used"), "mdi:2:7: error: word Q is not used");
   EXPECT_FALSE(s.program(" | ").error.empty());
