@@ -23,8 +23,8 @@ import time
 from pathlib import Path
 
 HERE = Path(__file__).resolve().parent
-MACHINE = HERE / "gantry-vm.toml"
-NAME = "vm-gantry"
+MACHINE = HERE / "operator-vm.toml"
+NAME = "vm-gantry-operator"
 HZ = 250
 COUNTS = 1000
 NODES = (1, 2, 3)
@@ -66,7 +66,9 @@ def targets(frames, node):
 def stop_distance(x_counts, v):
     """Measured and expected stop distance of a jog moving at v (mm/s) in one direction: the half-speed
     crossing of the stop is the middle of the ramp (point-symmetric S-curve)."""
-    x = [c / COUNTS for c in x_counts]
+    # A target repeated while moving is a cycle the planner did not fill in time (an emulated CPU):
+    # one setpoint, one target.
+    x = [c / COUNTS for k, c in enumerate(x_counts) if k == 0 or c != x_counts[k - 1]]
     w = 5
 
     def speed(k):
