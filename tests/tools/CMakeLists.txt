@@ -33,6 +33,7 @@ function(nurbs_plan_test target label)
     NURBSD_NURBS_PLAN="$<TARGET_FILE:nurbs-plan>"
     NURBSD_GANTRY_TOML="${PROJECT_SOURCE_DIR}/machines/gantry-xyz.toml"
     NURBSD_KR6_TOML="${PROJECT_SOURCE_DIR}/machines/kr6r900.toml"
+    NURBSD_KR6_CAN_TOML="${PROJECT_SOURCE_DIR}/machines/kr6r900-can.toml"
     NURBSD_SAMPLES_DIR="${PROJECT_SOURCE_DIR}/machines/samples"
     NURBSD_CORPUS_DIR="${NURBSD_CORPUS}"
     NURBSD_VENV_PYTHON="${NURBSD_VENV}/bin/python"

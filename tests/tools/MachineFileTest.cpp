@@ -63,6 +63,24 @@ void expect_error(const std::string& file, const std::string& pattern) {
   }
 }
 
+TEST(MachineFile, SoftLimitsAreInsideTheTravelPerJoint) {
+  const machine::MachineFile m = machine::load_machine_file(NURBSD_GANTRY_TOML);
+  ASSERT_EQ(m.soft_limits.joints().size(), 4u);
+  EXPECT_DOUBLE_EQ(m.soft_limits.joints()[0].min, 10.0);
+  EXPECT_DOUBLE_EQ(m.soft_limits.joints()[0].max, 590.0);
+  EXPECT_DOUBLE_EQ(m.soft_limits.joints()[3].max, 145.0);
+  // A KR6 joint's soft limits are degrees in the file, radians inside; a joint without them keeps its travel.
+  const machine::MachineFile kr6 = machine::load_machine_file(NURBSD_KR6_CAN_TOML);
+  EXPECT_NEAR(kr6.soft_limits.joints()[0].max, 160.0 * M_PI / 180.0, 1e-12);
+  EXPECT_FALSE(kr6.soft_limits.joints()[1].from_file);
+  EXPECT_DOUBLE_EQ(kr6.soft_limits.joints()[1].max, kr6.kinematics.kinematics->joints()[1].max);
+  expect_error(variant("soft_max = 590.0", "soft_max = 600.5"),
+               R"(variant\.toml:\d+:\d+: \[\[joints\]\]\[0\]\.soft_max: expected a soft limit inside the travel 0\.\.600 mm)");
+  expect_error(variant("soft_min = 10.0", "soft_min = 595.0"),
+               R"(\[\[joints\]\]\[0\]\.soft_max: expected soft_min below soft_max)");
+  expect_error(variant("soft_min = 10.0", "soft_min = \"low\""), R"(\[\[joints\]\]\[0\]\.soft_min: expected a number \(mm\))");
+}
+
 TEST(MachineFile, G64WithoutPBlendsOnlyWhereTheMachineSaysWithinWhat) {
   EXPECT_DOUBLE_EQ(machine::load_machine_file(NURBSD_GANTRY_TOML).interpreter.blend_tolerance_mm, 0.0);
   EXPECT_DOUBLE_EQ(machine::load_machine_file(NURBSD_KR6_TOML).interpreter.blend_tolerance_mm, 0.0);
