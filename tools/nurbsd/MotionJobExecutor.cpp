@@ -255,7 +255,8 @@ ExecutorResult MotionJobExecutor::jog(const std::string& argument) {
     if (!plan.ok()) return ExecutorResult::failure("jog " + argument + ": " + plan.error);
   }
   if (ExecutorResult r = run_job(jog.program, plan); !r.ok) return r;
-  jog_ = Jog{command, now + JogCommand::keep_alive, false};
+  // The keep-alive counts from the start of the motion, not from the command (finding a robot's reach takes a while).
+  jog_ = Jog{command, std::chrono::steady_clock::now() + JogCommand::keep_alive, false};
   spdlog::info("jog '{}': {:.3f} {} planned", argument, plan.length_mm, "mm of path");
   return ExecutorResult::success();
 }

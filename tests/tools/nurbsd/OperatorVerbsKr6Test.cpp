@@ -112,4 +112,23 @@ TEST_F(OperatorVerbsKr6, MdiInKrlRunsFromHereAndKeepsVelCp) {
   EXPECT_FALSE(executor_->mdi("BAS(#INITMOV, 0)").ok);
 }
 
+TEST_F(OperatorVerbsKr6, ContinuousCartesianJogRunsAlongItsAxisWhileKeptAliveAndStopsOnItsRamp) {
+  const Eigen::Isometry3d before = pose();
+  const auto jog = executor_->jog("base Y 40");
+  ASSERT_TRUE(jog.ok) << jog.message;
+  for (int i = 0; i < 8; ++i) {
+    std::this_thread::sleep_for(40ms);
+    ExecutorSnapshot s;
+    executor_->poll(s);
+    ASSERT_TRUE(executor_->jog("base Y 40").ok);
+  }
+  ASSERT_TRUE(wait_end().fault.empty());
+  const Eigen::Isometry3d after = pose();
+  const Eigen::Vector3d moved = after.translation() - before.translation();
+  EXPECT_GT(moved.y(), 4.0);   // 0.32 s kept alive at up to 40 mm/s (450 mm/s^2 ramps)
+  EXPECT_LT(moved.y(), 30.0);  // stopped long before the robot's reach along +Y
+  EXPECT_LT(std::hypot(moved.x(), moved.z()), 1e-6);
+  EXPECT_LT(Eigen::AngleAxisd(after.linear().transpose() * before.linear()).angle(), 1e-9);
+}
+
 }  // namespace
