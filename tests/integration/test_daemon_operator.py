@@ -1,4 +1,4 @@
-"""The operator's verbs on the shipped nurbsd (gantry-xyz, simulated drives) through nurbsctl and the
+"""The operator's verbs on nurbsd-sim (the shipped daemon with simulated drives, gantry-xyz) through nurbsctl and the
 independent DDS client: jogs (incremental, continuous with its dead-man), MDI, e-stop, and every bad
 argument refused with the reason while nothing moves."""
 import subprocess
@@ -26,7 +26,7 @@ class Operator(unittest.TestCase):
         cls.log_path = Path(cls.root.name) / "nurbsd.log"
         with open(cls.log_path, "wb") as log:
             cls.daemon = subprocess.Popen(
-                [ARGS.nurbsd, "--machine", str(MACHINE_FILE), "--programs", str(programs), "--domain", str(ARGS.domain),
+                [ARGS.nurbsd_sim, "--machine", str(MACHINE_FILE), "--programs", str(programs), "--domain", str(ARGS.domain),
                  "--bus", "sim"], stdout=log, stderr=subprocess.STDOUT)
         cls.client = Client(ARGS.domain)
         cls.client.wait_for([MACHINE])

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "kinematics/KinematicsFactory.hpp"
+#include "kinematics/MachineKinematics.hpp"
 
 namespace nurbsd::machine {
 

@@ -11,7 +11,7 @@
 #include "interp/krl/KukaFrame.hpp"
 #include "kinematics/GantryXyz.hpp"
 #include "tools/nurbsd/MdiSession.hpp"
-#include "tools/nurbsd/ProgramDryRun.hpp"
+#include "tools/machine-file/ProgramTrajectory.hpp"
 
 namespace nurbsd::daemon {
 
@@ -77,7 +77,7 @@ RunFromLine run_from_line(const ProgramText& program, int line, const machine::M
   }
   PrefixEnd end;
   try {
-    end = interpret_prefix(prefix, program.name, settings_at(machine, started_at));
+    end = interpret_prefix(prefix, program.name, machine::ProgramTrajectory::interpreter_at(machine, started_at));
   } catch (const std::exception& e) {
     return refuse(e.what());
   }

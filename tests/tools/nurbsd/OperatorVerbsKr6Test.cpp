@@ -10,7 +10,7 @@
 #include <fmt/format.h>
 
 #include "interp/krl/KukaFrame.hpp"
-#include "tools/nurbsd/MotionJobExecutor.hpp"
+#include "tests/tools/nurbsd/SimulatedExecutor.hpp"
 
 namespace {
 
@@ -20,10 +20,11 @@ using nurbsd::daemon::MotionJobExecutor;
 
 class OperatorVerbsKr6 : public ::testing::Test {
  protected:
-  static void SetUpTestSuite() { executor_ = new MotionJobExecutor(NURBSD_KR6_TOML, nurbsd::daemon::BusSpec::parse("sim")); }
+  static void SetUpTestSuite() { executor_ = nurbsd::daemon::test::simulated_executor(NURBSD_KR6_TOML, drives_); }
   static void TearDownTestSuite() {
     delete executor_;
     executor_ = nullptr;
+    drives_.reset();
   }
   static ExecutorSnapshot wait_end() {
     const auto until = std::chrono::steady_clock::now() + 30s;
@@ -47,9 +48,11 @@ class OperatorVerbsKr6 : public ::testing::Test {
   static Eigen::Isometry3d pose() { return executor_->machine().kinematics.kinematics->forward(joints()); }
 
   static MotionJobExecutor* executor_;
+  static std::shared_ptr<nurbsd::daemon::SimulatedDrives> drives_;
 };
 
 MotionJobExecutor* OperatorVerbsKr6::executor_ = nullptr;
+std::shared_ptr<nurbsd::daemon::SimulatedDrives> OperatorVerbsKr6::drives_;
 
 TEST_F(OperatorVerbsKr6, JointJogMovesThatJointOnly) {
   const auto q0 = joints();

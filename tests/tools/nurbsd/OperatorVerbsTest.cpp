@@ -16,7 +16,7 @@
 #include "hal/Cia402State.hpp"
 #include "hal/CspPdo.hpp"
 #include "hal/LittleEndian.hpp"
-#include "tools/nurbsd/MotionJobExecutor.hpp"
+#include "tests/tools/nurbsd/SimulatedExecutor.hpp"
 
 namespace {
 
@@ -75,10 +75,11 @@ class BusRecorder {
 
 class OperatorVerbs : public ::testing::Test {
  protected:
-  static void SetUpTestSuite() { executor_ = new MotionJobExecutor(NURBSD_GANTRY_TOML, nurbsd::daemon::BusSpec::parse("sim")); }
+  static void SetUpTestSuite() { executor_ = nurbsd::daemon::test::simulated_executor(NURBSD_GANTRY_TOML, drives_); }
   static void TearDownTestSuite() {
     delete executor_;
     executor_ = nullptr;
+    drives_.reset();
   }
   void SetUp() override {
     ExecutorSnapshot s = poll();
@@ -109,9 +110,11 @@ class OperatorVerbs : public ::testing::Test {
   static double machine_x() { return poll().joints.at(0); }
 
   static MotionJobExecutor* executor_;
+  static std::shared_ptr<nurbsd::daemon::SimulatedDrives> drives_;
 };
 
 MotionJobExecutor* OperatorVerbs::executor_ = nullptr;
+std::shared_ptr<nurbsd::daemon::SimulatedDrives> OperatorVerbs::drives_;
 
 constexpr double hz = 1000.0;            // [cycle] hz
 constexpr double path_accel = 1500.0;    // [path] max_accel_mm_s2
@@ -122,7 +125,7 @@ TEST_F(OperatorVerbs, EStopMidMovePutsEveryDriveInQuickStopWithinTwoCycles) {
   ASSERT_TRUE(executor_->load(program("long.ngc", "G21 G90 G54 G64\nG1 X-200 Y-100 F9000\nG1 X200 Y100\nM2\n")).ok);
   ASSERT_TRUE(executor_->start().ok);
   poll_until([](const ExecutorSnapshot& x) { return x.line == 3 && x.feed_mm_s > 100.0; });
-  BusRecorder bus(executor_->simulated_drives()->attach());
+  BusRecorder bus(drives_->attach());
   std::this_thread::sleep_for(50ms);
   ASSERT_TRUE(executor_->emergency_stop().ok);
   const auto s = poll_until([](const ExecutorSnapshot& x) { return !x.fault.empty(); }, 2s);
@@ -163,7 +166,7 @@ TEST_F(OperatorVerbs, EStopMidMovePutsEveryDriveInQuickStopWithinTwoCycles) {
 TEST_F(OperatorVerbs, ContinuousJogStopsOnTheJerkLimitedRampWhenTheKeepAliveStops) {
   const double v = 100.0;
   const double x0 = machine_x();
-  BusRecorder bus(executor_->simulated_drives()->attach());
+  BusRecorder bus(drives_->attach());
   ASSERT_TRUE(executor_->jog("X -100").ok);
   const auto until = std::chrono::steady_clock::now() + 400ms;
   std::chrono::steady_clock::time_point last_keep_alive;
@@ -307,7 +310,7 @@ TEST_F(OperatorVerbs, RunFromALineMatchesTheFullRunFromThatLine) {
   ASSERT_TRUE(executor_->load(program("steps.ngc", steps)).ok);
   std::vector<BusRecorder::Cycle> full;
   {
-    BusRecorder bus(executor_->simulated_drives()->attach());
+    BusRecorder bus(drives_->attach());
     ASSERT_TRUE(executor_->start().ok);
     ASSERT_TRUE(wait_end().fault.empty());
     std::this_thread::sleep_for(50ms);
@@ -327,7 +330,7 @@ TEST_F(OperatorVerbs, RunFromALineMatchesTheFullRunFromThatLine) {
   EXPECT_EQ(poll().joints, before) << "check moves nothing";
   std::vector<BusRecorder::Cycle> resumed;
   {
-    BusRecorder bus(executor_->simulated_drives()->attach());
+    BusRecorder bus(drives_->attach());
     const auto started = executor_->start_at(4, false);
     ASSERT_TRUE(started.ok) << started.message;
     ASSERT_TRUE(wait_end().fault.empty());
