@@ -12,6 +12,8 @@ debian_packages=(
   libeigen3-dev libfmt-dev libspdlog-dev libtomlplusplus-dev libcli11-dev
   liburdfdom-dev liburdfdom-headers-dev
   cyclonedds-dev cyclonedds-tools
+  openssl  # tools/nurbsd-cell: the DDS Security PKI of a cell
+  libssl-dev  # the subject of a peer's certificate (hal/dds/security)
   libgtest-dev libgmock-dev libbenchmark-dev
   liborocos-kdl-dev libkdl-parser-dev
   libocct-foundation-dev libocct-modeling-data-dev libocct-modeling-algorithms-dev
@@ -20,6 +22,7 @@ debian_packages=(
   time  # /usr/bin/time -v: peak memory in tools/bench
   qemu-system-x86 busybox-static cpio kmod
   python3 python3-venv python3-dev python3-matplotlib
+  linuxcnc-uspace  # rs274, LinuxCNC's standalone interpreter: the G-code test peer (tests/interp)
 )
 
 missing=()

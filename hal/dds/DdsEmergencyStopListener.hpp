@@ -1,5 +1,5 @@
 #pragma once
-// E-stop ahead of every queue: a reader of its own on nurbsd_command, served by a thread of its
+// E-stop ahead of every queue: a reader of its own on nurbsd_v2_command, served by a thread of its
 // own, that calls `trip` for every "estop" of this machine as soon as it arrives, whatever the
 // daemon's command thread is busy with (a long LOAD, a planning wait). The command thread still
 // answers the same command in its turn (one reply per command) and latches the fault.
@@ -7,6 +7,7 @@
 #include <string>
 #include <thread>
 
+#include "hal/dds/CommandAdmission.hpp"
 #include "hal/dds/DdsDomain.hpp"
 #include "hal/dds/DdsReader.hpp"
 
@@ -26,6 +27,7 @@ class DdsEmergencyStopListener {
   std::string machine_;
   DdsReader reader_;
   std::function<void()> trip_;
+  CommandAdmission admission_;  // its own: a stale or replayed e-stop trips nothing here either
   std::jthread thread_;
 };
 

@@ -18,10 +18,24 @@ foreach(case commands two_daemons status_rate shutdown nurbsctl krl operator)
     COMMAND ${python} ${CMAKE_CURRENT_SOURCE_DIR}/test_daemon_${case}.py
       --daemon $<TARGET_FILE:nurbsd-scripted> --nurbsctl $<TARGET_FILE:nurbsctl> --nurbsd $<TARGET_FILE:nurbsd>
       --nurbsd-sim $<TARGET_FILE:nurbsd-sim> --domain ${dds_domain})
+  # NURBSD_INSECURE: these cases test the daemon's commands, states and shutdown and the operator's
+  # verbs (operator), not DDS Security; daemon_security (below) runs its daemons secured, as shipped.
   set_tests_properties(daemon_${case} PROPERTIES LABELS integration TIMEOUT 120
-    ENVIRONMENT "CYCLONEDDS_URI=${NURBSD_DDS_LOOPBACK};PYTHONDONTWRITEBYTECODE=1")
+    ENVIRONMENT "CYCLONEDDS_URI=${NURBSD_DDS_LOOPBACK};PYTHONDONTWRITEBYTECODE=1;NURBSD_INSECURE=1")
   math(EXPR dds_domain "${dds_domain} + 1")
 endforeach()
+
+# DDS Security end to end: a cell of its own, the daemons secured as shipped, independent clients.
+add_test(NAME daemon_security
+  COMMAND ${python} ${CMAKE_CURRENT_SOURCE_DIR}/test_daemon_security.py
+    --daemon $<TARGET_FILE:nurbsd-scripted> --nurbsctl $<TARGET_FILE:nurbsctl> --nurbsd $<TARGET_FILE:nurbsd>
+    --nurbsd-sim $<TARGET_FILE:nurbsd-sim> --domain ${dds_domain})
+set_tests_properties(daemon_security PROPERTIES LABELS integration TIMEOUT 300
+  ENVIRONMENT "CYCLONEDDS_URI=${NURBSD_DDS_LOOPBACK};PYTHONDONTWRITEBYTECODE=1")
+math(EXPR dds_domain "${dds_domain} + 1")
+
+add_test(NAME nurbsd_service_unit COMMAND ${python} ${CMAKE_CURRENT_SOURCE_DIR}/test_nurbsd_service.py)
+set_tests_properties(nurbsd_service_unit PROPERTIES LABELS unit ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1")
 
 # tools/run-job (what the main job runs once the motion pipeline is wired), on the stand-in.
 add_test(NAME run_job_script
@@ -40,6 +54,7 @@ function(run_job_test name machine program expected)
     PASS_REGULAR_EXPRESSION "${machine} ${program}: done after [0-9.]+ s, 100.0 % of the path, ${expected}.*nurbsd real-time loop: [0-9]+ cycles, [0-9]+ overruns, [0-9]+ starved")
 endfunction()
 run_job_test(run_job_simulated_drives gantry-xyz sample-mix.ngc "last line 21")
+# A CAM-style job: tool change and G43, G28/G53 retracts, G81/G83 holes, an O-word loop and a subroutine.
+run_job_test(run_job_cam_sample gantry-xyz cam-drill-contour.ngc "last line 45")
 # A KRL job (.src: PTP, LIN, CIRC, WAIT, SPLINE) on the KR6 driven over CAN.
 run_job_test(run_job_krl_kr6 kr6r900-can kr6-sample.src "last line 23")
-

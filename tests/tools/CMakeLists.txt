@@ -1,6 +1,7 @@
 # Unit tests of tools/: the simulated CiA 402 drive on the in-process loopback bus.
 add_executable(drive_sim_tests
   Cia402StateMachineTest.cpp
+  ConnectionLossTest.cpp
   DriveRecorderTest.cpp
   EdsFileTest.cpp
   FaultInjectionTest.cpp
@@ -50,6 +51,8 @@ nurbs_plan_test(nurbs_plan_krl_tests unit NurbsPlanKrlTest.cpp)
 nurbs_plan_test(nurbs_plan_corpus_tests corpus NurbsPlanCorpusTest.cpp)
 # Dense CAM output (rounded 0.01 mm chords) fitted into curves, measured from nurbs-plan's CSV (issue #4).
 nurbs_plan_test(nurbs_plan_camfit_tests unit NurbsPlanCamFitTest.cpp)
+# The setpoints at every cycle rate: the four places of issue #13 where they broke a limit the plan kept.
+nurbs_plan_test(nurbs_plan_cycle_limits_tests unit NurbsPlanCycleLimitsTest.cpp)
 # A machine file's kinematics read into the typed models of kinematics/, and its errors.
 add_executable(machine_kinematics_tests MachineKinematicsTest.cpp)
 target_link_libraries(machine_kinematics_tests PRIVATE nurbsd_machine_file GTest::gtest_main)
@@ -57,3 +60,11 @@ target_compile_definitions(machine_kinematics_tests PRIVATE NURBSD_SOURCE_DIR="$
 gtest_discover_tests(machine_kinematics_tests PROPERTIES LABELS unit)
 
 add_subdirectory(nurbsd)
+
+# Property: random programs on the three shipped machines at random cycle rates keep every limit on the
+# setpoints (issue #13). A short run here; tools/plan-limits-soak runs the long one.
+add_executable(plan_limits_property_tests PlanLimitsPropertyTest.cpp)
+target_link_libraries(plan_limits_property_tests PRIVATE nurbsd_setpoint_meter nurbsd_machine_file nurbsd_interp
+  nurbsd_planner GTest::gtest_main fmt::fmt)
+target_compile_definitions(plan_limits_property_tests PRIVATE NURBSD_MACHINES_DIR="${PROJECT_SOURCE_DIR}/machines")
+gtest_discover_tests(plan_limits_property_tests PROPERTIES LABELS unit)

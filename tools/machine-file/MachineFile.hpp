@@ -2,7 +2,7 @@
 // A machine file (machines/NAME.toml), parsed once (toml++) into the one typed description every
 // part of nurbsd receives: the machine's name (also its DDS key) and kind, the planner's limits
 // ([cycle], [path], and each axis's speed, acceleration and jerk from [[joints]]), the
-// interpreter's settings ([work_offsets], [tools], [path].start_mm), the kinematics ([kinematics],
+// interpreter's settings ([work_offsets], [[tools]], [homes], [path].start_mm), the kinematics ([kinematics],
 // [[joints]]) and, where the file has them, the bus and its drives ([bus], [[drives]]).
 // Every error names the file, the line:column and key, and what was expected.
 

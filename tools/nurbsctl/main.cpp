@@ -20,6 +20,7 @@
 
 #include "hal/dds/DdsDomain.hpp"
 #include "hal/dds/DdsMachineClient.hpp"
+#include "hal/dds/DdsSecurity.hpp"
 #include "hal/dds/DdsStatusReader.hpp"
 #include "tools/nurbsctl/JobWatch.hpp"
 #include "tools/nurbsctl/StatusView.hpp"
@@ -42,19 +43,28 @@ std::string client_name() {
   return fmt::format("nurbsctl@{}:{}", host, ::getpid());
 }
 
-// The one machine on the domain, when --machine was not given.
-std::optional<std::string> discover_machine(const nurbsd::hal::DdsDomain& dds, std::chrono::milliseconds timeout) {
-  nurbsd::hal::DdsStatusReader reader(dds);
-  std::map<std::string, int> seen;
+// Every machine this identity may see, with its newest status, heard within `timeout` (after the
+// first one, the others get a moment to show up too).
+std::map<std::string, nurbsd::hal::ReceivedStatus> discover_machines(const nurbsd::hal::DdsDomain& dds,
+                                                                     std::chrono::milliseconds timeout,
+                                                                     std::chrono::milliseconds settle) {
+  nurbsd::hal::DdsStatusReader reader(dds, dds.security().machines());
+  std::map<std::string, nurbsd::hal::ReceivedStatus> seen;
   auto deadline = Clock::now() + timeout;
   bool settling = false;
   while (Clock::now() < deadline) {
-    for (const auto& received : reader.take(deadline - Clock::now())) seen[received.status.machine] = 1;
+    for (auto& received : reader.take(deadline - Clock::now())) seen[received.status.machine] = std::move(received);
     if (!seen.empty() && !settling) {
-      settling = true;  // give the other daemons a moment to show up too
-      deadline = std::min(deadline, Clock::now() + 300ms);
+      settling = true;
+      deadline = std::min(deadline, Clock::now() + settle);
     }
   }
+  return seen;
+}
+
+// The one machine on the domain, when --machine was not given.
+std::optional<std::string> discover_machine(const nurbsd::hal::DdsDomain& dds, std::chrono::milliseconds timeout) {
+  const auto seen = discover_machines(dds, timeout, 300ms);
   if (seen.size() == 1) return seen.begin()->first;
   if (seen.empty()) {
     fmt::print(stderr, "nurbsctl: no nurbsd answering on this DDS domain within {} ms\n", timeout.count());
@@ -79,6 +89,22 @@ Exit command(DdsMachineClient& client, const std::string& verb, const std::strin
     return refused;
   }
   if (!quiet) fmt::print("{}: {}\n", verb, reply->message);
+  return ok;
+}
+
+// `nurbsctl fleet`: one line per machine this identity may see.
+Exit fleet(const nurbsd::hal::DdsDomain& dds, std::chrono::milliseconds timeout) {
+  const auto seen = discover_machines(dds, timeout, 1000ms);
+  if (seen.empty()) {
+    fmt::print(stderr, "nurbsctl: no machine visible to this identity within {} ms\n", timeout.count());
+    return no_daemon;
+  }
+  fmt::print("{:<20} {:<8} {:>6} {:>7}  {:<24} {}\n", "MACHINE", "STATE", "LINE", "PATH", "PROGRAM", "DAEMON");
+  for (const auto& [name, received] : seen) {
+    const StatusSample& s = received.status;
+    fmt::print("{:<20} {:<8} {:>6} {:>6.1f}%  {:<24} {}{}\n", name, s.state, s.line, 100.0 * s.progress,
+               s.program.empty() ? "-" : s.program, received.daemon, s.error.empty() ? "" : "  error: " + s.error);
+  }
   return ok;
 }
 
@@ -206,6 +232,14 @@ int main(int argc, char** argv) {
   std::string file;
   std::string factor;
   bool watch_flag = false;
+  std::string identity;
+  std::string daemon_identity;
+  bool insecure = false;
+  app.add_option("--identity", identity, "DDS Security identity folder (tools/nurbsd-cell)")->envname("NURBSD_IDENTITY");
+  app.add_flag("--insecure", insecure, "no DDS Security (only a daemon run --insecure answers)")
+      ->envname("NURBSD_INSECURE");
+  app.add_option("--daemon-identity", daemon_identity,
+                 "follow only the daemon with this certificate subject (default: the first one heard)");
   app.add_option("--machine", machine, "machine name (default: $NURBSD_MACHINE, else the only one on the domain)");
   app.add_option("--domain", domain, "DDS domain id (default: from CYCLONEDDS_URI, else 0)")->check(CLI::Range(0, 232));
   app.add_option("--timeout", timeout_s, "seconds to wait for the daemon and for each reply")
@@ -225,7 +259,9 @@ int main(int argc, char** argv) {
   app.add_subcommand("resume", "continue a paused job");
   app.add_subcommand("abort", "stop the job along the path; it ends");
   app.add_subcommand("override", "feed override factor, 0 to 2")->add_option("X", factor)->required();
-  app.add_subcommand("reset", "leave fault (or a finished job) for idle");
+  app.add_subcommand("reset", "leave fault (or a finished job) for idle; the drives stay disabled");
+  app.add_subcommand("enable", "bring the drives to Operation enabled where they stand (start does it too)");
+  app.add_subcommand("disable", "disable the drives (no job may be moving)");
   app.add_subcommand("estop", "e-stop: every drive to quick stop at once, no planning; fault until reset");
   std::string jog_axis;
   double jog_speed = 0.0, jog_for_s = 1e9;
@@ -248,6 +284,7 @@ int main(int argc, char** argv) {
   auto* run_cmd = app.add_subcommand("run", "load, start and follow a program until it ends");
   run_cmd->add_option("FILE", file)->required();
   run_cmd->add_option("--line", start_line, "start at this line (as start --line)")->check(CLI::PositiveNumber);
+  app.add_subcommand("fleet", "list every machine this identity may see, with its state");
   CLI11_PARSE(app, argc, argv);
 
   spdlog::set_pattern("nurbsctl: %l: %v");
@@ -255,7 +292,11 @@ int main(int argc, char** argv) {
   std::signal(SIGTERM, on_interrupt);
   const auto timeout = std::chrono::milliseconds(static_cast<long>(timeout_s * 1000.0));
   try {
-    nurbsd::hal::DdsDomain dds(domain < 0 ? DDS_DOMAIN_DEFAULT : static_cast<dds_domainid_t>(domain));
+    const auto security = nurbsd::hal::DdsSecurity::from_command_line("nurbsctl", identity, insecure);
+    if (!security.secure()) fmt::print(stderr, "nurbsctl: DDS Security OFF (--insecure)\n");
+    nurbsd::hal::DdsDomain dds(domain < 0 ? DDS_DOMAIN_DEFAULT : static_cast<dds_domainid_t>(domain), security);
+    const std::string verb = app.get_subcommands().front()->get_name();
+    if (verb == "fleet") return fleet(dds, timeout);
     if (machine.empty()) {
       if (const char* env = std::getenv("NURBSD_MACHINE")) machine = env;
     }
@@ -264,12 +305,11 @@ int main(int argc, char** argv) {
       if (!found) return no_daemon;
       machine = *found;
     }
-    DdsMachineClient client(dds, machine, client_name());
+    DdsMachineClient client(dds, machine, client_name(), daemon_identity);
     if (!client.wait_for_daemon(timeout)) {
       fmt::print(stderr, "nurbsctl: no nurbsd for machine '{}' answering within {} ms\n", machine, timeout.count());
       return no_daemon;
     }
-    const std::string verb = app.get_subcommands().front()->get_name();
     if (verb == "status") {
       if (watch_flag) return watch(client);
       fmt::print("{}", nurbsd::ctl::status_report(*client.last_status()));

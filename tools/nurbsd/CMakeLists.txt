@@ -11,6 +11,7 @@ add_library(nurbsd_daemon STATIC
   MachineName.cpp
   MdiSession.cpp
   ProgramPath.cpp
+  RunMarker.cpp
 )
 target_include_directories(nurbsd_daemon PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(nurbsd_daemon PUBLIC nurbsd_dds nurbsd_machine_file spdlog::spdlog fmt::fmt PRIVATE CLI11::CLI11)
@@ -21,6 +22,7 @@ add_library(nurbsd_motion STATIC
   JobPlanner.cpp
   JogProgram.cpp
   RunFromLine.cpp
+  PlannerFaultHook.cpp
   MotionJobExecutor.cpp
   ProgramDryRun.cpp
   SetpointFollower.cpp

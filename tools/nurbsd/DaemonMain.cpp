@@ -11,10 +11,12 @@
 #include "hal/dds/DdsCommandChannel.hpp"
 #include "hal/dds/DdsDomain.hpp"
 #include "hal/dds/DdsEmergencyStopListener.hpp"
+#include "hal/dds/DdsSecurity.hpp"
 #include "hal/dds/DdsStatusPublisher.hpp"
 #include "tools/nurbsd/JobDaemon.hpp"
 #include "tools/nurbsd/JournalLog.hpp"
 #include "tools/nurbsd/MachineName.hpp"
+#include "tools/nurbsd/RunMarker.hpp"
 
 namespace nurbsd::daemon {
 
@@ -52,6 +54,11 @@ int run_daemon(int argc, char** argv, const ExecutorFactory& make_executor) {
   std::string bus = "sim";
   std::string programs = "/var/lib/nurbsd/programs";
   int domain = -1;
+  std::string identity;
+  bool insecure = false;
+  app.add_option("--identity", identity, "DDS Security identity folder (tools/nurbsd-cell)")->envname("NURBSD_IDENTITY");
+  app.add_flag("--insecure", insecure, "no DDS Security: anyone on the domain may command this machine (tests only)")
+      ->envname("NURBSD_INSECURE");
   app.add_option("--machine", options.machine_file, "machine file (machines/NAME.toml)")
       ->required()
       ->check(CLI::ExistingFile);
@@ -77,10 +84,24 @@ int run_daemon(int argc, char** argv, const ExecutorFactory& make_executor) {
     options.programs = programs;
     ProgramPath program_path(options.programs);
     const std::string program_directory = program_path.directory().string();
-    hal::DdsDomain dds(domain < 0 ? DDS_DOMAIN_DEFAULT : static_cast<dds_domainid_t>(domain));
+    const hal::DdsSecurity security = hal::DdsSecurity::from_command_line("nurbsd", identity, insecure);
+    if (security.secure()) {
+      spdlog::info("DDS Security: {}", security.describe());
+    } else {
+      spdlog::warn("DDS Security OFF (--insecure): any process on the domain may command machine '{}'",
+                   name);
+    }
+    hal::DdsDomain dds(domain < 0 ? DDS_DOMAIN_DEFAULT : static_cast<dds_domainid_t>(domain), security);
     hal::DdsCommandChannel commands(dds, name);
     hal::DdsStatusPublisher status(dds, name);
 
+    const RunMarker marker(RunMarker::default_directory(), name);
+    std::string restarted;
+    if (!marker.crashed_run().empty()) {
+      restarted = fmt::format("restarted after nurbsd died ({}): the drives stay disabled until `enable` or `start`",
+                              marker.crashed_run());
+      spdlog::warn("machine '{}': {}", name, restarted);
+    }
     std::string why;
     std::unique_ptr<JobExecutor> executor = make_executor(options, why);
     if (!executor) {
@@ -91,6 +112,7 @@ int run_daemon(int argc, char** argv, const ExecutorFactory& make_executor) {
     JobExecutor* stoppable = executor.get();
     hal::DdsEmergencyStopListener estop(dds, name, [stoppable] { stoppable->trip_emergency_stop(); });
     JobDaemon daemon(name, std::move(program_path), *executor);
+    daemon.set_notice(restarted);
     spdlog::info("machine '{}' ({}) on bus {}, programs in {}: ready", name,
                  options.machine_file.string(), options.bus.to_string(), program_directory);
     int exit_status = 0;

@@ -46,7 +46,8 @@ hal::Verdict JobDaemon::handle(const hal::CommandSample& command) {
   hal::Verdict verdict;
   if (!verb) {
     verdict = {false, "unknown verb '" + command.verb +
-                          "' (expected load, start, pause, resume, abort, override, reset, estop, jog, mdi)"};
+                          "' (expected load, start, pause, resume, abort, override, reset, enable, disable, estop, "
+                          "jog, mdi)"};
   } else if (!may_take_argument(*verb) && takes_argument(*verb) != !command.argument.empty()) {
     verdict = {false, command.verb + (takes_argument(*verb) ? " needs an argument" : " takes no argument")};
   } else if (*verb == JobVerb::start && !command.argument.empty() && !parse_start_at(command.argument).error.empty()) {
@@ -57,11 +58,11 @@ hal::Verdict JobDaemon::handle(const hal::CommandSample& command) {
     verdict = decide(*verb, command);
   }
   if (verdict.accepted) {
-    spdlog::info("command {} from '{}': {} '{}': accepted: {}", command.id, command.client, command.verb,
-                 command.argument, verdict.message);
+    spdlog::info("command {} from {} ('{}'): {} '{}': accepted: {}", command.id, command.sender, command.client,
+                 command.verb, command.argument, verdict.message);
   } else {
-    spdlog::warn("command {} from '{}': {} '{}': refused: {}", command.id, command.client, command.verb,
-                 command.argument, verdict.message);
+    spdlog::warn("command {} from {} ('{}'): {} '{}': refused: {}", command.id, command.sender, command.client,
+                 command.verb, command.argument, verdict.message);
   }
   return verdict;
 }
@@ -99,13 +100,29 @@ hal::Verdict JobDaemon::decide(JobVerb verb, const hal::CommandSample& command) 
     }
     case JobVerb::mdi: return act(verb, executor_.mdi(command.argument));
     case JobVerb::start: {
-      if (command.argument.empty()) return act(verb, executor_.start());
+      if (command.argument.empty()) {
+        const ExecutorResult started = executor_.start();
+        if (started.ok) notice_.clear();
+        return act(verb, started);
+      }
       const StartAt at = parse_start_at(command.argument);
       if (!at.error.empty()) return {false, at.error};
       const ExecutorResult started = executor_.start_at(at.line, at.check);
       if (!started.ok || at.check) return {started.ok, started.message};
+      notice_.clear();
       job_.accept(verb);
       return {true, started.message + "; now " + std::string(to_string(job_.state()))};
+    }
+    case JobVerb::enable: {
+      const ExecutorResult enabled = executor_.enable();
+      if (!enabled.ok) return {false, enabled.message};
+      notice_.clear();
+      return {true, fmt::format("drives enabled, state {}", to_string(job_.state()))};
+    }
+    case JobVerb::disable: {
+      const ExecutorResult disabled = executor_.disable();
+      if (!disabled.ok) return {false, disabled.message};
+      return {true, fmt::format("drives disabled, state {}", to_string(job_.state()))};
     }
     case JobVerb::pause: return act(verb, executor_.pause());
     case JobVerb::resume: return act(verb, executor_.resume());
@@ -125,7 +142,7 @@ hal::Verdict JobDaemon::decide(JobVerb verb, const hal::CommandSample& command) 
 hal::Verdict JobDaemon::act(JobVerb verb, const ExecutorResult& result) {
   if (!result.ok) return {false, result.message};
   job_.accept(verb);
-  return {true, "now " + std::string(to_string(job_.state()))};
+  return {true, "now " + std::string(to_string(job_.state())) + (result.message.empty() ? "" : ": " + result.message)};
 }
 
 bool JobDaemon::poll() {
@@ -169,7 +186,7 @@ hal::StatusSample JobDaemon::status() const {
   s.cycles = snapshot_.cycles;
   s.overruns = snapshot_.overruns;
   s.max_cycle_us = snapshot_.max_cycle_us;
-  s.error = job_.fault_error();
+  s.error = job_.state() == JobState::fault ? job_.fault_error() : notice_;
   return s;
 }
 

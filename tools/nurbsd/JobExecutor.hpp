@@ -50,8 +50,12 @@ class JobExecutor {
   virtual ExecutorResult abort() = 0;
   // Feed override factor, 0 to 2 (checked by the daemon); applies to the current and later jobs.
   virtual ExecutorResult set_feed_override(double factor) = 0;
-  // Clears a fault (drives re-enabled, bus restarted); no job is loaded afterwards.
+  // Clears a fault (bus restarted where the kernel allows); the drives stay disabled and no job is
+  // loaded afterwards: only a new start moves anything.
   virtual ExecutorResult reset() = 0;
+  // Brings the drives to Operation enabled holding where they stand (start does it too), or disables them.
+  virtual ExecutorResult enable() { return ExecutorResult::success(); }
+  virtual ExecutorResult disable() { return ExecutorResult::success(); }
   // E-stop: every drive to quick stop at the next cycle, without planning; the job is dropped and
   // the fault ("e-stop") latched until reset. Never refused by the daemon.
   virtual ExecutorResult emergency_stop() { return ExecutorResult::failure("this executor has no drives to stop"); }

@@ -19,7 +19,9 @@
 #include "tools/machine-file/MachineFile.hpp"
 #include "tools/machine-file/ProgramTrajectory.hpp"
 #include "tools/nurbsd/MotionSetpoint.hpp"
+#include "tools/nurbsd/PlannerFaultHook.hpp"
 #include "tools/nurbsd/ProgramPath.hpp"
+#include "tools/nurbsd/SetpointFollower.hpp"
 
 namespace nurbsd::daemon {
 
@@ -32,6 +34,11 @@ class JobPlanner {
     double feed_override = 1.0;
     // Where a robot's joints stand (KRL programs start there); empty: from start_machine.
     std::optional<kinematics::JointVector> start_joints;
+    // The real-time side watching this thread: progress stamps, a failure at once, the abort it asks
+    // for after a drive fault. May be null (no watch).
+    SetpointFollower* follower = nullptr;
+    // Tests only (nurbsd's environment NURBSD_TEST_PLANNER_FAULT): fail on purpose at a plan time.
+    PlannerFaultHook fault_hook;
     // Run from a line: the setpoints before this line's first are planned, not sent (the machine
     // stands where that line starts, at rest, after an approach).
     std::int32_t first_line = 0;
@@ -63,6 +70,10 @@ class JobPlanner {
   // One more setpoint into the queue (false: the queue is full).
   bool produce();
   void apply(const Request& r);
+  // Stamps progress for the watchdog and plans the abort the real-time side asks for.
+  void answer_watch();
+  std::int64_t now_ns() const;
+  double plan_time() { return motion_.trajectory().time(); }
 
   const machine::MachineFile& machine_;
   std::istringstream text_;
@@ -73,6 +84,7 @@ class JobPlanner {
   std::size_t produced_ = 0;
   bool pushed_last_ = false;
   std::optional<MotionSetpoint> unsent_;  // produced, but the queue was full
+  std::stop_token stop_;
 
   mutable std::mutex mutex_;
   std::condition_variable changed_;

@@ -8,7 +8,7 @@ namespace nurbsd::daemon {
 
 namespace {
 
-constexpr std::array<std::pair<JobVerb, std::string_view>, 10> verb_names{{
+constexpr std::array<std::pair<JobVerb, std::string_view>, 12> verb_names{{
     {JobVerb::load, "load"},
     {JobVerb::start, "start"},
     {JobVerb::pause, "pause"},
@@ -16,6 +16,8 @@ constexpr std::array<std::pair<JobVerb, std::string_view>, 10> verb_names{{
     {JobVerb::abort, "abort"},
     {JobVerb::override_feed, "override"},
     {JobVerb::reset, "reset"},
+    {JobVerb::enable, "enable"},
+    {JobVerb::disable, "disable"},
     {JobVerb::estop, "estop"},
     {JobVerb::jog, "jog"},
     {JobVerb::mdi, "mdi"},
@@ -82,6 +84,11 @@ Transition transition(JobState s, JobVerb v, JobState rest) {
       if (manual) return refuse("the machine is moving by hand: abort it first");
       if (s == S::idle) return refuse("already idle");
       return to(S::idle);
+    case JobVerb::enable:
+    case JobVerb::disable:
+      if (active) return refuse("a job is active: abort it first");
+      if (manual) return refuse("the machine is moving by hand: wait for the end or abort it");
+      return to(s);
   }
   return refuse("unknown verb");
 }

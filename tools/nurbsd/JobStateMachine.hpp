@@ -5,6 +5,7 @@
 //   at rest (idle, loaded, done, aborted) -> jogging | mdi -> back at rest (loaded if a program
 //   is loaded, else idle) when the motion ends or is aborted
 //   any state -> fault when the executor reports one or on estop; fault is left only by reset -> idle
+//   enable / disable (the drives) in any state but running, paused, jogging, mdi and fault; the state stays
 //
 // Every verb that does not fit the current state is refused with the reason.
 #include <optional>
@@ -14,7 +15,7 @@
 namespace nurbsd::daemon {
 
 enum class JobState { idle, loaded, running, paused, done, aborted, fault, jogging, mdi };
-enum class JobVerb { load, start, pause, resume, abort, override_feed, reset, estop, jog, mdi };
+enum class JobVerb { load, start, pause, resume, abort, override_feed, reset, enable, disable, estop, jog, mdi };
 
 std::string_view to_string(JobState state);
 std::string_view to_string(JobVerb verb);

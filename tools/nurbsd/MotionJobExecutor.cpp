@@ -8,6 +8,7 @@
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
 
+#include "hal/CanControllerRestart.hpp"
 #include "hal/DriveStartup.hpp"
 #include "interp/ProgramPathSource.hpp"
 #include "tools/nurbsd/JogProgram.hpp"
@@ -20,6 +21,28 @@ namespace {
 // A machine standing this close to the program's start (mm) starts exactly there, so that the
 // job's setpoints are those nurbs-plan computes for the program.
 constexpr double at_start_mm = 0.01;
+
+// Joints whose motion moves the tool the same way (parallel Jacobian columns: a dual-motor gantry's
+// two Y motors) are coupled: a drive fault on one must stop the other with it, never along the path.
+// Judged at a pose away from the singularities (where two joints of a robot line up for a moment).
+std::vector<int> coupled_joint_groups(const kinematics::Kinematics& k) {
+  kinematics::JointVector q(k.joint_count());
+  for (int j = 0; j < k.joint_count(); ++j) q[j] = 0.3 + 0.17 * j;
+  kinematics::Jacobian jac;
+  k.jacobian(q, jac);
+  std::vector<int> group(std::size_t(k.joint_count()));
+  for (int i = 0; i < k.joint_count(); ++i) {
+    group[std::size_t(i)] = i;
+    for (int j = 0; j < i; ++j) {
+      const double a = jac.col(i).norm(), b = jac.col(j).norm();
+      if (a > 0 && b > 0 && std::abs(jac.col(i).dot(jac.col(j))) > (1 - 1e-9) * a * b) {
+        group[std::size_t(i)] = group[std::size_t(j)];
+        break;
+      }
+    }
+  }
+  return group;
+}
 
 void check_joints_match(const machine::MachineFile& machine, const hal::BusConfig& bus) {
   const auto joints = machine.kinematics.kinematics->joints();
@@ -46,29 +69,70 @@ MotionJobExecutor::MotionJobExecutor(std::shared_ptr<const machine::MachineFile>
       machine_(*machine_file_),
       bus_config_(bus_of(machine_)),
       options_(options),
-      mdi_(machine_.kind == "serial_6r") {
+      mdi_(machine_.kind == "serial_6r"),
+      bus_spec_(bus),
+      fault_hook_(PlannerFaultHook::from_environment()) {
   check_joints_match(machine_, bus_config_);
+  if (fault_hook_.kind != PlannerFaultHook::Kind::none)
+    spdlog::warn("TEST HOOK NURBSD_TEST_PLANNER_FAULT: {}; never set it on a machine", fault_hook_.describe());
   const Eigen::Vector3d start = interp::start_position(machine_.interpreter);
   offset_mm_ = start - machine_.interpreter.start_mm;
   DriveBus opened = open_bus(machine_, bus);
   drives_ = std::move(opened.drives);
   bus_ = std::move(opened.bus);
   spdlog::info("bringing up {} drive(s) on {}", bus_config_.drives.size(), bus_->name());
-  const std::vector<hal::CanFrame> heartbeats = hal::bring_up_drives(*bus_, bus_config_);
-  master_ = std::make_unique<hal::CanOpenMaster>(*bus_, bus_config_);
-  master_->seed_heartbeats(heartbeats);
+  const hal::BroughtUp up = hal::bring_up_drives(*bus_, bus_config_);
+  master_ = std::make_unique<hal::CanOpenMaster>(*bus_, up.config);
+  master_->seed_heartbeats(up.heartbeats);
+  master_->set_joint_groups(coupled_joint_groups(*machine_.kinematics.kinematics));
   const auto lead = std::max<std::size_t>(8, std::size_t(std::lround(options_.lead_s * bus_config_.cycle_hz)));
   follower_ = std::make_unique<SetpointFollower>(machine_.kinematics, 4 * lead);
+  follower_->report_faults_to(&master_->faults());
+  // The planner runs `lead` cycles ahead: a planning thread silent for as long has let the queue run dry.
+  follower_->set_planner_deadline(std::int64_t(double(lead) / bus_config_.cycle_hz * 1e9), 0);
   loop_ = std::make_unique<hal::RealtimeLoop>(*master_, *follower_, hal::RealtimeLoop::Options{.hz = bus_config_.cycle_hz});
   loop_->start();
+  // Where the machine stands (status, the first job's start) is known once every drive has reported.
+  const auto until = std::chrono::steady_clock::now() + options_.first_position_timeout;
+  while (!master_->heard_all() && std::chrono::steady_clock::now() < until)
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  if (!master_->heard_all()) {
+    loop_->stop();
+    throw std::runtime_error(fmt::format("the drives sent no position (TPDO1) within {} ms of the loop's start",
+                                         options_.first_position_timeout.count()));
+  }
+  // One more cycle for the follower to publish the joints.
+  std::this_thread::sleep_for(std::chrono::nanoseconds(std::int64_t(3e9 / bus_config_.cycle_hz)));
+  if (!bus_config_.enable_at_start) {
+    spdlog::info("real-time loop at {} Hz; drives disabled until `enable` or `start`", bus_config_.cycle_hz);
+    return;
+  }
+  if (ExecutorResult enabled = enable(); !enabled.ok) {
+    loop_->stop();
+    throw std::runtime_error(enabled.message);
+  }
+  spdlog::info("drives enabled at start-up ([bus] enable_at_start); real-time loop at {} Hz", bus_config_.cycle_hz);
+}
+
+ExecutorResult MotionJobExecutor::enable() {
+  if (!fault_.empty()) return ExecutorResult::failure("fault: " + fault_ + ": reset first");
+  if (follower_->report().enabled) return ExecutorResult::success();
   master_->request_enable();
   if (!wait_enabled(options_.enable_timeout)) {
     const std::string why = master_->has_fault() ? hal::describe(master_->fault()) : "no fault reported";
-    loop_->stop();
-    throw std::runtime_error(fmt::format("the drives did not reach Operation enabled within {} ms ({})",
-                                         options_.enable_timeout.count(), why));
+    master_->request_disable();
+    return ExecutorResult::failure(fmt::format("the drives did not reach Operation enabled within {} ms ({})",
+                                               options_.enable_timeout.count(), why));
   }
-  spdlog::info("drives enabled; real-time loop at {} Hz", bus_config_.cycle_hz);
+  spdlog::info("drives enabled, holding where they stand");
+  return ExecutorResult::success();
+}
+
+ExecutorResult MotionJobExecutor::disable() {
+  if (moving()) return ExecutorResult::failure("a job is moving: abort it first");
+  master_->request_disable();
+  spdlog::info("drives disabled");
+  return ExecutorResult::success();
 }
 
 MotionJobExecutor::~MotionJobExecutor() { shutdown(); }
@@ -169,7 +233,7 @@ ExecutorResult MotionJobExecutor::run_job(const ProgramText& program, const DryR
                                          std::optional<Eigen::Vector3d> start) {
   if (!fault_.empty()) return ExecutorResult::failure("fault: " + fault_);
   if (moving()) return ExecutorResult::failure("the last motion is still coming to a stop");
-  if (!follower_->report().enabled) return ExecutorResult::failure("the drives are not enabled");
+  if (ExecutorResult enabled = enable(); !enabled.ok) return enabled;
   drop_job();
   running_ = program;
   const auto lead = follower_->queue().capacity() / 4;
@@ -179,7 +243,8 @@ ExecutorResult MotionJobExecutor::run_job(const ProgramText& program, const DryR
   const bool from_start = !start.has_value();
   job_ = std::make_unique<JobPlanner>(
       running_, machine_, start.value_or(machine_position()), follower_->queue(),
-      JobPlanner::Options{job_id_, lead, feed_override_, from_start ? std::optional(joint_position()) : std::nullopt, first_line},
+      JobPlanner::Options{job_id_, lead, feed_override_, from_start ? std::optional(joint_position()) : std::nullopt,
+                          follower, fault_hook_, first_line},
       [follower] { follower->primed(); });
   job_length_mm_ = plan.length_mm;
   return ExecutorResult::success();
@@ -190,7 +255,10 @@ ExecutorResult MotionJobExecutor::emergency_stop() {
   master_->request_emergency_stop();
   jog_.reset();
   drop_job();
-  if (fault_.empty()) fault_ = "e-stop";
+  if (fault_.empty()) {
+    fault_ = "e-stop";
+    fault_kind_ = hal::DriveFault::Kind::emergency_stop;
+  }
   spdlog::warn("e-stop: every drive to quick stop");
   return ExecutorResult::success();
 }
@@ -296,16 +364,45 @@ ExecutorResult MotionJobExecutor::set_feed_override(double factor) {
 }
 
 ExecutorResult MotionJobExecutor::reset() {
+  if (master_->stopping_on_path()) return ExecutorResult::failure("the stop along the path is still running");
   drop_job();
   loaded_.reset();
-  master_->request_fault_reset();
-  master_->request_enable();
-  if (!wait_enabled(options_.enable_timeout)) {
-    const std::string why = master_->has_fault() ? hal::describe(master_->fault()) : "no fault reported";
-    return ExecutorResult::failure("the drives did not come back to Operation enabled: " + why);
+  std::string restarted;
+  if (fault_kind_ == hal::DriveFault::Kind::bus_off) {
+    if (bus_spec_.kind != BusSpec::Kind::socketcan)
+      return ExecutorResult::failure("bus off on a bus nurbsd cannot restart");
+    const hal::CanRestartResult r = hal::restart_can_controller(bus_spec_.interface);
+    spdlog::log(r.restarted ? spdlog::level::info : spdlog::level::err, "reset: {}", r.message);
+    if (!r.restarted) return ExecutorResult::failure(r.message);
+    restarted = r.message;
   }
+  // The drives leave Fault and stay disabled: only a new start enables and moves them.
+  master_->request_disable();
+  master_->request_fault_reset();
+  const auto until = std::chrono::steady_clock::now() + std::chrono::milliseconds(200) +
+                     std::chrono::milliseconds(std::lround(10'000.0 / bus_config_.cycle_hz));
+  do {
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  } while (std::chrono::steady_clock::now() < until && master_->has_fault());
+  if (master_->has_fault())
+    return ExecutorResult::failure("the fault is still there: " + hal::describe(master_->fault()));
   fault_.clear();
-  return ExecutorResult::success();
+  fault_kind_ = hal::DriveFault::Kind::none;
+  return restarted.empty() ? ExecutorResult::success() : ExecutorResult{true, restarted};
+}
+
+std::string MotionJobExecutor::describe_fault(const hal::DriveFault& f) const {
+  std::string text = hal::describe(f);
+  if (f.kind == hal::DriveFault::Kind::planner_failed && job_ && !job_->failure().empty())
+    text += ": " + job_->failure();
+  if (f.kind == hal::DriveFault::Kind::kinematics_failed) {
+    const MotionSetpoint at = follower_->refused();
+    text += fmt::format(": line {}: the machine cannot reach ({:.3f}, {:.3f}, {:.3f}) mm: {}", at.line, at.machine[0],
+                        at.machine[1], at.machine[2],
+                        kinematics::describe(follower_->refusal(), *machine_.kinematics.kinematics));
+  }
+  const bool on_path = hal::planner_can_stop(f.kind) && master_->stopping_on_path();
+  return text + (on_path ? "; stopping the other drives along the path" : "; every drive quick-stopped");
 }
 
 void MotionJobExecutor::poll(ExecutorSnapshot& snapshot) {
@@ -324,8 +421,8 @@ void MotionJobExecutor::poll(ExecutorSnapshot& snapshot) {
   if (fault_.empty()) {
     if (master_->has_fault()) {
       const hal::DriveFault f = master_->fault();
-      fault_ = f.kind == hal::DriveFault::Kind::emergency_stop ? "e-stop" : hal::describe(f);
-      drop_job();
+      fault_kind_ = f.kind;
+      fault_ = f.kind == hal::DriveFault::Kind::emergency_stop ? "e-stop" : describe_fault(f);
     } else if (job_ && phase == SetpointFollower::Phase::failed) {
       const MotionSetpoint at = follower_->refused();
       fault_ = fmt::format("line {}: the machine cannot reach ({:.3f}, {:.3f}, {:.3f}) mm: {}", at.line, at.machine[0],
@@ -338,6 +435,8 @@ void MotionJobExecutor::poll(ExecutorSnapshot& snapshot) {
       drop_job();
     }
   }
+  // A stop along the path follows the job's abort to rest; then the job goes.
+  if (!fault_.empty() && job_ && !master_->stopping_on_path()) drop_job();
   const bool followed = job_ && phase != SetpointFollower::Phase::waiting;
   snapshot.joints.assign(r.joints.begin(), r.joints.begin() + r.joint_count);
   if (followed) {

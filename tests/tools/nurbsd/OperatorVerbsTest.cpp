@@ -323,7 +323,7 @@ TEST_F(OperatorVerbs, RunFromALineMatchesTheFullRunFromThatLine) {
   const auto before = poll().joints;
   const auto check = executor_->start_at(4, true);
   ASSERT_TRUE(check.ok) << check.message;
-  EXPECT_NE(check.message.find("approach up to Z -5.000, across to X 330.000 Y 305.000, down to Z -75.000"),
+  EXPECT_NE(check.message.find("approach up to Z 0.000, across to X 330.000 Y 305.000, down to Z -75.000"),
             std::string::npos)
       << check.message;
   std::this_thread::sleep_for(50ms);
