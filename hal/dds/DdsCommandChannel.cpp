@@ -21,7 +21,8 @@ bool worth_logging(std::uint64_t count) { return count == 1 || count % 1000 == 0
 
 bool is_stop(const void* sample) {
   const auto* command = static_cast<const nurbsd_v2_Command*>(sample);
-  return std::strcmp(command->verb, "abort") == 0 || std::strcmp(command->verb, "pause") == 0;
+  return std::strcmp(command->verb, "estop") == 0 || std::strcmp(command->verb, "abort") == 0 ||
+         std::strcmp(command->verb, "pause") == 0;
 }
 
 constexpr std::size_t batch = 16;
@@ -61,6 +62,8 @@ std::size_t DdsCommandChannel::serve(const Handler& handle, std::chrono::millise
     // What stops motion first, then a batch of the rest; again until none wait or time is up.
     waiting_.clear();
     take_into_waiting(stops_, DdsDomain::command_reader_samples);
+    // An e-stop overtakes the abort and pause that wait with it; the others keep their order.
+    std::stable_partition(waiting_.begin(), waiting_.end(), [](const Waiting& w) { return w.command.verb == "estop"; });
     take_into_waiting(0, batch);
     if (waiting_.empty()) break;
     for (const Waiting& w : waiting_) {

@@ -13,13 +13,13 @@ target_link_libraries(nurbsd-scripted PRIVATE nurbsd_scripted_executor)
 # Process tests: an independent client on the Cyclone DDS Python binding against the daemon.
 set(python ${NURBSD_VENV}/bin/python)
 set(dds_domain 60)
-foreach(case commands two_daemons status_rate shutdown nurbsctl krl)
+foreach(case commands two_daemons status_rate shutdown nurbsctl krl operator)
   add_test(NAME daemon_${case}
     COMMAND ${python} ${CMAKE_CURRENT_SOURCE_DIR}/test_daemon_${case}.py
       --daemon $<TARGET_FILE:nurbsd-scripted> --nurbsctl $<TARGET_FILE:nurbsctl> --nurbsd $<TARGET_FILE:nurbsd>
       --nurbsd-sim $<TARGET_FILE:nurbsd-sim> --domain ${dds_domain})
-  # NURBSD_INSECURE: these cases test the daemon's commands, states and shutdown, not DDS
-  # Security; daemon_security (below) runs its daemons secured, as shipped.
+  # NURBSD_INSECURE: these cases test the daemon's commands, states and shutdown and the operator's
+  # verbs (operator), not DDS Security; daemon_security (below) runs its daemons secured, as shipped.
   set_tests_properties(daemon_${case} PROPERTIES LABELS integration TIMEOUT 120
     ENVIRONMENT "CYCLONEDDS_URI=${NURBSD_DDS_LOOPBACK};PYTHONDONTWRITEBYTECODE=1;NURBSD_INSECURE=1")
   math(EXPR dds_domain "${dds_domain} + 1")

@@ -10,6 +10,7 @@
 
 #include "hal/dds/DdsCommandChannel.hpp"
 #include "hal/dds/DdsDomain.hpp"
+#include "hal/dds/DdsEmergencyStopListener.hpp"
 #include "hal/dds/DdsSecurity.hpp"
 #include "hal/dds/DdsStatusPublisher.hpp"
 #include "tools/nurbsd/JobDaemon.hpp"
@@ -107,6 +108,9 @@ int run_daemon(int argc, char** argv, const ExecutorFactory& make_executor) {
       spdlog::critical("machine '{}': no job executor: {}", name, why);
       return 1;
     }
+    // An e-stop reaches the drives from its own thread, whatever the command thread is doing.
+    JobExecutor* stoppable = executor.get();
+    hal::DdsEmergencyStopListener estop(dds, name, [stoppable] { stoppable->trip_emergency_stop(); });
     JobDaemon daemon(name, std::move(program_path), *executor);
     daemon.set_notice(restarted);
     spdlog::info("machine '{}' ({}) on bus {}, programs in {}: ready", name,

@@ -11,6 +11,8 @@
 #include "hal/CanControllerRestart.hpp"
 #include "hal/DriveStartup.hpp"
 #include "interp/ProgramPathSource.hpp"
+#include "tools/nurbsd/JogProgram.hpp"
+#include "tools/nurbsd/RunFromLine.hpp"
 
 namespace nurbsd::daemon {
 
@@ -67,6 +69,7 @@ MotionJobExecutor::MotionJobExecutor(std::shared_ptr<const machine::MachineFile>
       machine_(*machine_file_),
       bus_config_(bus_of(machine_)),
       options_(options),
+      mdi_(machine_.kind == "serial_6r"),
       bus_spec_(bus),
       fault_hook_(PlannerFaultHook::from_environment()) {
   check_joints_match(machine_, bus_config_);
@@ -166,6 +169,8 @@ bool MotionJobExecutor::moving() const {
 void MotionJobExecutor::drop_job() {
   follower_->cancel();
   job_.reset();
+  jog_.reset();
+  after_approach_.reset();
 }
 
 ExecutorResult MotionJobExecutor::load(const ProgramText& program) {
@@ -174,26 +179,164 @@ ExecutorResult MotionJobExecutor::load(const ProgramText& program) {
   if (!plan.ok()) return ExecutorResult::failure(plan.error);
   spdlog::info("program '{}': {} blocks, {} moves, {:.3f} mm in {:.3f} s ({} cycles), reachable", program.name,
                plan.blocks, plan.moves, plan.length_mm, plan.duration_s, plan.cycles);
-  loaded_ = Loaded{program, plan};
+  loaded_ = Loaded{program, plan, machine_position()};
   return ExecutorResult::success();
 }
 
 ExecutorResult MotionJobExecutor::start() {
   if (!loaded_) return ExecutorResult::failure("no program is loaded");
+  if ((machine_position() - loaded_->at).norm() > at_start_mm) {
+    // Jogged or moved by MDI since LOAD: the program starts from here, so it is validated from here.
+    DryRun plan = dry_run(loaded_->program, machine_, machine_position(), joint_position());
+    if (!plan.ok()) return ExecutorResult::failure("from where the machine stands now: " + plan.error);
+    loaded_->plan = plan;
+    loaded_->at = machine_position();
+  }
+  return run_job(loaded_->program, loaded_->plan);
+}
+
+ExecutorResult MotionJobExecutor::start_at(int line, bool check) {
+  if (!loaded_) return ExecutorResult::failure("no program is loaded");
+  // The lines before are taken as run from the machine's program start ([path].start_mm), where a
+  // full run of the program starts after power-on.
+  const Eigen::Vector3d origin = interp::start_position(machine_.interpreter);
+  const RunFromLine r = run_from_line(loaded_->program, line, machine_, origin);
+  if (!r.ok()) return ExecutorResult::failure(r.error);
+  // Where the full run stands when the line starts, and how fast it goes there.
+  const DryRun full = dry_run(loaded_->program, machine_, origin, {}, line);
+  if (!full.ok() || !full.probe_point) return ExecutorResult::failure(full.ok() ? "the program ends before that line" : full.error);
+  // At rest there: the last sample before the line is within a cycle of the stop (jerk-limited:
+  // below j T^2 / 2 mm/s, within j T^3 / 6 mm of the point).
+  const double T = machine_.limits.cycle_s, j = machine_.limits.max_jerk_mm_s3;
+  const bool at_rest = full.probe_speed_mm_s <= j * T * T && (*full.probe_point - r.point).norm() <= j * T * T * T;
+  const DryRun approach = dry_run(r.approach, machine_, machine_position(), joint_position());
+  if (!approach.ok())
+    return ExecutorResult::failure(fmt::format("the approach to line {} ({}): {}", line, r.approach_summary, approach.error));
+  DryRun rest;
+  if (!at_rest) {
+    rest = dry_run(r.program, machine_, r.point);
+    if (!rest.ok()) return ExecutorResult::failure(rest.error);
+  }
+  const std::string how = at_rest ? "the full run's own setpoints from there"
+                                  : fmt::format("from rest (the full run passes there at {:.3f} mm/s)", full.probe_speed_mm_s);
+  const std::string summary = fmt::format("line {}: approach {} ({:.3f} mm, {:.2f} s), then {}", line, r.approach_summary,
+                                          approach.length_mm, approach.duration_s, how);
+  if (check) return {true, summary};
+  if (ExecutorResult started = run_job(r.approach, approach); !started.ok) return started;
+  after_approach_ = at_rest ? AfterApproach{Loaded{loaded_->program, full, origin}, line}
+                            : AfterApproach{Loaded{r.program, rest, r.point}, 0};
+  spdlog::info("start at {}", summary);
+  return {true, summary};
+}
+
+ExecutorResult MotionJobExecutor::run_job(const ProgramText& program, const DryRun& plan, std::int32_t first_line,
+                                         std::optional<Eigen::Vector3d> start) {
   if (!fault_.empty()) return ExecutorResult::failure("fault: " + fault_);
-  if (moving()) return ExecutorResult::failure("the last job is still coming to a stop");
+  if (moving()) return ExecutorResult::failure("the last motion is still coming to a stop");
   if (ExecutorResult enabled = enable(); !enabled.ok) return enabled;
   drop_job();
+  running_ = program;
   const auto lead = follower_->queue().capacity() / 4;
   ++job_id_;
   follower_->begin(job_id_);
   SetpointFollower* follower = follower_.get();
-  job_ = std::make_unique<JobPlanner>(loaded_->program, machine_, machine_position(), follower_->queue(),
-                                      JobPlanner::Options{job_id_, lead, feed_override_, joint_position(), follower,
-                                                          fault_hook_},
-                                      [follower] { follower->primed(); });
-  job_length_mm_ = loaded_->plan.length_mm;
+  const bool from_start = !start.has_value();
+  job_ = std::make_unique<JobPlanner>(
+      running_, machine_, start.value_or(machine_position()), follower_->queue(),
+      JobPlanner::Options{job_id_, lead, feed_override_, from_start ? std::optional(joint_position()) : std::nullopt,
+                          follower, fault_hook_, first_line},
+      [follower] { follower->primed(); });
+  job_length_mm_ = plan.length_mm;
   return ExecutorResult::success();
+}
+
+ExecutorResult MotionJobExecutor::emergency_stop() {
+  // The stop first (the next cycle acts on it), then the job: nothing waits for the planner before.
+  master_->request_emergency_stop();
+  jog_.reset();
+  drop_job();
+  if (fault_.empty()) {
+    fault_ = "e-stop";
+    fault_kind_ = hal::DriveFault::Kind::emergency_stop;
+  }
+  spdlog::warn("e-stop: every drive to quick stop");
+  return ExecutorResult::success();
+}
+
+ExecutorResult MotionJobExecutor::jog(const std::string& argument) {
+  const JogParse parsed = parse_jog(argument);
+  if (!parsed.command) return ExecutorResult::failure(parsed.error);
+  const JogCommand& command = *parsed.command;
+  const auto now = std::chrono::steady_clock::now();
+  if (jog_ && moving()) {
+    if (jog_->command.text == command.text && command.continuous() && !jog_->stopping) {
+      jog_->alive_until = now + JogCommand::keep_alive;
+      return ExecutorResult::success();
+    }
+    return ExecutorResult::failure(jog_->stopping ? "the jog is stopping: its keep-alive came too late"
+                                                  : "another jog is moving: let it stop first");
+  }
+  if (!fault_.empty()) return ExecutorResult::failure("fault: " + fault_);
+  if (moving()) return ExecutorResult::failure("the last motion is still coming to a stop");
+  const kinematics::JointVector q = joint_position();
+  JogProgram jog = jog_program(command, machine_, q);
+  if (!jog.ok()) return ExecutorResult::failure(jog.error);
+  DryRun plan;
+  if (jog.cartesian_robot && command.continuous()) {
+    // As far as the robot can go along the line (reach, travel, soft limits, singularities), to 1 mm.
+    const double speed = std::abs(command.speed);
+    auto try_length = [&](double length) {
+      ProgramText p = robot_line_program(machine_, q, jog.direction, length, speed);
+      DryRun d = dry_run(p, machine_, machine_position(), q);
+      if (d.ok()) jog.program = std::move(p);
+      return d;
+    };
+    double good = 0.0, bad = 1000.0;
+    DryRun far = try_length(bad);
+    if (far.ok()) {
+      plan = far;
+    } else {
+      while (bad - good > 1.0) {
+        const double mid = 0.5 * (good + bad);
+        if (DryRun d = try_length(mid); d.ok()) {
+          good = mid;
+          plan = d;
+        } else {
+          bad = mid;
+        }
+      }
+      if (good == 0.0) return ExecutorResult::failure("jog " + argument + ": the robot cannot move that way: " + far.error);
+    }
+  } else {
+    plan = dry_run(jog.program, machine_, machine_position(), q);
+    if (!plan.ok()) return ExecutorResult::failure("jog " + argument + ": " + plan.error);
+  }
+  if (ExecutorResult r = run_job(jog.program, plan); !r.ok) return r;
+  // The keep-alive counts from the start of the motion, not from the command (finding a robot's reach takes a while).
+  jog_ = Jog{command, std::chrono::steady_clock::now() + JogCommand::keep_alive, false};
+  spdlog::info("jog '{}': {:.3f} {} planned", argument, plan.length_mm, "mm of path");
+  return ExecutorResult::success();
+}
+
+ExecutorResult MotionJobExecutor::mdi(const std::string& lines) {
+  if (!fault_.empty()) return ExecutorResult::failure("fault: " + fault_);
+  if (moving()) return ExecutorResult::failure("the last motion is still coming to a stop");
+  const MdiSession::Program m = mdi_.program(lines);
+  if (!m.error.empty()) return ExecutorResult::failure(m.error);
+  const DryRun plan = dry_run(m.program, machine_, machine_position(), joint_position());
+  if (!plan.ok()) return ExecutorResult::failure(mdi_.locate(plan.error));
+  if (ExecutorResult r = run_job(m.program, plan); !r.ok) return r;
+  mdi_.accept(lines);
+  return ExecutorResult::success();
+}
+
+void MotionJobExecutor::watch_dead_man() {
+  if (!jog_ || !jog_->command.continuous() || jog_->stopping || !moving()) return;
+  if (std::chrono::steady_clock::now() <= jog_->alive_until) return;
+  jog_->stopping = true;
+  // Planned to its end already (close to the soft limit) it stops there on its ramp anyway.
+  if (const ExecutorResult r = act(JobPlanner::Action::abort); !r.ok) spdlog::info("jog: dead-man released: {}", r.message);
+  else spdlog::info("jog: dead-man released: stopping on the ramp");
 }
 
 ExecutorResult MotionJobExecutor::act(JobPlanner::Action action, double factor) {
@@ -207,6 +350,8 @@ ExecutorResult MotionJobExecutor::resume() { return act(JobPlanner::Action::resu
 
 ExecutorResult MotionJobExecutor::abort() {
   if (!moving()) return ExecutorResult::success();
+  if (jog_) jog_->stopping = true;
+  after_approach_.reset();
   return act(JobPlanner::Action::abort);
 }
 
@@ -261,13 +406,23 @@ std::string MotionJobExecutor::describe_fault(const hal::DriveFault& f) const {
 }
 
 void MotionJobExecutor::poll(ExecutorSnapshot& snapshot) {
+  watch_dead_man();
+  if (after_approach_ && job_ && follower_->phase() == SetpointFollower::Phase::ended && fault_.empty()) {
+    // The approach is at the line's start, at rest: the program from its line on.
+    const AfterApproach next = std::move(*after_approach_);
+    after_approach_.reset();
+    const ExecutorResult r = next.first_line > 0
+                                 ? run_job(next.program.program, next.program.plan, next.first_line, next.program.at)
+                                 : run_job(next.program.program, next.program.plan);
+    if (!r.ok) fault_ = "start at a line: " + r.message;
+  }
   const SetpointFollower::Report r = follower_->report();
   const auto phase = follower_->phase();
   if (fault_.empty()) {
     if (master_->has_fault()) {
       const hal::DriveFault f = master_->fault();
       fault_kind_ = f.kind;
-      fault_ = describe_fault(f);
+      fault_ = f.kind == hal::DriveFault::Kind::emergency_stop ? "e-stop" : describe_fault(f);
     } else if (job_ && phase == SetpointFollower::Phase::failed) {
       const MotionSetpoint at = follower_->refused();
       fault_ = fmt::format("line {}: the machine cannot reach ({:.3f}, {:.3f}, {:.3f}) mm: {}", at.line, at.machine[0],
@@ -286,7 +441,7 @@ void MotionJobExecutor::poll(ExecutorSnapshot& snapshot) {
   snapshot.joints.assign(r.joints.begin(), r.joints.begin() + r.joint_count);
   if (followed) {
     snapshot.position = r.program;
-  } else if (r.line == 0) {
+  } else if (r.line == 0 || !job_) {  // at rest without a job (after a reset, an e-stop): where the drives stand
     const Eigen::Vector3d p = machine_position() - offset_mm_;
     snapshot.position = {p.x(), p.y(), p.z()};
   }

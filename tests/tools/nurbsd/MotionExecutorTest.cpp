@@ -101,11 +101,12 @@ TEST_F(MotionExecutor, RefusesABadProgramAtItsSourceAndDoesNotMove) {
   const auto r = executor_->load(program("bad.ngc", "G21 G90 G54\nG1 X10 F600\nG1 X20 Q\n"));
   ASSERT_FALSE(r.ok);
   EXPECT_TRUE(r.message.starts_with("bad.ngc:3:")) << r.message;
-  // Beyond the X travel (program X 320 = machine 620 > 600): refused at its line, naming the joint.
+  // Beyond the X travel (program X 320 = machine 620 > 600): refused at its line, naming the axis
+  // at the first limit its setpoints pass, the soft limit 590 mm inside that travel.
   const auto far = executor_->load(program("far.ngc", "G21 G90 G54\nG1 X10 F3000\nG1 X320\n"));
   ASSERT_FALSE(far.ok);
-  EXPECT_TRUE(far.message.starts_with("far.ngc:3:1: the machine cannot reach")) << far.message;
-  EXPECT_NE(far.message.find("'X'"), std::string::npos) << far.message;
+  EXPECT_TRUE(far.message.starts_with("far.ngc:3:1: axis X at ")) << far.message;
+  EXPECT_NE(far.message.find("beyond its soft limit 590.000 mm"), std::string::npos) << far.message;
   std::this_thread::sleep_for(50ms);
   const auto after = poll();
   for (std::size_t j = 0; j < before.joints.size(); ++j) EXPECT_EQ(after.joints[j], before.joints[j]);
