@@ -34,6 +34,7 @@ add_library(nurbsd_dds
   WriterIdentity.cpp
   RetiredContractNotice.cpp
   DdsCommandChannel.cpp
+  DdsEmergencyStopListener.cpp
   DdsStatusPublisher.cpp
   DdsStatusReader.cpp
   DdsMachineClient.cpp

@@ -4,7 +4,7 @@
 
 namespace nurbsd::hal {
 
-bool stops_motion(const std::string& verb) { return verb == "abort" || verb == "pause"; }
+bool stops_motion(const std::string& verb) { return verb == "estop" || verb == "abort" || verb == "pause"; }
 
 const char* to_string(Admission admission) {
   switch (admission) {

@@ -18,6 +18,7 @@
 #include "planner/limits/MotionLimits.hpp"
 #include "planner/orientation/OrientationMode.hpp"
 #include "tools/machine-file/MachineFileError.hpp"
+#include "tools/machine-file/SoftLimits.hpp"
 
 namespace nurbsd::machine {
 
@@ -34,6 +35,8 @@ struct MachineFile {
   planner::OrientationMode orientation_mode = planner::OrientationMode::fixed_orient;
   // [bus] and [[drives]] (the daemon needs them; offline planning does not): empty without them.
   std::optional<hal::BusConfig> bus;
+  // [[joints]] soft_min / soft_max, one per joint (the hard travel where not given).
+  SoftLimits soft_limits;
 };
 
 // Throws MachineFileError.

@@ -10,12 +10,17 @@ bool is_robot(const MachineFile& machine) { return machine.kinematics.kinematics
 
 // A gantry's motors are its Cartesian axes, whose limits are already in MotionLimits::axes; a
 // robot's joints bound its path through its kinematics, at the machine's fixed tool orientation.
-planner::PathPlannerOptions planner_options(const MachineFile& machine, const ProgramTrajectory::Options& options) {
+// A KRL program starts from the robot's joints as they stand (its drives' counts), so its first
+// motion starts from the orientation they give, not the nominal one.
+planner::PathPlannerOptions planner_options(const MachineFile& machine, const std::string& name,
+                                            const ProgramTrajectory::Start& start, const ProgramTrajectory::Options& options) {
   planner::PathPlannerOptions o;
   o.limits = machine.limits;
   if (is_robot(machine) && options.joint_limits) {
     o.kinematics = machine.kinematics.kinematics.get();
     o.tool_orientation = machine.kinematics.tool_orientation;
+    if (start.joints && interp::program_kind(name) == interp::ProgramKind::krl)
+      o.tool_orientation = Eigen::Quaterniond(o.kinematics->forward(*start.joints).linear()).normalized();
   }
   return o;
 }
@@ -32,11 +37,20 @@ ProgramTrajectory::Start ProgramTrajectory::machine_start(const MachineFile& mac
   return {interp::start_position(machine.interpreter), {}};
 }
 
+interp::InterpreterSettings ProgramTrajectory::interpreter_at(const MachineFile& machine,
+                                                            const Eigen::Vector3d& machine_position) {
+  interp::InterpreterSettings settings = machine.interpreter;
+  const auto g54 = settings.work_offsets.find(54);
+  settings.start_mm = machine_position - (g54 == settings.work_offsets.end() ? Eigen::Vector3d::Zero() : g54->second);
+  return settings;
+}
+
 ProgramTrajectory::ProgramTrajectory(std::istream& program, const std::string& name, const MachineFile& machine,
                                      const Start& start, Options options)
-    : program_machine_{&machine.interpreter, &machine.kinematics, machine.limits, start.joints},
+    : interpreter_(interpreter_at(machine, start.machine)),
+      program_machine_{&interpreter_, &machine.kinematics, machine.limits, start.joints},
       source_(program, name, program_machine_, start.machine),
       fitter_(with_tool_orientation(source_, machine), machine.fit),
-      trajectory_(fitter_, planner_options(machine, options), start.machine) {}
+      trajectory_(fitter_, planner_options(machine, name, start, options), start.machine) {}
 
 }  // namespace nurbsd::machine

@@ -31,6 +31,10 @@ class ProgramTrajectory {
 
   // Where a program starts when nothing else is known: [path].start_mm in the start work offset.
   static Start machine_start(const MachineFile& machine);
+  // The machine's interpreter settings for a program starting with the tool at `machine_position`
+  // (start_mm in G54 program coordinates): an axis its first move leaves out stays where it is,
+  // and G91 counts from there, as on a controller.
+  static interp::InterpreterSettings interpreter_at(const MachineFile& machine, const Eigen::Vector3d& machine_position);
 
   // Keeps references to program and machine. Throws interp::ProgramError (a KRL program on a
   // gantry, a start the robot cannot reach).
@@ -52,6 +56,7 @@ class ProgramTrajectory {
   const planner::LineRunFitter& fitter() const { return fitter_; }
 
  private:
+  interp::InterpreterSettings interpreter_;  // the machine's, starting where the tool stands
   interp::ProgramMachine program_machine_;  // the source keeps a reference
   interp::ProgramSource source_;
   planner::LineRunFitter fitter_;

@@ -6,8 +6,10 @@ add_library(nurbsd_daemon STATIC
   FeedOverride.cpp
   JobDaemon.cpp
   JobStateMachine.cpp
+  JogCommand.cpp
   JournalLog.cpp
   MachineName.cpp
+  MdiSession.cpp
   ProgramPath.cpp
   RunMarker.cpp
 )
@@ -18,6 +20,8 @@ target_link_libraries(nurbsd_daemon PUBLIC nurbsd_dds nurbsd_machine_file spdlog
 add_library(nurbsd_motion STATIC
   DriveBus.cpp
   JobPlanner.cpp
+  JogProgram.cpp
+  RunFromLine.cpp
   PlannerFaultHook.cpp
   MotionJobExecutor.cpp
   ProgramDryRun.cpp

@@ -123,6 +123,8 @@ bool JobPlanner::produce() {
       for (int c = 0; c < 3; ++c) m.machine[std::size_t(c)] = p[c], m.program[std::size_t(c)] = p[c] - (sp.machine[c] - sp.program[c]);
     }
     m.last = sp.last;  // an operator stop's rest is no end (Trajectory::next)
+    if (m.line < options_.first_line && !m.last) return true;  // planned through, not sent
+    options_.first_line = 0;
     if (options_.fault_hook.kind == PlannerFaultHook::Kind::unreachable && options_.fault_hook.due(plan_time()))
       m.machine = {1e9, 1e9, 1e9};  // far outside any machine: the inverse kinematics must refuse it
     unsent_ = m;

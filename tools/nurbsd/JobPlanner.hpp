@@ -39,6 +39,9 @@ class JobPlanner {
     SetpointFollower* follower = nullptr;
     // Tests only (nurbsd's environment NURBSD_TEST_PLANNER_FAULT): fail on purpose at a plan time.
     PlannerFaultHook fault_hook;
+    // Run from a line: the setpoints before this line's first are planned, not sent (the machine
+    // stands where that line starts, at rest, after an approach).
+    std::int32_t first_line = 0;
   };
 
   // Keeps references to machine and queue; `primed` is called once the first lead is queued (or the
