@@ -1,3 +1,5 @@
+# Tests that run a real-time loop run alone (RUN_SERIAL): since the fail-safe, a starved setpoint queue
+# or a late TPDO is a fault, and a test beside them on a 2-core machine starves them.
 # The daemon as processes: nurbsd-scripted (the daemon frame over a scripted stand-in for motion),
 # nurbsd and nurbsctl, driven by an independent Python client, and tools/run-job as users run it.
 # The daemon's in-process unit tests are in tests/tools/nurbsd, the DDS wrapper's in tests/hal/dds.
@@ -20,7 +22,7 @@ foreach(case commands two_daemons status_rate shutdown nurbsctl krl operator)
       --nurbsd-sim $<TARGET_FILE:nurbsd-sim> --domain ${dds_domain})
   # NURBSD_INSECURE: these cases test the daemon's commands, states and shutdown and the operator's
   # verbs (operator), not DDS Security; daemon_security (below) runs its daemons secured, as shipped.
-  set_tests_properties(daemon_${case} PROPERTIES LABELS integration TIMEOUT 120
+  set_tests_properties(daemon_${case} PROPERTIES LABELS integration TIMEOUT 120 RUN_SERIAL TRUE
     ENVIRONMENT "CYCLONEDDS_URI=${NURBSD_DDS_LOOPBACK};PYTHONDONTWRITEBYTECODE=1;NURBSD_INSECURE=1")
   math(EXPR dds_domain "${dds_domain} + 1")
 endforeach()
@@ -49,7 +51,7 @@ set_tests_properties(run_job_script PROPERTIES LABELS integration TIMEOUT 60
 function(run_job_test name machine program expected)
   add_test(NAME ${name} COMMAND ${PROJECT_SOURCE_DIR}/tools/run-job ${PROJECT_SOURCE_DIR}/machines/${machine}.toml
     ${PROJECT_SOURCE_DIR}/machines/samples/${program})
-  set_tests_properties(${name} PROPERTIES LABELS integration TIMEOUT 90
+  set_tests_properties(${name} PROPERTIES LABELS integration TIMEOUT 90 RUN_SERIAL TRUE
     ENVIRONMENT "NURBSD_DAEMON=$<TARGET_FILE:nurbsd-sim>;NURBSD_CTL=$<TARGET_FILE:nurbsctl>"
     PASS_REGULAR_EXPRESSION "${machine} ${program}: done after [0-9.]+ s, 100.0 % of the path, ${expected}.*nurbsd real-time loop: [0-9]+ cycles, [0-9]+ overruns, [0-9]+ starved")
 endfunction()
@@ -67,5 +69,5 @@ add_test(NAME web_pendant_browser
   COMMAND ${python} ${CMAKE_CURRENT_SOURCE_DIR}/test_web_pendant.py
     --nurbsd $<TARGET_FILE:nurbsd-sim> --web $<TARGET_FILE:nurbsd-web> --source ${PROJECT_SOURCE_DIR}
     --artifacts ${CMAKE_CURRENT_BINARY_DIR}/web-pendant --domain 90)
-set_tests_properties(web_pendant_browser PROPERTIES LABELS "integration;browser" TIMEOUT 400
+set_tests_properties(web_pendant_browser PROPERTIES LABELS "integration;browser" TIMEOUT 400 RUN_SERIAL TRUE
   ENVIRONMENT "CYCLONEDDS_URI=${NURBSD_DDS_LOOPBACK};PYTHONDONTWRITEBYTECODE=1;NURBSD_INSECURE=1")

@@ -21,7 +21,8 @@ add_executable(operator_verbs_tests OperatorVerbsTest.cpp OperatorVerbsKr6Test.c
 target_link_libraries(operator_verbs_tests PRIVATE nurbsd_simulated_drives GTest::gtest_main)
 target_compile_definitions(operator_verbs_tests PRIVATE NURBSD_GANTRY_TOML="${PROJECT_SOURCE_DIR}/machines/gantry-xyz.toml"
   NURBSD_KR6_TOML="${PROJECT_SOURCE_DIR}/machines/kr6r900-can.toml")
-gtest_discover_tests(operator_verbs_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 30)
+# Counts cycles of a real real-time loop (e-stop within two): alone, so no other test starves it.
+gtest_discover_tests(operator_verbs_tests PROPERTIES LABELS unit RUN_SERIAL TRUE DISCOVERY_TIMEOUT 30)
 
 # The KR6 in the daemon: LOAD's dry run refuses the joints' travel and the wrist singularity before
 # motion; the real-time follower solves each setpoint with the orientation it carries.
