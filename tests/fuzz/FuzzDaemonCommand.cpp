@@ -34,6 +34,7 @@ extern "C" int LLVMFuzzerInitialize(int*, char***) {
 }
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  using namespace nurbsd;
   using namespace nurbsd::daemon;
   test::ScriptedJobExecutor executor(std::chrono::milliseconds(1));
   JobDaemon daemon("fuzz", ProgramPath(programs().path() / "programs"), executor);
