@@ -419,6 +419,8 @@ void MotionJobExecutor::poll(ExecutorSnapshot& snapshot) {
   const SetpointFollower::Report r = follower_->report();
   const auto phase = follower_->phase();
   if (fault_.empty()) {
+    // The planner thread records its failure and then latches it: seen in between, it is the same fault.
+    if (job_ && !master_->has_fault() && !job_->failure().empty()) follower_->planner_failed();
     if (master_->has_fault()) {
       const hal::DriveFault f = master_->fault();
       fault_kind_ = f.kind;
@@ -427,10 +429,6 @@ void MotionJobExecutor::poll(ExecutorSnapshot& snapshot) {
       const MotionSetpoint at = follower_->refused();
       fault_ = fmt::format("line {}: the machine cannot reach ({:.3f}, {:.3f}, {:.3f}) mm: {}", at.line, at.machine[0],
                            at.machine[1], at.machine[2], kinematics::describe(follower_->refusal(), *machine_.kinematics.kinematics));
-      master_->request_quick_stop();
-      drop_job();
-    } else if (job_ && !job_->failure().empty()) {
-      fault_ = "planner: " + job_->failure();
       master_->request_quick_stop();
       drop_job();
     }
