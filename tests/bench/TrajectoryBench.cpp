@@ -105,7 +105,8 @@ void plan_program(benchmark::State& state, long size, bool fit = false) {
 }
 
 void BM_PlanCamProgram(benchmark::State& state) { plan_program<CamProgramSource>(state, state.range(0)); }
-BENCHMARK(BM_PlanCamProgram)->Arg(100000)->Arg(1000000)->Iterations(1)->Unit(benchmark::kSecond);
+// 20k and 100k: tools/bench's sizes (per-block figures within a few % of 1M's); 1M: tools/bench --full.
+BENCHMARK(BM_PlanCamProgram)->Arg(20000)->Arg(100000)->Arg(1000000)->Iterations(1)->Unit(benchmark::kSecond);
 
 void BM_PlanCamProgramFitted(benchmark::State& state) { plan_program<CamProgramSource>(state, state.range(0), true); }
 BENCHMARK(BM_PlanCamProgramFitted)->Arg(100000)->Arg(1000000)->Iterations(1)->Unit(benchmark::kSecond);
@@ -115,10 +116,11 @@ struct UnblendedCamProgramSource : CamProgramSource {
   explicit UnblendedCamProgramSource(long lines) : CamProgramSource(lines, "G21 G17 G40 G49 G54 G80 G90 G94 G64 P0\n") {}
 };
 void BM_PlanCamProgramUnblended(benchmark::State& state) { plan_program<UnblendedCamProgramSource>(state, state.range(0)); }
-BENCHMARK(BM_PlanCamProgramUnblended)->Arg(1000000)->Iterations(1)->Unit(benchmark::kSecond);
+// Memory flatness: the same streamed planning at 10x the length must not need more memory.
+BENCHMARK(BM_PlanCamProgramUnblended)->Arg(20000)->Arg(200000)->Arg(1000000)->Iterations(1)->Unit(benchmark::kSecond);
 
 void BM_PlanNurbsProgram(benchmark::State& state) { plan_program<NurbsProgramSource>(state, state.range(0)); }
-BENCHMARK(BM_PlanNurbsProgram)->Arg(10000)->Arg(100000)->Iterations(1)->Unit(benchmark::kSecond);
+BENCHMARK(BM_PlanNurbsProgram)->Arg(2000)->Arg(10000)->Arg(100000)->Iterations(1)->Unit(benchmark::kSecond);
 
 // Planning and interpolation together, every 1 ms cycle, as nurbs-plan runs them.
 void BM_TrajectoryNurbsProgram(benchmark::State& state) {
