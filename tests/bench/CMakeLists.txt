@@ -43,6 +43,9 @@ if(NURBSD_BENCHMARKS)
   add_executable(bench_dds_round_trip DdsRoundTripBench.cpp)
   target_link_libraries(bench_dds_round_trip PRIVATE nurbsd_dds benchmark::benchmark)
   target_compile_definitions(bench_dds_round_trip PRIVATE NURBSD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  # The daemon's side of the web pendant's status latency (web_status_latency.py); not a Google Benchmark.
+  add_executable(web_status_source WebStatusSource.cpp)
+  target_link_libraries(web_status_source PRIVATE nurbsd_dds)
 endif()
 
 # `benchmarks` builds every bench_* target of the project, wherever its area defines it (tools/bench).
@@ -60,5 +63,6 @@ if(NURBSD_BENCHMARKS)
   endfunction()
   collect_benchmarks(${PROJECT_SOURCE_DIR} all_benchmarks)
   add_custom_target(benchmarks)
-  add_dependencies(benchmarks ${all_benchmarks})
+  # and the programs tools/bench times besides them: the limits property, nurbs-plan, the web pendant.
+  add_dependencies(benchmarks ${all_benchmarks} web_status_source nurbsd-web nurbs-plan plan_limits_property_tests)
 endif()
