@@ -1,15 +1,20 @@
-// How long a command takes from a client to the daemon side and its reply back, and a status
-// from the daemon side to a client, through the DDS wrapper: two participants in one process,
-// which Cyclone connects without the network, so this is the cost of the wrapper and the
-// middleware; between processes add the loopback hops. Each runs insecure and with DDS Security
-// (a cell made by tools/nurbsd-cell: authentication, access control, everything ENCRYPTed), so
-// the difference is the cost of security.
+// How long a command takes from a client to the daemon side and its reply back, and a status from
+// the daemon side to a client, through the DDS wrapper on loopback, each insecure and with DDS
+// Security (a cell made by tools/nurbsd-cell: authentication, access control, everything ENCRYPTed),
+// so the difference is the cost of security. The daemon side runs in a process of its own (this
+// program again, --daemon-side), as in use: with Cyclone 0.10.2 a secured client participant next
+// to a secured daemon participant in one process has its reader refused ("Not Allowed By Security").
+#include <fcntl.h>
+#include <spawn.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <chrono>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <string>
+#include <thread>
 
 #include <benchmark/benchmark.h>
 
@@ -23,51 +28,123 @@
 #error "NURBSD_SOURCE_DIR: the source tree (for tools/nurbsd-cell)"
 #endif
 
+extern char** environ;
+
 namespace nurbsd::hal {
 namespace {
 
 using Clock = std::chrono::steady_clock;
 
-// One cell for the whole run; empty path when it could not be made.
-const std::filesystem::path& bench_cell(dds_domainid_t domain) {
-  static const std::filesystem::path cell = [domain] {
+std::int64_t now_ns() {
+  return std::chrono::duration_cast<std::chrono::nanoseconds>(Clock::now().time_since_epoch()).count();
+}
+
+// One cell for the whole run, every domain of it; empty path when it could not be made.
+const std::filesystem::path& bench_cell() {
+  static const std::filesystem::path cell = [] {
     const std::filesystem::path dir = std::filesystem::temp_directory_path() / ("nurbsd-bench-cell-" + std::to_string(::getpid()));
-    const std::string command = std::string(NURBSD_SOURCE_DIR) + "/tools/nurbsd-cell " + dir.string() + " --domain " +
-                                std::to_string(domain) + " daemon:bench operator:bench-client=bench > /dev/null";
-    return std::system(command.c_str()) == 0 ? dir : std::filesystem::path{};
+    bool made = true;
+    for (const int domain : {96, 98}) {
+      const std::string command = std::string(NURBSD_SOURCE_DIR) + "/tools/nurbsd-cell " + (dir / std::to_string(domain)).string() +
+                                  " --domain " + std::to_string(domain) + " daemon:bench operator:bench-client=bench > /dev/null";
+      made = made && std::system(command.c_str()) == 0;
+    }
+    return made ? dir : std::filesystem::path{};
   }();
   return cell;
 }
 
-struct Sides {
-  DdsSecurity daemon = DdsSecurity::insecure();
-  DdsSecurity client = DdsSecurity::insecure();
+DdsSecurity security_of(const std::string& identity) {
+  return identity.empty() ? DdsSecurity::insecure() : DdsSecurity::from_identity(identity);
+}
+
+// The daemon side, in this process (--daemon-side KIND DOMAIN [IDENTITY]) until its stdin closes.
+// commands: answers every command at once. status: publishes a status every 5 ms stamped with its
+// publish time (CLOCK_MONOTONIC, ns) in `cycles`, which the client's process reads as well.
+int daemon_side(const std::string& kind, dds_domainid_t domain, const std::string& identity) {
+  const DdsSecurity security = security_of(identity);
+  std::atomic<bool> open{true};
+  std::thread watch([&open] {
+    char c;
+    while (::read(0, &c, 1) > 0) {
+    }
+    open.store(false);
+  });
+  if (kind == "commands") {
+    AdmissionLimits unlimited;
+    unlimited.commands_per_second = 1e9;
+    unlimited.burst = 1e9;
+    DdsTestDaemon daemon(domain, "bench", [](const CommandSample&) { return Verdict{true, "ok"}; }, security, unlimited);
+    while (open.load()) std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  } else {
+    DdsDomain dds(domain, security);
+    DdsStatusPublisher publisher(dds, "bench");
+    StatusSample status;
+    status.state = "running";
+    while (open.load()) {
+      status.cycles = static_cast<std::uint64_t>(now_ns());
+      publisher.publish(status);
+      std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    }
+  }
+  watch.join();
+  return 0;
+}
+
+// This program again as the daemon side; closing its stdin ends it.
+class DaemonSide {
+ public:
+  DaemonSide(const char* kind, dds_domainid_t domain, const std::string& identity) {
+    int fds[2];
+    if (::pipe(fds) != 0) return;
+    posix_spawn_file_actions_t actions;
+    posix_spawn_file_actions_init(&actions);
+    posix_spawn_file_actions_adddup2(&actions, fds[0], 0);
+    posix_spawn_file_actions_addclose(&actions, fds[1]);
+    const std::string d = std::to_string(domain);
+    std::string self = std::filesystem::read_symlink("/proc/self/exe").string();
+    std::vector<char*> argv{self.data(), const_cast<char*>("--daemon-side"), const_cast<char*>(kind), const_cast<char*>(d.c_str())};
+    std::string id = identity;
+    if (!id.empty()) argv.push_back(id.data());
+    argv.push_back(nullptr);
+    if (posix_spawn(&pid_, self.c_str(), &actions, nullptr, argv.data(), environ) != 0) pid_ = -1;
+    posix_spawn_file_actions_destroy(&actions);
+    ::close(fds[0]);
+    stdin_ = fds[1];
+  }
+  ~DaemonSide() {
+    if (stdin_ >= 0) ::close(stdin_);
+    if (pid_ > 0) ::waitpid(pid_, nullptr, 0);
+  }
+  bool running() const { return pid_ > 0; }
+
+ private:
+  pid_t pid_ = -1;
+  int stdin_ = -1;
 };
 
-bool sides(bool secured, dds_domainid_t domain, Sides& out, benchmark::State& state) {
+// The client's identity and the daemon side's, empty when insecure; false (and the benchmark
+// skipped) when the cell could not be made.
+bool identities(bool secured, dds_domainid_t domain, std::string& daemon, std::string& client, benchmark::State& state) {
   if (!secured) return true;
-  const auto& cell = bench_cell(domain);
-  if (cell.empty()) {
+  if (bench_cell().empty()) {
     state.SkipWithError("tools/nurbsd-cell failed");
     return false;
   }
-  out.daemon = DdsSecurity::from_identity(cell / "nurbsd-bench");
-  out.client = DdsSecurity::from_identity(cell / "bench-client");
+  daemon = (bench_cell() / std::to_string(domain) / "nurbsd-bench").string();
+  client = (bench_cell() / std::to_string(domain) / "bench-client").string();
   return true;
 }
 
 void bench_dds_command_round_trip(benchmark::State& state) {
   const bool secured = state.range(0) != 0;
   const dds_domainid_t domain = secured ? 98 : 99;
-  Sides s;
-  if (!sides(secured, domain, s, state)) return;
-  AdmissionLimits unlimited;
-  unlimited.commands_per_second = 1e9;
-  unlimited.burst = 1e9;
-  DdsTestDaemon daemon(domain, "bench", [](const CommandSample&) { return Verdict{true, "ok"}; }, s.daemon, unlimited);
-  DdsDomain dds(domain, s.client);
+  std::string daemon_identity, client_identity;
+  if (!identities(secured, domain, daemon_identity, client_identity, state)) return;
+  DaemonSide daemon("commands", domain, daemon_identity);
+  DdsDomain dds(domain, security_of(client_identity));
   DdsMachineClient client(dds, "bench", "bench-client");
-  if (!client.wait_for_daemon(std::chrono::seconds(20))) {
+  if (!daemon.running() || !client.wait_for_daemon(std::chrono::seconds(30))) {
     state.SkipWithError("no daemon side matched");
     return;
   }
@@ -83,46 +160,51 @@ void bench_dds_command_round_trip(benchmark::State& state) {
 }
 BENCHMARK(bench_dds_command_round_trip)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond)->UseRealTime();
 
-// From publish() on the daemon side until the client's reader has the sample.
+// From publish() on the daemon side until the client's reader has the sample (manual time: the
+// sample's own stamp to its arrival, both on CLOCK_MONOTONIC of this host).
 void bench_dds_status_latency(benchmark::State& state) {
   const bool secured = state.range(0) != 0;
   const dds_domainid_t domain = secured ? 96 : 97;
-  Sides s;
-  if (!sides(secured, domain, s, state)) return;
-  DdsDomain daemon_side(domain, s.daemon);
-  DdsStatusPublisher publisher(daemon_side, "bench");
-  DdsDomain client_side(domain, s.client);
+  std::string daemon_identity, client_identity;
+  if (!identities(secured, domain, daemon_identity, client_identity, state)) return;
+  DaemonSide daemon("status", domain, daemon_identity);
+  DdsDomain client_side(domain, security_of(client_identity));
   DdsStatusReader reader(client_side, {"bench"});
-  StatusSample status;
-  status.state = "running";
-  const auto deadline = Clock::now() + std::chrono::seconds(20);
-  bool heard = false;
-  while (!heard && Clock::now() < deadline) {
-    publisher.publish(status);
-    heard = !reader.take(std::chrono::milliseconds(50)).empty();
+  const auto deadline = Clock::now() + std::chrono::seconds(30);
+  while (daemon.running() && reader.take(std::chrono::milliseconds(100)).empty() && Clock::now() < deadline) {
   }
-  if (!heard) {
+  if (!daemon.running() || Clock::now() >= deadline) {
     state.SkipWithError("status never arrived");
     return;
   }
-  std::uint64_t cycle = 0;
   for (auto _ : state) {
-    status.cycles = ++cycle;
-    publisher.publish(status);
-    bool got = false;
-    for (int waits = 0; !got && waits < 5; ++waits) {
-      for (const auto& r : reader.take(std::chrono::seconds(1))) got = got || r.status.cycles == cycle;
-    }
-    if (!got) {
-      state.SkipWithError("a status was lost");
-      return;
-    }
+    std::vector<ReceivedStatus> got;
+    while (got.empty()) got = reader.take(std::chrono::seconds(1));
+    const std::int64_t arrived = now_ns();
+    state.SetIterationTime(static_cast<double>(arrived - static_cast<std::int64_t>(got.back().status.cycles)) * 1e-9);
   }
   state.SetLabel(secured ? "DDS Security" : "insecure");
 }
-BENCHMARK(bench_dds_status_latency)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond)->UseRealTime();
+BENCHMARK(bench_dds_status_latency)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond)->UseManualTime();
 
 }  // namespace
 }  // namespace nurbsd::hal
 
-BENCHMARK_MAIN();
+int main(int argc, char** argv) {
+  if (argc >= 4 && std::strcmp(argv[1], "--daemon-side") == 0) {
+    return nurbsd::hal::daemon_side(argv[2], static_cast<dds_domainid_t>(std::atoi(argv[3])), argc >= 5 ? argv[4] : "");
+  }
+  // Other runs on this host may use the same domains: a discovery tag of this run (inherited by the
+  // daemon sides) keeps them apart.
+  const char* uri = std::getenv("CYCLONEDDS_URI");
+  if (!uri || !std::strstr(uri, "<Tag>")) {
+    const std::string tagged = std::string(uri ? uri : "") + (uri && *uri ? "," : "") + "<Discovery><Tag>nurbsd-bench-" +
+                               std::to_string(::getpid()) + "</Tag></Discovery>";
+    ::setenv("CYCLONEDDS_URI", tagged.c_str(), 1);
+  }
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}
