@@ -105,11 +105,12 @@ void plan_program(benchmark::State& state, long size, bool fit = false) {
 }
 
 void BM_PlanCamProgram(benchmark::State& state) { plan_program<CamProgramSource>(state, state.range(0)); }
-// 20k and 100k: tools/bench's sizes (per-block figures within a few % of 1M's); 1M: tools/bench --full.
+// 20k: tools/bench's size (its per-block figures, re-plans per block included, match 100k's and 1M's);
+// 100k and 1M: tools/bench --full.
 BENCHMARK(BM_PlanCamProgram)->Arg(20000)->Arg(100000)->Arg(1000000)->Iterations(1)->Unit(benchmark::kSecond);
 
 void BM_PlanCamProgramFitted(benchmark::State& state) { plan_program<CamProgramSource>(state, state.range(0), true); }
-BENCHMARK(BM_PlanCamProgramFitted)->Arg(100000)->Arg(1000000)->Iterations(1)->Unit(benchmark::kSecond);
+BENCHMARK(BM_PlanCamProgramFitted)->Arg(20000)->Arg(100000)->Arg(1000000)->Iterations(1)->Unit(benchmark::kSecond);
 
 // The same program with its corners kept (G64 P0: no blend), for the cost of blending them.
 struct UnblendedCamProgramSource : CamProgramSource {
@@ -117,7 +118,7 @@ struct UnblendedCamProgramSource : CamProgramSource {
 };
 void BM_PlanCamProgramUnblended(benchmark::State& state) { plan_program<UnblendedCamProgramSource>(state, state.range(0)); }
 // Memory flatness: the same streamed planning at 10x the length must not need more memory.
-BENCHMARK(BM_PlanCamProgramUnblended)->Arg(20000)->Arg(200000)->Arg(1000000)->Iterations(1)->Unit(benchmark::kSecond);
+BENCHMARK(BM_PlanCamProgramUnblended)->Arg(10000)->Arg(100000)->Arg(1000000)->Iterations(1)->Unit(benchmark::kSecond);
 
 void BM_PlanNurbsProgram(benchmark::State& state) { plan_program<NurbsProgramSource>(state, state.range(0)); }
 BENCHMARK(BM_PlanNurbsProgram)->Arg(2000)->Arg(10000)->Arg(100000)->Iterations(1)->Unit(benchmark::kSecond);
