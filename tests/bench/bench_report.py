@@ -31,12 +31,13 @@ MIN_TIME_S = 0.1  # per repetition: 5 x 0.1 s measures a short benchmark as well
 
 # bench_trajectory: each case in its own process, for its own peak memory. The default sizes' per-block
 # figures match the 1M-line ones within a few percent (the size check of --full): the CAM program repeats
-# its mix every few hundred lines, so 20k lines re-plan 3.55 times a block as 100k and 1M lines do.
-TRAJECTORY_CASES = ["BM_PlanCamProgram/20000", "BM_PlanCamProgramFitted/20000", "BM_PlanNurbsProgram/2000",
+# its mix every few hundred lines, so 20k lines re-plan 3.55 times a block as 100k and 1M lines do
+# (G06.2: 28.6 re-plans a curve at 2k and 10k curves; 2k's figure was 5 % off 10k's, so 10k).
+TRAJECTORY_CASES = ["BM_PlanCamProgram/20000", "BM_PlanCamProgramFitted/20000", "BM_PlanNurbsProgram/10000",
                     "BM_TrajectoryNurbsProgram/1000"]
 TRAJECTORY_FULL_CASES = ["BM_PlanCamProgram/100000", "BM_PlanCamProgram/1000000", "BM_PlanCamProgramFitted/100000",
                          "BM_PlanCamProgramFitted/1000000",
-                         "BM_PlanCamProgramUnblended/1000000", "BM_PlanNurbsProgram/10000", "BM_PlanNurbsProgram/100000"]
+                         "BM_PlanCamProgramUnblended/1000000", "BM_PlanNurbsProgram/100000"]
 # Memory flatness: the same streamed planning (exact-stop corners, so a block's re-plan stays local)
 # at 10k and 100k lines; the peak must not grow with the program.
 MEMORY_CASES = ["BM_PlanCamProgramUnblended/10000", "BM_PlanCamProgramUnblended/100000"]
@@ -44,7 +45,7 @@ MEMORY_CASES = ["BM_PlanCamProgramUnblended/10000", "BM_PlanCamProgramUnblended/
 # are 1.2M lines).
 SIZE_CHECK = [("BM_PlanCamProgram/20000", "BM_PlanCamProgram/1000000"),
               ("BM_PlanCamProgramFitted/20000", "BM_PlanCamProgramFitted/1000000"),
-              ("BM_PlanNurbsProgram/2000", "BM_PlanNurbsProgram/100000")]
+              ("BM_PlanNurbsProgram/10000", "BM_PlanNurbsProgram/100000")]
 SIZE_CHECK_TOLERANCE = 0.05
 INTERPRETER_LINES, INTERPRETER_FULL_LINES = 1_000_000, 10_000_000
 LIMITS_CASES = 24  # limits property cases per repetition (seeds 1-24: the CI run)
