@@ -4,10 +4,10 @@
 // the program (the process's: run one benchmark per process, --benchmark_filter, for its own).
 // Programs are made on demand by streambufs, so no file is stored. A failed re-plan is a bug.
 #include <benchmark/benchmark.h>
-#include <sys/resource.h>
 
 #include <cmath>
 #include <cstdio>
+#include <fstream>
 #include <istream>
 #include <limits>
 #include <string>
@@ -63,10 +63,14 @@ class NurbsProgramSource : public std::streambuf {
   std::string line_;
 };
 
+// This process's peak resident set (VmHWM), not getrusage's ru_maxrss: that one survives exec and so
+// reports the parent's peak when it was the larger (tools/bench starts this from Python).
 double peak_rss_mb() {
-  rusage u{};
-  getrusage(RUSAGE_SELF, &u);
-  return static_cast<double>(u.ru_maxrss) / 1024.0;
+  std::ifstream status("/proc/self/status");
+  for (std::string line; std::getline(status, line);) {
+    if (line.rfind("VmHWM:", 0) == 0) return std::stod(line.substr(6)) / 1024.0;
+  }
+  return std::numeric_limits<double>::quiet_NaN();
 }
 
 planner::PathPlannerOptions options() {
