@@ -1,11 +1,16 @@
 #include "interp/ProgramPathSource.hpp"
 
+#include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <string>
+
+#include <fmt/format.h>
 
 #include "interp/ProgramError.hpp"
 #include "interp/WorkCoordinates.hpp"
 #include "planner/orientation/RotationalInterpolation.hpp"
+#include "planner/trajectory/TurnOnSpot.hpp"
 
 namespace nurbsd::interp {
 
@@ -15,21 +20,31 @@ void ProgramPathSource::set_orientation(planner::OrientationMode mode, const Eig
                                 " needs a target orientation per move, which G-code's XYZ does not give");
   orientation_mode_ = mode;
   tool_ = tool.normalized();
+  facing_ = tool_;
 }
 
 std::optional<planner::PathItem> ProgramPathSource::next() {
+  if (pending_) {
+    std::optional<planner::PathItem> item = std::move(pending_);
+    pending_.reset();
+    return item;
+  }
   while (std::optional<MotionBlock> block = interpreter_->next_block()) {
     ++blocks_;
     planner::PathItem item;
     item.line = block->source.line;
     item.offset_mm = machine_offset(block->modal);
     if (const auto* dwell = std::get_if<Dwell>(&block->payload)) {
+      last_blends_ = false;
       item.stop_s = dwell->seconds;
       return item;
     }
     if (const auto* event = std::get_if<MachineEvent>(&block->payload)) {
       // M0/M1: nobody presses resume offline; the machine comes to rest and goes on.
-      if (event->kind == EventKind::pause || event->kind == EventKind::optional_pause) return item;
+      if (event->kind == EventKind::pause || event->kind == EventKind::optional_pause) {
+        last_blends_ = false;
+        return item;
+      }
       continue;
     }
     std::optional<BuiltCurve> built = builder_.build(*block);
@@ -52,7 +67,29 @@ std::optional<planner::PathItem> ProgramPathSource::next() {
     // G64 P: this block's end may be rounded; G64 alone: by the machine's blend tolerance.
     if (!item.exact_stop)
       item.blend_tolerance_mm = block->modal.blend_tolerance_mm.value_or(interpreter_->settings().blend_tolerance_mm);
-    return item;
+    const bool blends_in = last_blends_;
+    last_blends_ = item.blend_tolerance_mm > 0.0;
+    if (!item.orientation) return item;
+    const planner::Curve& curve = *item.curve;
+    const Eigen::Quaterniond begins = item.orientation->orientation(0.0, curve.derivatives(curve.u_begin(), 3));
+    const Eigen::Quaterniond from = facing_;
+    facing_ = item.orientation->orientation(1.0, curve.derivatives(curve.u_end(), 3));
+    if (blends_in || from.angularDistance(begins) < planner::kMinTurnRad) return item;
+    // Tool X turns onto the path where the move starts, at rest.
+    planner::TurnOnSpotInput in{curve.point(curve.u_begin()), from, begins, std::numeric_limits<double>::infinity(),
+                                turn_limits_.max_orientation_accel_rad_s2, turn_limits_, item.line};
+    planner::PathItem turn;
+    try {
+      turn = planner::make_turn_on_spot(in);
+    } catch (const std::invalid_argument& e) {
+      throw ProgramError(block->source, fmt::format("the tool turns {:.3f} deg on the spot where this move starts ({}: "
+                                                    "tool X onto the path), and {}",
+                                                    from.angularDistance(begins) * 180.0 / M_PI,
+                                                    planner::to_string(orientation_mode_), e.what()));
+    }
+    turn.offset_mm = item.offset_mm;
+    pending_ = std::move(item);
+    return turn;
   }
   return std::nullopt;
 }

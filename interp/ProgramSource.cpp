@@ -20,8 +20,11 @@ ProgramKind program_kind(std::string_view file_name) {
 struct ProgramSource::Gcode {
   GcodeInterpreter interpreter;
   ProgramPathSource source;
-  Gcode(std::istream& in, const std::string& name, const InterpreterSettings& settings, const Eigen::Vector3d& start)
-      : interpreter(in, name, settings), source(interpreter, start) {}
+  Gcode(std::istream& in, const std::string& name, const InterpreterSettings& settings, const Eigen::Vector3d& start,
+        const planner::MotionLimits& limits)
+      : interpreter(in, name, settings), source(interpreter, start) {
+    source.set_turn_limits(limits);
+  }
 };
 
 struct ProgramSource::Krl {
@@ -63,7 +66,7 @@ ProgramSource::ProgramSource(std::istream& program, const std::string& file_name
   if (kind_ == ProgramKind::krl)
     krl_ = std::make_unique<Krl>(program, file_name, krl_robot(file_name, machine, start_machine));
   else
-    gcode_ = std::make_unique<Gcode>(program, file_name, *machine.interpreter, start_machine);
+    gcode_ = std::make_unique<Gcode>(program, file_name, *machine.interpreter, start_machine, machine.limits);
 }
 
 ProgramSource::~ProgramSource() = default;

@@ -53,6 +53,7 @@ add_library(nurbsd_planner
   trajectory/PathPlanner.cpp
   trajectory/PoseInterpolator.cpp
   trajectory/Trajectory.cpp
+  trajectory/TurnOnSpot.cpp
 )
 target_include_directories(nurbsd_planner PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(nurbsd_planner PUBLIC Eigen3::Eigen nurbsd_kinematics PRIVATE fmt::fmt)

@@ -216,6 +216,10 @@ void KrlInterpreter::assign_system() {
     modal_.vel_ori1_deg_s = positive("a speed in deg/s");
   } else if (name == "$VEL.ORI2") {
     modal_.vel_ori2_deg_s = positive("a speed in deg/s");
+  } else if (name == "$ACC.ORI1") {
+    modal_.acc_ori1_deg_s2 = positive("an acceleration in deg/s^2");
+  } else if (name == "$ACC.ORI2") {
+    modal_.acc_ori2_deg_s2 = positive("an acceleration in deg/s^2");
   } else if (name == "$VEL_AXIS" || name == "$ACC_AXIS") {
     const KrlToken& at = c.upcoming();
     const double pct = c.number("a percentage");

@@ -14,6 +14,7 @@
 #include "planner/arclength/ExactParameterSolver.hpp"
 #include "planner/geometry/Line.hpp"
 #include "planner/orientation/PathRelativeOrientation.hpp"
+#include "planner/trajectory/TurnOnSpot.hpp"
 
 namespace nurbsd::interp::krl {
 
@@ -112,6 +113,7 @@ std::optional<planner::PathItem> KrlPathSource::next() {
 
 void KrlPathSource::read(const RobotBlock& block) {
   if (const auto* wait = std::get_if<WaitTime>(&block.payload)) {
+    last_blends_ = false;
     planner::PathItem stop;
     stop.stop_s = wait->seconds;
     stop.line = block.source.line;
@@ -154,6 +156,7 @@ void KrlPathSource::joint_move(const RobotBlock& block, const PtpMove& ptp) {
     }
     if (!r) throw ProgramError(block.source, "PTP: the robot cannot reach the target: " + kinematics::describe(r, k));
   }
+  last_blends_ = false;
   planner::JointMove move{joints_, target};
   if (move.largest_step() < min_joint_step) return;
   planner::JointMoveInput in;
@@ -203,13 +206,11 @@ void KrlPathSource::cartesian(const RobotBlock& block) {
     // orientation the previous piece was programmed to.
     seg.start_orientation = kuka_tool_z_frame(tool_.linear());
     planner::PathItem item;
-    item.table = std::make_unique<planner::ArcLengthTable>(*seg.curve);
-    const double length = item.table->length();
+    if (seg.curve) item.table = std::make_unique<planner::ArcLengthTable>(*seg.curve);
+    const double length = item.table ? item.table->length() : 0.0;
     if (length < min_length_mm) {
-      if (seg.start_orientation.angularDistance(seg.target_orientation) > 1e-9 && m.orientation != planner::OrientationMode::fixed_orient)
-        throw ProgramError(seg.source, fmt::format("{}: the tool turns without the tool point moving; a turn on the spot "
-                                                   "is a PTP",
-                                                   name));
+      // The tool point stays; under FIXED_ORIENT so does the orientation.
+      if (m.orientation != planner::OrientationMode::fixed_orient) turn(seg.target_orientation, m, seg.source, name);
       continue;
     }
     planner::RotationalInterpolationInput in;
@@ -228,6 +229,10 @@ void KrlPathSource::cartesian(const RobotBlock& block) {
     } catch (const std::invalid_argument& e) {
       throw ProgramError(seg.source, fmt::format("{}: {}", name, e.what()));
     }
+    // The motion's own start is not where the tool points (X_TANGENT_POSE: X onto the tangent): turn
+    // there first, unless the motion before blends into this one (its blend turns the tool).
+    if (!last_blends_)
+      turn(item.orientation->orientation(0.0, seg.curve->derivatives(seg.curve->u_begin(), 3)), m, seg.source, name);
     item.curve = std::move(seg.curve);
     item.feed_mm_s = *m.vel_cp_mm_s;
     item.max_orientation_speed_rad_s = ori_limit;
@@ -235,10 +240,40 @@ void KrlPathSource::cartesian(const RobotBlock& block) {
     item.line = seg.source.line;
     item.offset_mm = m.base.translation();
     follow(item, seg.source);
+    last_blends_ = item.blend_tolerance_mm > 0.0;
     ready_.push_back(std::move(item));
   }
   // Inside a SPLINE the segments flow into each other; only the block's last may be blended.
   for (std::size_t i = first; i + 1 < ready_.size(); ++i) ready_[i].blend_tolerance_mm = 0.0;
+}
+
+void KrlPathSource::turn(const Eigen::Quaterniond& to, const RobotModal& m, const SourceLocation& at, const char* name) {
+  const Eigen::Quaterniond from = kuka_tool_z_frame(tool_.linear());
+  if (from.angularDistance(to) < planner::kMinTurnRad) return;
+  planner::TurnOnSpotInput in;
+  in.point = tool_.translation();
+  in.from = from;
+  in.to = to;
+  in.max_speed_rad_s = std::numeric_limits<double>::infinity();
+  if (m.vel_ori1_deg_s) in.max_speed_rad_s = std::min(in.max_speed_rad_s, *m.vel_ori1_deg_s * deg);
+  if (m.vel_ori2_deg_s) in.max_speed_rad_s = std::min(in.max_speed_rad_s, *m.vel_ori2_deg_s * deg);
+  in.max_accel_rad_s2 = robot_.limits.max_orientation_accel_rad_s2;
+  if (m.acc_ori1_deg_s2) in.max_accel_rad_s2 = std::min(in.max_accel_rad_s2, *m.acc_ori1_deg_s2 * deg);
+  if (m.acc_ori2_deg_s2) in.max_accel_rad_s2 = std::min(in.max_accel_rad_s2, *m.acc_ori2_deg_s2 * deg);
+  in.path = robot_.limits;
+  in.line = at.line;
+  planner::PathItem item;
+  try {
+    item = planner::make_turn_on_spot(in);
+  } catch (const std::invalid_argument& e) {
+    throw ProgramError(at, fmt::format("{}: the tool turns {:.3f} deg on the spot, and {}", name,
+                                       from.angularDistance(to) / deg, e.what()));
+  }
+  item.offset_mm = m.base.translation();
+  if (!ready_.empty()) ready_.back().blend_tolerance_mm = 0.0;  // nothing blends into a turn: it starts at rest
+  follow(item, at);
+  last_blends_ = false;
+  ready_.push_back(std::move(item));
 }
 
 void KrlPathSource::follow(const planner::PathItem& item, const SourceLocation& at) {
@@ -255,6 +290,7 @@ void KrlPathSource::follow(const planner::PathItem& item, const SourceLocation& 
   for (int i = 1; i <= n; ++i) {
     const double s = table.length() * i / n;
     d = item.curve->derivatives(u_of.solve(s), 3);
+    if (item.turn_on_spot) d.point = item.curve->point(item.curve->u_begin());
     const Eigen::Quaterniond o = item.orientation->orientation(static_cast<double>(i) / n, d);
     if (const kinematics::IkResult r = k.inverse(kinematics_pose(d.point, o), joints_, q); !r)
       throw ProgramError(at, fmt::format("the robot cannot reach ({:.3f}, {:.3f}, {:.3f}) mm in its base: {}", d.point.x(),

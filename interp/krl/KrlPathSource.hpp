@@ -9,6 +9,10 @@
 //     Cartesian motion follows (before a PTP, a WAIT or END the motion ends at rest, as on a KUKA).
 //   PTP: a planner::JointMove (start joints -> target joints, target through the inverse kinematics
 //     with S/T when given) on a virtual line of planner::joint_move_length (shares $VEL_AXIS / $ACC_AXIS).
+//   A LIN (SLIN) that only turns the tool, and the turn where a motion's own start orientation is not
+//     the tool's (X_TANGENT_POSE: tool X onto the tangent) after a motion that does not blend into it:
+//     a planner::make_turn_on_spot within $VEL.ORI1/2 and the smaller of $ACC.ORI1/2 and the machine's
+//     [path] max_orientation_accel_deg_s2, at rest at both ends.
 //   WAIT SEC t: a stop of t.
 // $BASE maps program poses into the robot's base; $TOOL must be $NULLFRAME, which is the machine
 // file's own tool ([kinematics] tool_xyz_mm / tool_rpy_deg). $ACC.CP below the machine's path
@@ -50,6 +54,8 @@ class KrlPathSource final : public planner::PathSource {
   void cartesian(const RobotBlock& block);
   // The robot's joints along a planned Cartesian item (continuous from joints_), for the next PTP's start.
   void follow(const planner::PathItem& item, const SourceLocation& at);
+  // Appends a turn on the spot from the tool's orientation to `to` (nothing for a turn under kMinTurnRad).
+  void turn(const Eigen::Quaterniond& to, const RobotModal& m, const SourceLocation& at, const char* name);
 
   KrlInterpreter* interpreter_;
   KrlRobot robot_;
@@ -57,6 +63,7 @@ class KrlPathSource final : public planner::PathSource {
   Eigen::Isometry3d tool_;           // its tool pose in the robot's base, KUKA's tool axes (X forward)
   std::deque<planner::PathItem> ready_;  // items read, at least the last block's until the next is read
   bool ended_ = false;                   // the interpreter is at END
+  bool last_blends_ = false;             // the last Cartesian item may blend into the next (C_DIS)
   std::size_t blocks_ = 0, moves_ = 0;
 };
 

@@ -80,6 +80,8 @@ struct RobotModal {
   std::optional<double> acc_cp_mm_s2;  // $ACC.CP (m/s^2)
   std::optional<double> vel_ori1_deg_s;  // $VEL.ORI1: swivel
   std::optional<double> vel_ori2_deg_s;  // $VEL.ORI2: rotation
+  std::optional<double> acc_ori1_deg_s2;  // $ACC.ORI1, $ACC.ORI2: of a turn on the spot
+  std::optional<double> acc_ori2_deg_s2;
   std::array<double, 6> vel_axis_pct{100, 100, 100, 100, 100, 100};  // $VEL_AXIS[1..6]
   std::array<double, 6> acc_axis_pct{100, 100, 100, 100, 100, 100};  // $ACC_AXIS[1..6]
   Eigen::Isometry3d tool = Eigen::Isometry3d::Identity();  // $TOOL

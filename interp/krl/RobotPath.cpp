@@ -57,10 +57,18 @@ std::vector<RobotSegment> robot_segments(const RobotBlock& block, const Eigen::I
     out.push_back({std::move(curve), facing, target, at});
     facing = target;
   };
+  // A line to where the tool stands has no curve: the tool only turns (a turn on the spot).
+  const auto add_line = [&](const Eigen::Vector3d& to, const Eigen::Quaterniond& target, const SourceLocation& at) {
+    if (to == here) {
+      out.push_back({nullptr, facing, target, at});
+      facing = target;
+      return;
+    }
+    add(std::make_unique<planner::Line>(here, to), target, at);
+  };
   try {
     if (const auto* lin = std::get_if<LinMove>(&block.payload)) {
-      add(std::make_unique<planner::Line>(here, lin->target.frame.translation()), rotation_of(lin->target.frame),
-          block.source);
+      add_line(lin->target.frame.translation(), rotation_of(lin->target.frame), block.source);
     } else if (const auto* circ = std::get_if<CircMove>(&block.payload)) {
       add(circle(here, circ->aux.frame.translation(), circ->target.frame.translation(), circ->angle_deg, block.source),
           rotation_of(circ->target.frame), block.source);
@@ -90,7 +98,7 @@ std::vector<RobotSegment> robot_segments(const RobotBlock& block, const Eigen::I
         }
         flush();
         if (p.kind == SplineSegmentKind::slin)
-          add(std::make_unique<planner::Line>(here, p.target.frame.translation()), rotation_of(p.target.frame), p.source);
+          add_line(p.target.frame.translation(), rotation_of(p.target.frame), p.source);
         else
           add(circle(here, p.aux->frame.translation(), p.target.frame.translation(), p.angle_deg, p.source),
               rotation_of(p.target.frame), p.source);

@@ -4,7 +4,8 @@
 // tool frame $TOOL, as in the block. Orientations are of the tool frame the paper's modes speak of,
 // whose Z is the tool's working direction: KUKA's tool X, so R = R_kuka * Rot(y, 90 deg)
 // (kuka_tool_z_frame). On the KR6 with $TOOL = $NULLFRAME that frame is the URDF's tool0.
-//   LIN: a Line. CIRC: the arc through start, aux and target (CA: turned by that angle instead).
+//   LIN: a Line; to the point where the tool stands, a segment without a curve (a turn on the spot).
+//   CIRC: the arc through start, aux and target (CA: turned by that angle instead).
 //   SPLINE: each run of SPL points one interpolating cubic (planner::interpolate_points) from the
 //   current position, SLIN a Line, SCIRC an arc; the orientation goes to each segment's last point
 //   (orientations of points inside an SPL run are not interpolated through).
@@ -24,7 +25,7 @@ namespace nurbsd::interp::krl {
 Eigen::Quaterniond kuka_tool_z_frame(const Eigen::Matrix3d& kuka_rotation);
 
 struct RobotSegment {
-  std::unique_ptr<const planner::Curve> curve;
+  std::unique_ptr<const planner::Curve> curve;  // null: the tool point stays, the orientation turns
   Eigen::Quaterniond start_orientation = Eigen::Quaterniond::Identity();
   Eigen::Quaterniond target_orientation = Eigen::Quaterniond::Identity();
   SourceLocation source;

@@ -34,11 +34,12 @@ void CornerSplice::add(PathItem& item, std::vector<SplicedSegment>& out) {
   next.table = std::move(item.table);
   next.orientation = std::move(item.orientation);
   next.joint_move = std::move(item.joint_move);
+  next.turn_on_spot = item.turn_on_spot;
   next.lines = std::move(item.lines);
   next.u_begin = next.curve->u_begin();
-  next.feed_mm_s = item.rapid || next.joint_move ? limits_.max_feed_mm_s : item.feed_mm_s;
+  next.feed_mm_s = item.rapid || next.joint_move || next.turn_on_spot ? limits_.max_feed_mm_s : item.feed_mm_s;
   next.max_orientation_speed_rad_s = item.max_orientation_speed_rad_s;
-  next.exact_stop = item.exact_stop || next.joint_move;
+  next.exact_stop = item.exact_stop || next.joint_move || next.turn_on_spot;
   next.blend_tolerance_mm = next.exact_stop ? 0.0 : item.blend_tolerance_mm;
   next.line = item.line;
   next.offset_mm = item.offset_mm;
@@ -57,7 +58,7 @@ void CornerSplice::stop(std::vector<SplicedSegment>& out) {
 void CornerSplice::join(Move& from, Move& to, std::vector<SplicedSegment>& out) {
   const double u_end = from.curve->u_end();
   std::optional<CornerBlendResult> corner;
-  if (from.blend_tolerance_mm > 0.0 && !to.joint_move) {
+  if (from.blend_tolerance_mm > 0.0 && !to.joint_move && !to.turn_on_spot) {
     const CornerBlend& blender = corner_blend(from.blend_tolerance_mm);
     // Moves that do not meet (no blend can join them) are joined as before.
     const double gap = (from.curve->point(u_end) - to.curve->point(to.curve->u_begin())).norm();
@@ -76,7 +77,7 @@ void CornerSplice::join(Move& from, Move& to, std::vector<SplicedSegment>& out) 
   }
   // A piece that reaches the move's end is never shorter than half of it (CornerBlend's trim bound): kept.
   std::optional<SplicedSegment> whole = piece(from, u_end, false);
-  const bool stop = from.exact_stop || to.joint_move || (corner && corner->kind == CornerKind::stop);
+  const bool stop = from.exact_stop || to.joint_move || to.turn_on_spot || (corner && corner->kind == CornerKind::stop);
   whole->junction_v_max = stop ? 0.0 : junction_speed_limit(*whole->segment.table, *to.table, limits_);
   out.push_back(std::move(*whole));
 }
@@ -89,6 +90,7 @@ std::optional<SplicedSegment> CornerSplice::piece(const Move& m, double u_end, b
     s.table = m.table;
     s.orientation = m.orientation;
     s.joint_move = m.joint_move;
+    s.turn_on_spot = m.turn_on_spot;
   } else {
     const double f0 = fraction_at(*m.table, m.u_begin);
     const double f1 = fraction_at(*m.table, u_end);

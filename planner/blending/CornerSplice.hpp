@@ -71,6 +71,7 @@ class CornerSplice {
     std::shared_ptr<const ArcLengthTable> table;
     std::shared_ptr<const RotationalInterpolation> orientation;
     std::shared_ptr<const JointMove> joint_move;  // a joint move is never blended: it starts and ends at rest
+    bool turn_on_spot = false;  // nor is a turn on the spot
     std::shared_ptr<const SourceLines> lines;
     double u_begin = 0.0;  // where the previous corner's blend left it
     double feed_mm_s = 0.0;

@@ -18,6 +18,7 @@ struct JointSpeedLimit::Move {
   const RotationalInterpolation* orientation;
   int line;
   double s_origin;  // table's s at the curve's start
+  bool on_the_spot;
 };
 
 namespace {
@@ -47,12 +48,17 @@ JointSpeedLimit::JointSpeedLimit(const kinematics::Kinematics& kinematics, const
   q_ = kinematics::JointVector::Zero(kinematics.joint_count());
 }
 
+Eigen::Vector3d JointSpeedLimit::point(const Move& move, double u) const {
+  const Curve& curve = move.table->curve();
+  return curve.point(move.on_the_spot ? curve.u_begin() : u);
+}
+
 Eigen::Isometry3d JointSpeedLimit::pose(const Move& move, double u, double& s) const {
   const Curve& curve = move.table->curve();
   const CurveDerivatives d = curve.derivatives(u, move.orientation ? 3 : 0);
   s = move.table->length_at(u) - move.s_origin;
   Eigen::Isometry3d p = Eigen::Isometry3d::Identity();
-  p.translation() = d.point;
+  p.translation() = move.on_the_spot ? point(move, u) : d.point;
   p.linear() = (move.orientation ? move.orientation->orientation(s / move.table->length(), d) : fixed_orientation_)
                    .toRotationMatrix();
   return p;
@@ -68,7 +74,7 @@ void JointSpeedLimit::solve(const Move& move, double u, const kinematics::JointV
   }
   const Curve& curve = move.table->curve();
   kinematics::Twist per_mm = kinematics::Twist::Zero();
-  per_mm.head<3>() = curve.derivatives(u, 1).d1.normalized();
+  if (!move.on_the_spot) per_mm.head<3>() = curve.derivatives(u, 1).d1.normalized();
   if (move.orientation) {
     // The tool's angular velocity per mm: R(s+h) R(s-h)^T = exp([w] 2h).
     const double du = options_.difference_mm / move.table->speed_at(u);
@@ -149,7 +155,7 @@ PathError JointSpeedLimit::jump_error(const Move& move, const Sample& a, const S
   return PathError(move.line, j,
                    fmt::format("the path passes a singularity near {}: joint '{}' turns {:.4g} {} per mm of path and "
                                "more (unbounded as the path goes on), so its speed limit allows {:.3g} mm/s at most",
-                               at_point(move.table->curve().point(a.u)), limit.name, kinematics::to_user_units(limit, rate),
+                               at_point(point(move, a.u)), limit.name, kinematics::to_user_units(limit, rate),
                                kinematics::user_unit(limit), limit.max_velocity / rate));
 }
 
@@ -211,9 +217,10 @@ void JointSpeedLimit::cover(const Move& move, const Sample& a, const Sample& b, 
 }
 
 std::vector<SpeedLimitInterval> JointSpeedLimit::limits(const ArcLengthTable& table,
-                                                        const RotationalInterpolation* orientation, int line) {
+                                                        const RotationalInterpolation* orientation, int line,
+                                                        bool on_the_spot) {
   const auto& intervals = table.intervals();
-  const Move move{&table, orientation, line, intervals.front().s0};
+  const Move move{&table, orientation, line, intervals.front().s0, on_the_spot};
   std::vector<SpeedLimitInterval> out;
   out.reserve(intervals.size());
   if (!started_) {
@@ -240,7 +247,7 @@ std::vector<SpeedLimitInterval> JointSpeedLimit::limits(const ArcLengthTable& ta
                                 "orientation changes there (a corner, or the first move's tangent away from the "
                                 "fixed tool orientation), and a turn on the spot is not planned",
                                 limit.name, kinematics::to_user_units(limit, jump[j]), kinematics::user_unit(limit),
-                                at_point(table.curve().point(intervals.front().u0))));
+                                at_point(point(move, intervals.front().u0))));
   }
   for (const ArcLengthInterval& in : intervals) {
     const int n = std::max(2, static_cast<int>(std::ceil((in.s1 - in.s0) / options_.max_spacing_mm)));
@@ -256,7 +263,7 @@ std::vector<SpeedLimitInterval> JointSpeedLimit::limits(const ArcLengthTable& ta
       cover(move, prev, cur, peaks, 0);
       prev = std::move(cur);
     }
-    const Eigen::Vector3d where = table.curve().point(0.5 * (in.u0 + in.u1));
+    const Eigen::Vector3d where = point(move, 0.5 * (in.u0 + in.u1));
     out.push_back({in.s1 - move.s_origin, interval_limit(move, peaks.dq, peaks.ddq, where)});
   }
   out.back().s_end = table.length();

@@ -53,9 +53,10 @@ class JointSpeedLimit {
 
   // One entry per interval of table (as curve_speed_limits), for the move that follows the last
   // one given here. orientation: the move's own (null: the fixed one). line: its program line, for
-  // the PathError this throws.
+  // the PathError this throws. on_the_spot: a turn on the spot (PathItem::turn_on_spot), whose tool
+  // point stays at the table's start and whose only motion is the orientation's.
   std::vector<SpeedLimitInterval> limits(const ArcLengthTable& table, const RotationalInterpolation* orientation,
-                                         int line);
+                                         int line, bool on_the_spot = false);
 
   // The joints at the end of the last move (the seed of the next).
   const kinematics::JointVector& joints() const { return q_; }
@@ -91,6 +92,7 @@ class JointSpeedLimit {
   static constexpr int kSwingDepth = 6;
 
   Eigen::Isometry3d pose(const Move& move, double u, double& s) const;
+  Eigen::Vector3d point(const Move& move, double u) const;
   // Joints at u seeded from seed, and q' there; throws PathError.
   void solve(const Move& move, double u, const kinematics::JointVector& seed, kinematics::JointVector& q, kinematics::JointVector& dq,
              double& s) const;

@@ -15,6 +15,8 @@ std::string check_limits(const MotionLimits& l) {
   if (!positive(l.max_jerk_mm_s3)) return fmt::format("max jerk must be > 0 mm/s^3, got {}", l.max_jerk_mm_s3);
   if (!(l.max_orientation_rad_s > 0.0))
     return fmt::format("max orientation speed must be > 0 rad/s, got {}", l.max_orientation_rad_s);
+  if (!(l.max_orientation_accel_rad_s2 > 0.0))
+    return fmt::format("max orientation acceleration must be > 0 rad/s^2, got {}", l.max_orientation_accel_rad_s2);
   static constexpr const char* names[] = {"X", "Y", "Z"};
   for (int i = 0; i < 3; ++i) {
     const AxisLimit& a = l.axes[static_cast<std::size_t>(i)];

@@ -24,6 +24,9 @@ struct MotionLimits {
   std::array<AxisLimit, 3> axes{};
   // Of the tool orientation, for moves that carry one ([path] max_orientation_deg_s); +inf: none.
   double max_orientation_rad_s = std::numeric_limits<double>::infinity();
+  // Of a turn on the spot ([path] max_orientation_accel_deg_s2; KRL's $ACC.ORI1 may lower it); +inf: none,
+  // and a turn on the spot is then refused.
+  double max_orientation_accel_rad_s2 = std::numeric_limits<double>::infinity();
 };
 
 // Empty when usable, else what is wrong: every value finite and > 0 (axes may be infinite), and

@@ -19,11 +19,12 @@ void tighten(std::vector<SpeedLimitInterval>& limits, const std::vector<SpeedLim
 
 std::vector<SpeedLimitInterval> move_speed_limits(const ArcLengthTable& table, const RotationalInterpolation* orientation,
                                                   int line, const MotionLimits& limits,
-                                                  double program_max_orientation_rad_s, JointSpeedLimit* joints) {
+                                                  double program_max_orientation_rad_s, JointSpeedLimit* joints,
+                                                  bool turn_on_spot) {
   std::vector<SpeedLimitInterval> out = curve_speed_limits(table, limits);
   const double w = std::min(limits.max_orientation_rad_s, program_max_orientation_rad_s);
   if (orientation && std::isfinite(w)) tighten(out, orientation_speed_limits(*orientation, table, w));
-  if (joints) tighten(out, joints->limits(table, orientation, line));
+  if (joints) tighten(out, joints->limits(table, orientation, line, turn_on_spot));
   return out;
 }
 

@@ -17,9 +17,10 @@ namespace nurbsd::planner {
 // program_max_orientation_rad_s: the move's own limit ($VEL.ORI1), +inf for none. joints: null for
 // no joint limits. Throws PathError (from joints) for a move the machine cannot follow.
 // table: the move's (or a coarser one of the same curve); orientation: its own, null for the fixed one;
-// line: its program line, for the PathError.
+// line: its program line, for the PathError. turn_on_spot: PathItem::turn_on_spot.
 std::vector<SpeedLimitInterval> move_speed_limits(const ArcLengthTable& table, const RotationalInterpolation* orientation,
                                                   int line, const MotionLimits& limits,
-                                                  double program_max_orientation_rad_s, JointSpeedLimit* joints);
+                                                  double program_max_orientation_rad_s, JointSpeedLimit* joints,
+                                                  bool turn_on_spot = false);
 
 }  // namespace nurbsd::planner

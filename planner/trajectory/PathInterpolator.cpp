@@ -53,7 +53,14 @@ bool PathInterpolator::step(const std::deque<PlannedSegment>& segments, const Sp
     const double fraction = local / seg.length();
     out.fraction = fraction;
     out.joint_move = seg.joint_move.get();
-    if (seg.orientation) {
+    if (seg.turn_on_spot) {
+      // The tool stands at the virtual line's start; only the orientation moves (no path to measure a chord on).
+      out.machine = seg.curve->point(seg.curve->u_begin());
+      out.curve = nullptr;
+      const CurveDerivatives d = seg.curve->derivatives(u);
+      out.orientation = seg.orientation->orientation(fraction, d);
+      out.angular_speed_rad_s = seg.orientation->angular_rate(fraction, d) * x.v;
+    } else if (seg.orientation) {
       const CurveDerivatives d = seg.curve->derivatives(u);
       out.machine = d.point;
       out.orientation = seg.orientation->orientation(fraction, d);

@@ -27,7 +27,7 @@ struct PathSetpoint {
   int line = 0;     // source line of the segment
   double feed_mm_s = 0.0;  // the segment's programmed feed (PlannedSegment::feed_mm_s)
   std::size_t segment = 0;       // PlannedSegment::index
-  const Curve* curve = nullptr;  // the segment's curve, valid until the next step
+  const Curve* curve = nullptr;  // the segment's curve, valid until the next step; null on a turn on the spot
   double u = 0.0;                // its parameter here
   bool last = false;  // the end of the program: at rest at its last point
 };

@@ -109,7 +109,8 @@ void PathPlanner::append_spliced() {
     PathSegment limits{seg.length(), piece.feed_mm_s,
                        seg.joint_move ? curve_speed_limits(limits_table, options_.limits)
                                       : move_speed_limits(limits_table, seg.orientation.get(), seg.line, options_.limits,
-                                                          piece.max_orientation_speed_rad_s, joints_ ? &*joints_ : nullptr),
+                                                          piece.max_orientation_speed_rad_s, joints_ ? &*joints_ : nullptr,
+                                                          seg.turn_on_spot),
                        piece.junction_v_max};
     limits.limits.back().s_end = limits.length;  // the coarse table's length may differ in the last digits
     if (joints_) limit_joint_junction(seg);
@@ -127,8 +128,8 @@ void PathPlanner::append_spliced() {
 }
 
 void PathPlanner::limit_joint_junction(const PlannedSegment& seg) {
-  // A joint move starts and ends at rest; a Cartesian move's joint rates join the last one's.
-  if (seg.joint_move) {
+  // A joint move and a turn on the spot start and end at rest; a Cartesian move's joint rates join the last one's.
+  if (seg.joint_move || seg.turn_on_spot) {
     joint_exit_.reset();
     return;
   }

@@ -25,6 +25,10 @@ struct PathItem {
   // point, whose path fraction is the joints' (its points mean nothing; setpoint writers take the
   // joints and their forward kinematics). Planned rest to rest at the machine's path limits.
   std::unique_ptr<const JointMove> joint_move;
+  // A turn on the spot (make_turn_on_spot): curve is a virtual line of the turn's length from the tool
+  // point, whose points mean nothing: the tool stays at its start while `orientation` turns with the
+  // path fraction. Planned rest to rest, like a joint move.
+  bool turn_on_spot = false;
   double feed_mm_s = 0.0;              // programmed feed (ignored for rapids)
   bool rapid = false;                  // G0: at the machine's rapid speed
   bool exact_stop = false;             // G61: come to rest at the end of this move

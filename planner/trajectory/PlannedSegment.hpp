@@ -23,6 +23,7 @@ struct PlannedSegment {
   std::unique_ptr<ParameterPredictor> predictor;
   std::shared_ptr<const RotationalInterpolation> orientation;  // null: the machine's fixed one
   std::shared_ptr<const JointMove> joint_move;  // set: a joint-space move (PathItem::joint_move)
+  bool turn_on_spot = false;  // the tool stays at the curve's start (PathItem::turn_on_spot)
   double s_begin = 0.0;  // path length at its start (the lookahead's s), mm
   double feed_mm_s = 0.0;  // programmed feed (a rapid's or joint move's: the machine's path speed)
   std::size_t index = 0; // 0, 1, 2, ... in path order

@@ -324,7 +324,8 @@ TEST(KrlTrajectory, BadProgramsSayFileLineColumn) {
   EXPECT_EQ(error_of("$VEL.CP = 0.1\nLIN {X 2500, Y 0, Z 250, A 0, B 90, C 0}\n").substr(0, 44),
             "bad.src:3:1: error: the robot cannot reach (");
   EXPECT_EQ(error_of("$VEL.CP = 0.1\nLIN {X 500, Y 0, Z 250, A 90, B 90, C 0}\n"),
-            "bad.src:3:1: error: LIN: the tool turns without the tool point moving; a turn on the spot is a PTP");
+            "bad.src:3:1: error: LIN: the tool turns 90.000 deg on the spot, and a turn on the spot needs an orientation "
+            "acceleration limit ([path] max_orientation_accel_deg_s2, or KRL's $ACC.ORI1)");
 }
 
 TEST(KrlTrajectory, KrlOnAGantryIsRefused) {

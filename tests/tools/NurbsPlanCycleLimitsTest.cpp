@@ -17,6 +17,7 @@
 #include <vector>
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 
 #include "MachineFile.hpp"
 #include "RunNurbsPlan.hpp"
@@ -215,6 +216,129 @@ TEST(NurbsPlanCycleLimits, GantryG61SquareStopsAtEveryCorner) {
   for (const Eigen::Vector3d& corner : {Eigen::Vector3d(100, 0, 0), Eigen::Vector3d(100, 100, 0), Eigen::Vector3d(0, 100, 0)})
     EXPECT_LE(corner_pass(p.csv, corner, 1e9).nearest, 1e-9) << "no setpoint at the corner " << corner.transpose();
   expect_within_limits(p, p.cycle, "gantry G61 square");
+}
+
+
+// Turns on the spot (issue #14): a move that only turns the tool, planned rest to rest as a rotation
+// about one axis at a fixed point.
+
+// Rest-to-rest time over distance d of the planner's jerk-limited profile (SCurveProfile: symmetric,
+// constant jerk j up to acceleration a, cruise at v), closed form.
+double s_curve_duration(double d, double v, double a, double j) {
+  const auto accel_time = [&](double vp) { return vp * j >= a * a ? vp / a + a / j : 2.0 * std::sqrt(vp / j); };
+  if (d >= v * accel_time(v)) return accel_time(v) + d / v;
+  // No cruise: the peak speed vp whose accelerating and braking cover d (vp * accel_time(vp) = d).
+  double vp = 0.5 * a * (-a / j + std::sqrt(a * a / (j * j) + 4.0 * d / a));
+  if (vp * j < a * a) vp = std::cbrt(d * d * j / 4.0);
+  return 2.0 * accel_time(vp);
+}
+
+// The rows of one program line, and their rotation angle from the first row's orientation.
+struct TurnRows {
+  std::vector<std::size_t> rows;
+  double t0 = 0, t1 = 0;
+};
+
+TurnRows rows_of_line(const Csv& csv, int line) {
+  TurnRows r;
+  const std::size_t c = csv.column.at("line");
+  for (std::size_t i = 0; i < csv.rows.size(); ++i)
+    if (static_cast<int>(csv.rows[i][c]) == line) r.rows.push_back(i);
+  if (!r.rows.empty()) {
+    // The turn starts where the row before it stands (its last rest) and ends on its last row.
+    const std::size_t first = r.rows.front();
+    r.t0 = first > 0 ? csv.rows[first - 1][csv.column.at("t")] : 0.0;
+    r.t1 = csv.rows[r.rows.back()][csv.column.at("t")];
+  }
+  return r;
+}
+
+Eigen::Quaterniond orientation_at(const Csv& csv, std::size_t row) {
+  const auto& r = csv.rows[row];
+  return Eigen::Quaterniond(r[csv.column.at("qw")], r[csv.column.at("qx")], r[csv.column.at("qy")], r[csv.column.at("qz")]);
+}
+
+// The tool's angular speed and acceleration by differences of the setpoints' orientations, rad/s and rad/s^2.
+std::pair<double, double> orientation_peaks(const Csv& csv, double h) {
+  double w_peak = 0, a_peak = 0, w_last = 0;
+  for (std::size_t i = 1; i < csv.rows.size(); ++i) {
+    const double w = orientation_at(csv, i).angularDistance(orientation_at(csv, i - 1)) / h;
+    w_peak = std::max(w_peak, w);
+    if (i >= 2) a_peak = std::max(a_peak, std::abs(w - w_last) / h);
+    w_last = w;
+  }
+  return {w_peak, a_peak};
+}
+
+TEST(NurbsPlanTurnOnSpot, KrlLinThatOnlyTurnsIsARotationOfClosedFormDuration) {
+  // 90 deg about the tool's working axis, then 45 deg back, at the KR6's G54 point: each a rotation at rest
+  // at both ends, alpha = [path] max_orientation_accel_deg_s2, omega = V alpha / A (the path speed's
+  // share), jerk J alpha / A. Then the same with the program's $VEL.ORI1 / $ACC.ORI1 below the machine's.
+  for (const bool own_limits : {false, true}) {
+    const std::string settings = own_limits ? "  $VEL.ORI1 = 120\n  $ACC.ORI1 = 400\n" : "";
+    const Plan p = plan("turn.src",
+                        "DEF turn()\n  $VEL.CP = 0.25\n" + settings +
+                            "  LIN {X 500, Y 0, Z 250, A 0, B 90, C 0}\n"
+                            "  LIN {X 500, Y 0, Z 250, A 90, B 90, C 0}\n"
+                            "  LIN {X 500, Y 0, Z 250, A 45, B 90, C 0}\n"
+                            "END\n",
+                        kr6_with("kr6-turn", "", ""), "");
+    ASSERT_EQ(p.run.status, 0) << p.run.out;
+    const planner::MotionLimits& l = p.machine.limits;
+    const double ratio_alpha = own_limits ? 400.0 * M_PI / 180.0 : l.max_orientation_accel_rad_s2;
+    const double a = ratio_alpha, j = l.max_jerk_mm_s3 * ratio_alpha / l.max_accel_mm_s2;
+    const double w = std::min(l.max_feed_mm_s * ratio_alpha / l.max_accel_mm_s2, own_limits ? 120.0 * M_PI / 180.0 : 1e300);
+    const int first_line = own_limits ? 5 : 3;  // the LIN to where the robot stands: no motion
+    const double angles[2] = {M_PI / 2, M_PI / 4};
+    for (int k = 0; k < 2; ++k) {
+      const TurnRows turn = rows_of_line(p.csv, first_line + 1 + k);
+      ASSERT_FALSE(turn.rows.empty()) << "line " << first_line + 1 + k;
+      const double expected = s_curve_duration(angles[k], w, a, j);
+      std::printf("[ KR6 turn %s ] %.0f deg in %.4f s, closed form %.4f s\n", own_limits ? "$ACC.ORI1" : "machine",
+                  angles[k] * 180 / M_PI, turn.t1 - turn.t0, expected);
+      // The plan leaves a stop at the first cycle at or after it arrives: up to a cycle at each end.
+      EXPECT_NEAR(turn.t1 - turn.t0, expected, 2.0 * p.cycle + 1e-9);
+      const Eigen::Quaterniond end = orientation_at(p.csv, turn.rows.back());
+      // The first turn starts the program: its first row is a cycle into it (a turn of j T^3 / 6 there).
+      const std::size_t before = turn.rows.front() > 0 ? turn.rows.front() - 1 : 0;
+      EXPECT_NEAR(orientation_at(p.csv, before).angularDistance(end), angles[k], 1e-6 + j * std::pow(p.cycle, 3));
+      for (std::size_t r : turn.rows)
+        for (const char* c : {"mx", "my", "mz"})
+          ASSERT_NEAR(p.csv.rows[r][p.csv.column.at(c)], p.csv.rows[turn.rows.front()][p.csv.column.at(c)], 1e-9)
+              << "the tool point moves during a turn on the spot";
+    }
+    const auto [w_peak, a_peak] = orientation_peaks(p.csv, p.cycle);
+    std::printf("[ KR6 turn ] orientation %.1f deg/s (limit %.1f), %.1f deg/s^2 (limit %.1f)\n", w_peak * 180 / M_PI,
+                w * 180 / M_PI, a_peak * 180 / M_PI, a * 180 / M_PI);
+    // The CSV's quaternions carry 9 decimals: up to ~4e-9 rad of angle per difference.
+    EXPECT_LE(w_peak, w * (1 + 1e-6) + 4e-9 / p.cycle);
+    // A difference of differences sees the jerk-limited ramp a cycle late at most: within J T of alpha.
+    EXPECT_LE(a_peak, a + j * p.cycle + 8e-9 / (p.cycle * p.cycle));
+    expect_within_limits(p, p.cycle, "KR6 KRL turn on the spot");
+  }
+}
+
+TEST(NurbsPlanTurnOnSpot, XTangentPoseProgramThatStartsOffToolXTurnsFirst) {
+  // The fixed tool orientation's X points along -X; the first move goes along +Y: tool X turns 90 deg
+  // onto it at the start point, at rest, then the line and the tangent arc run as before.
+  const Plan p = plan("tangent-start.ngc", "G21 G90 G17 G64 G54\nG1 F15000 X0 Y50 Z0\nG3 X-50 Y100 I-50 J0\nM2\n",
+                      kr6_with("kr6-tangent-start", "solver = \"opw\"", "solver = \"opw\"\norientation_mode = \"x_tangent_pose\""),
+                      "");
+  ASSERT_EQ(p.run.status, 0) << p.run.out;
+  const TurnRows line = rows_of_line(p.csv, 2);
+  ASSERT_FALSE(line.rows.empty());
+  // Rows of the turn first: the point stays at the start while the orientation turns by 90 deg.
+  const auto mx = p.csv.col("mx"), my = p.csv.col("my");
+  std::size_t turned = 0;
+  while (turned < mx.size() && std::abs(my[turned] - my[0]) < 1e-9 && std::abs(mx[turned] - mx[0]) < 1e-9) ++turned;
+  ASSERT_GT(turned, 10u);
+  EXPECT_NEAR(orientation_at(p.csv, 0).angularDistance(orientation_at(p.csv, turned - 1)), M_PI / 2, 1e-3);
+  expect_within_limits(p, p.cycle, "KR6 x_tangent_pose start turn");
+  // nurbs-plan --check says the same program is fine.
+  const auto dir = temp_dir("cycle-limits");
+  const RunResult check = run_nurbs_plan((dir / "tangent-start.ngc").string() + " --machine " +
+                                         (dir / "kr6-tangent-start.toml").string() + " --check");
+  EXPECT_EQ(check.status, 0) << check.out;
 }
 
 }  // namespace

@@ -39,6 +39,10 @@ void read_path(const std::filesystem::path& file, const toml::table& root, Machi
   m.interpreter.start_mm = r.vector3_or("start_mm", Eigen::Vector3d::Zero());
   if (r.has("max_orientation_deg_s"))
     m.limits.max_orientation_rad_s = r.positive("max_orientation_deg_s", "the tool orientation speed limit (deg/s)") * M_PI / 180.0;
+  // A turn on the spot (a move that only turns the tool) is planned within it; without it one is refused.
+  if (r.has("max_orientation_accel_deg_s2"))
+    m.limits.max_orientation_accel_rad_s2 =
+        r.positive("max_orientation_accel_deg_s2", "the tool orientation acceleration limit (deg/s^2)") * M_PI / 180.0;
   // Runs of short lines become one curve within this (or a smaller G64 P); default the chord tolerance.
   const std::string fit = "the tolerance for fitting runs of short lines (mm; 0: no fitting)";
   m.fit.tolerance_mm = r.number_or("fit_tolerance_mm", m.limits.tolerance_mm, fit);
