@@ -147,7 +147,7 @@ void KrlInterpreter::execute_body() {
   }
   if (w == "DECL") return values_.declare(c);
   if (w == "PTP") return motion_ptp();
-  if (w == "LIN") return motion_lin();
+  if (w == "LIN" || w == "LIN_REL") return motion_lin();
   if (w == "CIRC") return motion_circ();
   if (w == "WAIT") return wait();
   if (w == "SPLINE") {
@@ -283,10 +283,21 @@ void KrlInterpreter::motion_ptp() {
 void KrlInterpreter::motion_lin() {
   KrlTokenCursor& c = statement_;
   const KrlToken& head = c.take("LIN");
-  require_path_settings(c, head, "LIN", false, modal_, targets_);
-  LinMove move{targets_.read_cartesian(c, values_, "a Cartesian target")};
+  const bool relative = head.text == "LIN_REL";
+  require_path_settings(c, head, relative ? "LIN_REL" : "LIN", false, modal_, targets_);
+  LinMove move;
+  if (relative) {
+    // LIN_REL: what it gives is added to the last target (X Y Z in $BASE, A B C to its angles); the rest stays.
+    const KrlValue step = values_.read(c, KrlValue::Type::pos, "a relative Cartesian target");
+    KrlValue target = *targets_.cartesian();
+    for (std::size_t i = 0; i < 6; ++i) target.values[i] = *target.values[i] + step.values[i].value_or(0.0);
+    targets_.set_cartesian(target);
+    move.target = RobotPose{frame_of(target), target.status, target.turn};
+  } else {
+    move.target = targets_.read_cartesian(c, values_, "a Cartesian target");
+  }
   const bool approx = take_approximation(c);
-  c.expect_end("the LIN target");
+  c.expect_end(relative ? "the LIN_REL target" : "the LIN target");
   emit(move, c.location(head), approx);
 }
 

@@ -280,7 +280,7 @@ TEST(NurbsPlanTurnOnSpot, KrlLinThatOnlyTurnsIsARotationOfClosedFormDuration) {
                         "DEF turn()\n  $VEL.CP = 0.25\n" + settings +
                             "  LIN {X 500, Y 0, Z 250, A 0, B 90, C 0}\n"
                             "  LIN {X 500, Y 0, Z 250, A 90, B 90, C 0}\n"
-                            "  LIN {X 500, Y 0, Z 250, A 45, B 90, C 0}\n"
+                            "  LIN_REL {A -45}\n"
                             "END\n",
                         kr6_with("kr6-turn", "", ""), "");
     ASSERT_EQ(p.run.status, 0) << p.run.out;

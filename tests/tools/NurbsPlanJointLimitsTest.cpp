@@ -211,12 +211,24 @@ TEST(NurbsPlanJointLimits, Kr6RefusesThePathThroughTheWristSingularity) {
                           "singularity"});
 }
 
-TEST(NurbsPlanJointLimits, TangentToolRefusesCornersAndVerticalMoves) {
+TEST(NurbsPlanJointLimits, TangentToolTurnsOnTheSpotAtAnExactStopCornerAndRefusesVerticalMoves) {
   const std::string tangent = kr6_variant("kr6-tangent-refusals", {kTangentMode});
-  // The first move starts along -X, where the fixed tool X points; the second turns the tool at the corner.
-  // (Under G64 the corner's blend would have to turn the tool as fast: refused too, as a joint rate.)
-  expect_refused(tangent, {"corner", "G21 G90 G61 G54\nG1 F6000 X-50\nG1 Y50\nM2\n", ":3:1:", "joint_a6",
-                           "the tool orientation changes there"});
+  // The first move starts along -X, where the fixed tool X points; at the G61 corner the tool turns 90 deg on
+  // the spot, at rest (issue #14; it was refused). (A G64 P blend there would have to turn the tool as fast:
+  // refused, as a joint rate.)
+  const auto dir = temp_dir("joints");
+  const std::string ngc = write_file(dir / "corner.ngc", "G21 G90 G61 G54\nG1 F6000 X-50\nG1 Y50\nM2\n");
+  const std::string csv = (dir / "corner.csv").string();
+  const RunResult out = run_nurbs_plan(ngc + " --machine " + tangent + " --csv " + csv);
+  ASSERT_EQ(out.status, 0) << out.out;
+  const JointTrace tr = read_joints(csv, 6);
+  EXPECT_NEAR(tr.tool.front().angularDistance(tr.tool.back()), M_PI / 2, 1e-6);
+  const auto limits = machine::load_machine_file(tangent).kinematics.kinematics->joints();
+  const JointPeaks peaks = measure(tr, limits);
+  for (std::size_t j = 0; j < limits.size(); ++j) {
+    EXPECT_LE(peaks.fd_speed[j], 1.0 + 1e-6) << limits[j].name;
+    EXPECT_LE(peaks.fd_accel[j], 1.0 + 1e-6) << limits[j].name;
+  }
   // Along the surface normal the tool X has no tangent to follow.
   expect_refused(tangent, {"vertical", "G21 G90 G54\nG1 F6000 X-50\nG1 Z50\nM2\n", ":3:1:", "",
                            "the path tangent is parallel to the surface normal"});
