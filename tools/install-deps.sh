@@ -40,7 +40,7 @@ fi
 
 # Python peers: Debian's interpreter, so that the venv matches the Debian C libraries.
 venv=$build/venv
-python_packages=(numpy==1.* python-can==4.* canopen==2.* geomdl==5.* ruckig==0.* selenium==4.*)
+python_packages=(numpy==1.* scipy==1.* python-can==4.* canopen==2.* geomdl==5.* ruckig==0.* selenium==4.* toppra==0.6.*)
 if [ ! -x "$venv/bin/python" ]; then
   mkdir -p "$build"
   /usr/bin/python3 -m venv --system-site-packages "$venv"

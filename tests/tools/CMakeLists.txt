@@ -68,3 +68,39 @@ target_link_libraries(plan_limits_property_tests PRIVATE nurbsd_setpoint_meter n
   nurbsd_planner GTest::gtest_main fmt::fmt)
 target_compile_definitions(plan_limits_property_tests PRIVATE NURBSD_MACHINES_DIR="${PROJECT_SOURCE_DIR}/machines")
 gtest_discover_tests(plan_limits_property_tests PROPERTIES LABELS unit)
+
+if(NURBSD_PEER_TESTS)
+  # TOPP-RA (toppra, in the venv) as the time-optimal peer of robot plans (issue #14): nurbsd's duration over
+  # TOPP-RA's on the joint path nurbsd commanded, with the same joint limits, path speed and path acceleration
+  # (tangential, and normal on curves as nurbsd bounds it); nurbsd's joints by finite differences within their
+  # limits on every one. "HighJerk": path jerk 1e9 mm/s^3, so only the lookahead's method separates the two
+  # (asserted <= 1.05, but 1.10 on the x_tangent circle, whose joint path kinks where the turn rate steps at the
+  # line's join: nurbsd passes it at the junction speed, TOPP-RA's spline through the setpoints rounds it); at
+  # the machines' own jerk the bound is what today's single-acceleration lookahead holds. The ratios are printed.
+  set(toppra_peer ${NURBSD_VENV}/bin/python ${CMAKE_CURRENT_SOURCE_DIR}/toppra_peer.py $<TARGET_FILE:nurbs-plan>)
+  set(kr6 ${PROJECT_SOURCE_DIR}/machines/kr6r900.toml)
+  # The UR5 ships without planner limits: the KR6's but 1000 mm/s^2.
+  set(ur5 ${PROJECT_SOURCE_DIR}/machines/ur5.toml)
+  set(ur5_path --with
+      "[cycle]\\nhz = 1000\\n[path]\\ntolerance_mm = 0.01\\nmax_feed_mm_s = 250\\nmax_accel_mm_s2 = 1000\\nmax_jerk_mm_s3 = 20000")
+  set(toppra_dir ${CMAKE_CURRENT_SOURCE_DIR}/toppra)
+  set(high_jerk --max-jerk 1e9)
+  function(toppra_peer_test name bound)
+    add_test(NAME ToppraPeer.${name} COMMAND ${toppra_peer} ${ARGN} --max-ratio ${bound})
+    set_tests_properties(ToppraPeer.${name} PROPERTIES LABELS peer)
+  endfunction()
+  toppra_peer_test(Kr6SquareTurningLine 1.06 ${kr6} ${toppra_dir}/kr6-square.src --from-line 8)
+  toppra_peer_test(Kr6SquareTurningLineHighJerk 1.05 ${kr6} ${toppra_dir}/kr6-square.src --from-line 8 --max-accel 1000 ${high_jerk})
+  toppra_peer_test(Kr6XTangentCircle 1.12 ${kr6} ${toppra_dir}/kr6-xtangent-circ.src --from-line 8)
+  toppra_peer_test(Kr6XTangentCircleHighJerk 1.10 ${kr6} ${toppra_dir}/kr6-xtangent-circ.src --from-line 8 ${high_jerk})
+  toppra_peer_test(Kr6Arc 1.05 ${kr6} ${toppra_dir}/arc.ngc)
+  toppra_peer_test(Kr6ArcHighJerk 1.05 ${kr6} ${toppra_dir}/arc.ngc ${high_jerk})
+  toppra_peer_test(Kr6Nurbs 1.06 ${kr6} ${toppra_dir}/hook.ngc)
+  toppra_peer_test(Kr6NurbsHighJerk 1.05 ${kr6} ${toppra_dir}/hook.ngc ${high_jerk})
+  toppra_peer_test(Kr6NearWrist 1.05 ${kr6} ${toppra_dir}/kr6-near-wrist.ngc --from-line 4)
+  toppra_peer_test(Kr6NearJoint1Axis 1.05 ${kr6} ${toppra_dir}/kr6-near-axis1.ngc --from-line 4)
+  toppra_peer_test(Ur5Arc 1.10 ${ur5} ${toppra_dir}/arc.ngc ${ur5_path})
+  toppra_peer_test(Ur5ArcHighJerk 1.05 ${ur5} ${toppra_dir}/arc.ngc ${ur5_path} ${high_jerk})
+  toppra_peer_test(Ur5Nurbs 1.10 ${ur5} ${toppra_dir}/hook.ngc ${ur5_path})
+  toppra_peer_test(Ur5NurbsHighJerk 1.05 ${ur5} ${toppra_dir}/hook.ngc ${ur5_path} ${high_jerk})
+endif()
