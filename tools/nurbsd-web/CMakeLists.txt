@@ -3,7 +3,8 @@ find_package(Boost 1.74 REQUIRED)  # Beast and Asio are header-only
 find_package(nlohmann_json 3 REQUIRED)
 find_package(Threads REQUIRED)
 
-add_library(nurbsd_web STATIC DdsBridge.cpp HttpServer.cpp PendantApi.cpp StatusHub.cpp ToolpathPreview.cpp)
+add_library(nurbsd_web STATIC DdsBridge.cpp HttpServer.cpp JogHold.cpp PendantApi.cpp RelayedCommand.cpp StatusHub.cpp
+  ToolpathPreview.cpp)
 target_include_directories(nurbsd_web PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(nurbsd_web
   PUBLIC nurbsd_dds nurbsd_daemon nurbsd_machine_file nurbsd_interp nurbsd_planner nurbsd_kinematics

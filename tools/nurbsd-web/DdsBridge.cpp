@@ -64,16 +64,19 @@ void DdsBridge::follow_status() {
     }
     const auto now = Clock::now();
     for (hal::ReceivedStatus& r : taken) {
+      bool appeared = false;
       {
         std::lock_guard lock(machines_mutex_);
         Machine& m = machines_[r.status.machine];
         if (!m.present) spdlog::info("machine '{}' is on the domain ({})", r.status.machine, r.status.state);
+        appeared = !m.present || m.daemon != r.daemon;
         m.status = r.status;
         m.daemon = r.daemon;
         m.heard = now;
         m.present = true;
       }
       hub_.publish(r.status.machine, status_event(r.status, true));
+      if (appeared) prepare_estop(r.status.machine);
     }
     std::vector<hal::StatusSample> gone;
     {
@@ -105,31 +108,50 @@ std::string DdsBridge::daemon_of(const std::string& machine) {
   return it == machines_.end() || !it->second.present ? std::string() : it->second.daemon;
 }
 
-RelayResult DdsBridge::relay(const std::string& machine, const std::string& verb, const std::string& argument,
-                             std::chrono::milliseconds timeout) {
-  std::shared_ptr<Relay> relay;
-  {
-    std::lock_guard lock(relays_mutex_);
-    auto& slot = relays_[machine];
-    if (!slot) slot = std::make_shared<Relay>();
-    relay = slot;
-  }
-  std::lock_guard lock(relay->mutex);
+std::shared_ptr<DdsBridge::Relay> DdsBridge::relay_of(const std::string& machine) {
+  std::lock_guard lock(relays_mutex_);
+  auto& slot = relays_[machine];
+  if (!slot) slot = std::make_shared<Relay>();
+  return slot;
+}
+
+hal::DdsMachineClient& DdsBridge::client_of(Channel& channel, const std::string& machine) {
   const std::string daemon = daemon_of(machine);
-  if (relay->client && !daemon.empty() && !relay->client->daemon_identity().empty() &&
-      relay->client->daemon_identity() != daemon) {
+  if (channel.client && !daemon.empty() && !channel.client->daemon_identity().empty() &&
+      channel.client->daemon_identity() != daemon) {
     spdlog::info("machine '{}': now {} writes its status (was {}): commands go there", machine, daemon,
-                 relay->client->daemon_identity());
-    relay->client.reset();
+                 channel.client->daemon_identity());
+    channel.client.reset();
   }
-  if (!relay->client) relay->client = std::make_unique<hal::DdsMachineClient>(domain_, machine, client_name_);
+  if (!channel.client) channel.client = std::make_unique<hal::DdsMachineClient>(domain_, machine, client_name_);
+  return *channel.client;
+}
+
+RelayResult DdsBridge::relay(const std::string& machine, const std::string& verb, const std::string& argument,
+                             std::chrono::milliseconds timeout, bool log_accepted) {
+  const std::shared_ptr<Relay> relay = relay_of(machine);
+  Channel& channel = verb == "estop" ? relay->estop : relay->commands;
+  std::lock_guard lock(channel.mutex);
+  hal::DdsMachineClient& client = client_of(channel, machine);
   // After a daemon restart this follows the new daemon's status until our writer matches it.
-  if (!relay->client->wait_for_daemon(timeout)) return {false, false, "no nurbsd for machine '" + machine + "'"};
-  const auto reply = relay->client->request(verb, argument, timeout);
+  if (!client.wait_for_daemon(timeout)) return {false, false, "no nurbsd for machine '" + machine + "'"};
+  const auto reply = client.request(verb, argument, timeout);
   if (!reply) return {false, false, "no reply from nurbsd within " + std::to_string(timeout.count()) + " ms"};
-  spdlog::info("{} {} '{}': {} ({})", machine, verb, argument, reply->accepted ? "accepted" : "refused",
-               reply->message);
+  if (log_accepted || !reply->accepted)
+    spdlog::info("{} {} '{}': {} ({})", machine, verb, argument, reply->accepted ? "accepted" : "refused",
+                 reply->message);
   return {true, reply->accepted, reply->message};
+}
+
+void DdsBridge::prepare_estop(const std::string& machine) {
+  const std::shared_ptr<Relay> relay = relay_of(machine);
+  std::unique_lock lock(relay->estop.mutex, std::try_to_lock);
+  if (!lock.owns_lock()) return;  // an e-stop is on its way: it has its client
+  try {
+    client_of(relay->estop, machine);
+  } catch (const std::exception& e) {
+    spdlog::error("machine '{}': the e-stop channel: {}", machine, e.what());
+  }
 }
 
 }  // namespace nurbsd::web

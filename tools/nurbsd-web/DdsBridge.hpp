@@ -5,6 +5,9 @@
 // through one DdsMachineClient per machine, each command answered by the daemon's own reply.
 // A client follows one daemon; when another one now writes the machine's status (a restarted
 // daemon, a new GUID on an insecure domain), the relay starts a client for that one.
+// An e-stop never waits behind another command of this pendant (a long LOAD, a jog's keep-alive):
+// it goes out on a client of its own, made as soon as the machine is heard, as the daemon reads
+// it on a reader of its own.
 #include <array>
 #include <atomic>
 #include <chrono>
@@ -36,8 +39,9 @@ class DdsBridge {
   DdsBridge(const DdsBridge&) = delete;
   DdsBridge& operator=(const DdsBridge&) = delete;
 
+  // `log_accepted` false: only a refusal is logged (a continuous jog's keep-alives, 25 a second).
   RelayResult relay(const std::string& machine, const std::string& verb, const std::string& argument,
-                    std::chrono::milliseconds timeout);
+                    std::chrono::milliseconds timeout, bool log_accepted = true);
   // The machine's newest status, when it is on the domain now.
   std::optional<hal::StatusSample> status(const std::string& machine);
 
@@ -48,13 +52,22 @@ class DdsBridge {
     std::chrono::steady_clock::time_point heard;
     bool present = false;
   };
-  struct Relay {
-    std::mutex mutex;  // one command at a time per machine, as from one nurbsctl
+  struct Channel {
+    std::mutex mutex;  // one command at a time per channel, as from one nurbsctl
     std::unique_ptr<hal::DdsMachineClient> client;
+  };
+  struct Relay {
+    Channel commands;
+    Channel estop;
   };
 
   void follow_status();
   std::string daemon_of(const std::string& machine);
+  std::shared_ptr<Relay> relay_of(const std::string& machine);
+  // The e-stop channel's client made ahead of the first e-stop (discovery takes a while).
+  void prepare_estop(const std::string& machine);
+  // The channel's client, following the daemon that writes the machine's status now.
+  hal::DdsMachineClient& client_of(Channel& channel, const std::string& machine);
 
   const hal::DdsDomain& domain_;
   StatusHub& hub_;

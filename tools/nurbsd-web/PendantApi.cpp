@@ -2,13 +2,13 @@
 
 #include <algorithm>
 #include <fstream>
-#include <set>
 #include <sstream>
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
 #include "tools/machine-file/ProgramTrajectory.hpp"
+#include "tools/nurbsd-web/RelayedCommand.hpp"
 #include "tools/nurbsd-web/ToolpathPreview.hpp"
 
 namespace nurbsd::web {
@@ -17,8 +17,6 @@ namespace {
 
 using nlohmann::json;
 
-// The daemon's verbs the page may send; anything else is refused here, before DDS.
-const std::set<std::string> relayed_verbs = {"load", "start", "pause", "resume", "abort", "reset", "override"};
 constexpr std::size_t max_listed_programs = 2000;
 
 std::string dump(const json& j) { return j.dump(-1, ' ', false, json::error_handler_t::replace); }
@@ -118,7 +116,13 @@ PendantApi::PendantApi(PendantOptions options, DdsBridge& bridge)
     : options_(std::move(options)),
       bridge_(bridge),
       program_path_(options_.programs),
-      machine_(machine::load_machine_file(options_.machine_file)) {
+      machine_(machine::load_machine_file(options_.machine_file)),
+      jog_hold_(
+          [this](const std::string& machine, const std::string& argument) {
+            // A keep-alive answered later than the daemon's own dead-man is no use: it stopped the jog.
+            return bridge_.relay(machine, "jog", argument, std::chrono::milliseconds(1000), false);
+          },
+          JogHold::Timing{}) {
   // The page is read once: only these files are ever served, whatever the URL says.
   for (const auto& entry : std::filesystem::recursive_directory_iterator(options_.assets)) {
     if (!entry.is_regular_file()) continue;
@@ -169,13 +173,15 @@ HttpResponse PendantApi::handle(const HttpRequest& r) {
     return login(r);
   }
   if (path.rfind("/api/", 0) == 0) {
-    const bool post = path == "/api/command";
+    const bool post = path == "/api/command" || path == "/api/jog";
     if (post != (r.method == "POST")) return error(405, fmt::format("{} is {} only", path, post ? "POST" : "GET"));
     if (auto refused = refuse(r, post)) return *refused;
     if (path == "/api/programs") return programs();
     if (path == "/api/program") return program(*query);
     if (path == "/api/preview") return preview(*query);
     if (path == "/api/command") return command(r);
+    if (path == "/api/jog") return jog(r);
+    if (path == "/api/machine") return machine();
     return error(404, fmt::format("no endpoint {}", path));
   }
   if (r.method != "GET") return error(405, "GET only");
@@ -259,36 +265,91 @@ HttpResponse PendantApi::preview(const std::map<std::string, std::string>& query
              {"points", points}});
 }
 
-HttpResponse PendantApi::command(const HttpRequest& r) {
+namespace {
+
+// The body of a command or a jog: {"machine": ..., "verb": ..., "argument": ...}, or why not.
+struct CommandBody {
+  std::string machine, verb, argument, hold;
+  std::optional<HttpResponse> refused;
+};
+
+CommandBody parse_command_body(const std::string& text, std::initializer_list<const char*> required) {
   json body;
   try {
-    body = json::parse(r.body);
+    body = json::parse(text);
   } catch (const json::exception& e) {
-    return error(400, std::string("malformed JSON: ") + e.what());
+    return {{}, {}, {}, {}, PendantApi::error(400, std::string("malformed JSON: ") + e.what())};
   }
-  if (!body.is_object()) return error(400, "expected a JSON object {\"machine\", \"verb\", \"argument\"}");
-  for (const char* key : {"machine", "verb"}) {
-    if (!body.contains(key) || !body[key].is_string()) return error(400, fmt::format("'{}' must be a string", key));
+  if (!body.is_object())
+    return {{}, {}, {}, {}, PendantApi::error(400, "expected a JSON object {\"machine\", \"verb\", \"argument\"}")};
+  for (const char* key : required) {
+    if (!body.contains(key) || !body[key].is_string())
+      return {{}, {}, {}, {}, PendantApi::error(400, fmt::format("'{}' must be a string", key))};
   }
   if (body.contains("argument") && !body["argument"].is_string() && !body["argument"].is_number())
-    return error(400, "'argument' must be a string or a number");
-  const std::string machine = body["machine"].get<std::string>();
-  const std::string verb = body["verb"].get<std::string>();
-  std::string argument;
+    return {{}, {}, {}, {}, PendantApi::error(400, "'argument' must be a string or a number")};
+  CommandBody c;
+  auto text_of = [&](const char* key) { return body.contains(key) && body[key].is_string() ? body[key].get<std::string>() : std::string(); };
+  c.machine = text_of("machine");
+  c.verb = text_of("verb");
+  c.hold = text_of("hold");
   if (body.contains("argument"))
-    argument = body["argument"].is_string() ? body["argument"].get<std::string>() : body["argument"].dump();
-  if (!relayed_verbs.count(verb)) return error(400, fmt::format("unknown verb '{}'", verb));
-  if (argument.size() > max_argument_chars)
-    return error(400, fmt::format("argument of {} characters: at most {}", argument.size(), max_argument_chars));
-  if (verb == "load") {
-    // Said here with the reason; the daemon checks its own directory again.
-    if (const daemon::ProgramRead read = program_path_.read(argument); !read.error.empty())
-      return error(400, read.error);
-  }
-  const RelayResult result = bridge_.relay(machine, verb, argument, options_.command_timeout);
-  if (!result.delivered) return error(503, result.message);
+    c.argument = body["argument"].is_string() ? body["argument"].get<std::string>() : body["argument"].dump();
+  return c;
+}
+
+HttpResponse relayed(const RelayResult& result) {
+  if (!result.delivered) return PendantApi::error(503, result.message);
   return {result.accepted ? 200 : 409, "application/json",
           dump({{"accepted", result.accepted}, {"message", result.message}}), {}};
+}
+
+}  // namespace
+
+HttpResponse PendantApi::command(const HttpRequest& r) {
+  const CommandBody body = parse_command_body(r.body, {"machine", "verb"});
+  if (body.refused) return *body.refused;
+  const RelayedCommand c = relayed_command(body.verb, body.argument);
+  if (!c.error.empty()) return error(400, c.error);
+  if (c.verb == "load") {
+    // Said here with the reason; the daemon checks its own directory again.
+    if (const daemon::ProgramRead read = program_path_.read(c.argument); !read.error.empty())
+      return error(400, read.error);
+  }
+  // A held jog would be kept alive through the stop: let it go first (the daemon stops it anyway).
+  if (stops_jog(c.verb)) jog_hold_.release(body.machine);
+  return relayed(bridge_.relay(body.machine, c.verb, c.argument, options_.command_timeout));
+}
+
+HttpResponse PendantApi::jog(const HttpRequest& r) {
+  const CommandBody body = parse_command_body(r.body, {"machine", "hold"});
+  if (body.refused) return *body.refused;
+  if (body.hold == "release") {
+    jog_hold_.release(body.machine);
+    return ok({{"accepted", true}, {"message", "released: the jog stops on its ramp"}});
+  }
+  if (body.hold != "press" && body.hold != "renew")
+    return error(400, fmt::format("'hold' must be press, renew or release, not '{}'", body.hold));
+  if (std::string why = jog_refusal(body.argument, JogKind::continuous); !why.empty()) return error(400, why);
+  if (body.hold == "press") return relayed(jog_hold_.press(body.machine, body.argument));
+  const RelayResult renewed = jog_hold_.renew(body.machine, body.argument);
+  return {renewed.accepted ? 200 : 409, "application/json",
+          dump({{"accepted", renewed.accepted}, {"message", renewed.message}, {"lease_ms", jog_hold_.timing().lease.count()}}),
+          {}};
+}
+
+HttpResponse PendantApi::machine() const {
+  // What the page needs to offer jogs: the machine file this pendant plans with (one machine).
+  json joints = json::array();
+  for (const auto& j : machine_.kinematics.kinematics->joints())
+    joints.push_back({{"name", j.name}, {"unit", kinematics::user_unit(j)}});
+  // G54: the page's machine coordinates when no plan gives the current line's offset (a jog, MDI).
+  const auto g54 = machine_.interpreter.work_offsets.find(54);
+  const Eigen::Vector3d offset = g54 == machine_.interpreter.work_offsets.end() ? Eigen::Vector3d::Zero() : g54->second;
+  return ok({{"name", machine_.name},
+             {"kind", machine_.kind},
+             {"joints", joints},
+             {"g54", {offset.x(), offset.y(), offset.z()}}});
 }
 
 }  // namespace nurbsd::web

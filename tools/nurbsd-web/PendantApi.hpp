@@ -13,6 +13,7 @@
 
 #include "tools/machine-file/MachineFile.hpp"
 #include "tools/nurbsd-web/DdsBridge.hpp"
+#include "tools/nurbsd-web/JogHold.hpp"
 #include "tools/nurbsd/ProgramPath.hpp"
 
 namespace nurbsd::web {
@@ -63,11 +64,14 @@ class PendantApi {
   HttpResponse program(const std::map<std::string, std::string>& query) const;
   HttpResponse preview(const std::map<std::string, std::string>& query);
   HttpResponse command(const HttpRequest& request);
+  HttpResponse jog(const HttpRequest& request);
+  HttpResponse machine() const;
 
   PendantOptions options_;
   DdsBridge& bridge_;
   daemon::ProgramPath program_path_;
   machine::MachineFile machine_;
+  JogHold jog_hold_;
   std::map<std::string, std::pair<std::string, std::string>> assets_;  // path -> (type, content)
 };
 

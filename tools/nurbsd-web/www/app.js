@@ -1,5 +1,6 @@
 // nurbsd pendant: status from /api/events (server-sent events, one per DDS status sample),
-// commands to /api/command (relayed to the daemon, answered with the daemon's reply).
+// commands to /api/command (relayed to the daemon, answered with the daemon's reply), a held
+// jog's dead-man to /api/jog (nurbsd-web keeps the daemon's keep-alive going while it is held).
 import { ToolpathViews } from './toolpath.js';
 import { FeedPlot } from './feedplot.js';
 
@@ -26,11 +27,12 @@ async function api(path, body) {
 }
 
 async function send(verb, argument) {
-  if (!selected) { showReply(false, 'pick a machine first'); return; }
+  if (!selected) { showReply(false, 'pick a machine first'); return false; }
   const body = { machine: selected, verb };
   if (argument !== undefined) body.argument = String(argument);
   const { ok, data } = await api('/api/command', body);
-  showReply(ok, ok ? `${verb}: ${data.message}` : `${verb} refused: ${data.error || data.message}`);
+  const what = argument === undefined || argument === '' ? verb : `${verb} ${argument}`;
+  showReply(ok, ok ? `${what}: ${data.message}` : `${what} refused: ${data.error || data.message}`);
   return ok;
 }
 
@@ -90,6 +92,14 @@ function highlight(line) {
   el.scrollIntoView({ block: 'center' });
 }
 
+// The machine this pendant plans with (/api/machine): its kind and joints, for the jog buttons.
+let machineInfo = null;
+let jogAxesFor = '';
+async function loadMachineInfo() {
+  const { ok, data } = await api('/api/machine');
+  if (ok) { machineInfo = data; queueFrame(); }
+}
+
 function fixed(v, digits = 3) { return Number.isFinite(v) ? v.toFixed(digits) : '–'; }
 
 function renderMachines() {
@@ -114,7 +124,8 @@ function render() {
   state.className = `state ${s.state.replace(' ', '-')}`;
   // The daemon reports program coordinates; machine ones add the work offset the dry run planned for this line.
   const pos = s.present ? s.position : null;
-  const offset = pos ? views.offsetAt(s.line) : null;
+  // No plan to ask (nothing loaded, or a jog or MDI between lines): the machine file's G54.
+  const offset = pos ? (views.offsetAt(s.line) || (machineInfo && machineInfo.name === s.machine ? machineInfo.g54 : null)) : null;
   const machinePos = offset ? pos.map((v, k) => v + offset[k]) : null;
   ['x', 'y', 'z'].forEach((axis, k) => {
     $(`pos-p${axis}`).textContent = pos ? fixed(pos[k]) : '–';
@@ -138,7 +149,9 @@ function render() {
   $('error').hidden = !s.error;
   $('error').textContent = s.error;
   if (s.program !== shownProgram && s.present) showProgram(s.program);
-  if (s.line > 0) highlight(s.line);
+  // A jog's or an MDI's line numbers are not the program's.
+  if (s.line > 0 && s.state !== 'jogging' && s.state !== 'mdi') highlight(s.line);
+  renderJogAxes(s);
   views.draw(machinePos, s.progress * views.lengthMm);
   feedPlot.draw();
 }
@@ -187,10 +200,119 @@ $('machine-select').addEventListener('change', e => {
   queueFrame();
 });
 $('btn-load').addEventListener('click', () => send('load', $('program-select').value));
-for (const verb of ['start', 'pause', 'resume', 'abort', 'reset'])
+for (const verb of ['start', 'pause', 'resume', 'abort', 'reset', 'enable', 'disable'])
   $(`btn-${verb}`).addEventListener('click', () => send(verb));
-// nurbsd has no E-stop verb yet: this button aborts the job along the path, as its label says.
-$('btn-estop').addEventListener('click', () => send('abort'));
+// E-stop on the press, not the release; a keyboard's Enter or Space comes as a click without a press.
+const estop = () => { releaseJog(); send('estop'); };
+$('btn-estop').addEventListener('pointerdown', e => { if (e.button === 0) estop(); });
+$('btn-estop').addEventListener('click', e => { if (e.detail === 0) estop(); });
+$('btn-start-line').addEventListener('click', () => send('start', $('start-line').value.trim()));
+$('btn-start-check').addEventListener('click', () => send('start', `${$('start-line').value.trim()} check`));
+// A click on a program line picks it for "start at line".
+$('program-text').addEventListener('click', e => {
+  const line = e.target.closest('.ln');
+  if (line) $('start-line').value = line.dataset.line;
+});
+$('btn-mdi').addEventListener('click', () => send('mdi', $('mdi-text').value));
+$('mdi-text').addEventListener('keydown', e => {
+  if (e.key === 'Enter' && (e.ctrlKey || e.metaKey)) { e.preventDefault(); send('mdi', $('mdi-text').value); }
+});
+
+// -- jogging ----------------------------------------------------------------------------------
+// Step: one `jog AXIS SPEED DISTANCE` command. Hold: pressed, nurbsd-web keeps the daemon's
+// dead-man alive while this page renews its hold every 80 ms (its lease is 250 ms): let go,
+// close the page or lose the connection and the jog stops on its ramp.
+function jogAxes() {
+  const robot = machineInfo && machineInfo.name === selected ? machineInfo.kind !== 'gantry_xyz'
+    : (machines.get(selected)?.joints?.length ?? 3) > 3;
+  const axes = ['X', 'Y', 'Z'].map(a => ({ axis: a, label: a, cartesian: true }));
+  if (!robot) return { robot, axes };
+  const joints = machineInfo && machineInfo.name === selected ? machineInfo.joints.map(j => j.name)
+    : machines.get(selected).joints.map((_, i) => `A${i + 1}`);
+  joints.forEach((name, i) => axes.push({ axis: `A${i + 1}`, label: `A${i + 1}`, title: name, cartesian: false }));
+  return { robot, axes };
+}
+
+function renderJogAxes(s) {
+  const key = `${s.machine}/${machineInfo ? machineInfo.name : ''}/${(s.joints || []).length}`;
+  if (key === jogAxesFor) return;
+  jogAxesFor = key;
+  const { robot, axes } = jogAxes();
+  $('jog-frame-label').hidden = !robot;
+  $('jog-axes').replaceChildren(...axes.map(a => {
+    const row = document.createElement('div');
+    row.className = 'jog-axis';
+    const label = document.createElement('span');
+    label.textContent = a.label;
+    if (a.title) label.title = a.title;
+    const button = (dir) => {
+      const b = document.createElement('button');
+      b.id = `jog-${a.axis}-${dir > 0 ? 'plus' : 'minus'}`;
+      b.textContent = dir > 0 ? '+' : '−';
+      b.dataset.axis = a.axis;
+      b.dataset.dir = String(dir);
+      b.dataset.cartesian = a.cartesian ? '1' : '';
+      return b;
+    };
+    row.append(button(-1), label, button(1));
+    return row;
+  }));
+}
+
+function jogArgument(button, withDistance) {
+  const speed = Number($('jog-speed').value);
+  const dir = Number(button.dataset.dir);
+  const frame = button.dataset.cartesian && !$('jog-frame-label').hidden ? `${$('jog-frame').value} ` : '';
+  if (withDistance) return `${frame}${button.dataset.axis} ${speed} ${dir * Number($('jog-step').value)}`;
+  return `${frame}${button.dataset.axis} ${dir * speed}`;
+}
+
+let held = null;  // {machine, argument, button, timer}
+async function pressJog(button) {
+  releaseJog();
+  const argument = jogArgument(button, false);
+  const hold = held = { machine: selected, argument, button, timer: null };
+  button.classList.add('held');
+  const { ok, data } = await api('/api/jog', { machine: selected, argument, hold: 'press' });
+  if (held !== hold) return;  // let go while the daemon answered: the release is on its way
+  showReply(ok, ok ? `jog ${argument}: ${data.message} (held)` : `jog ${argument} refused: ${data.error || data.message}`);
+  if (!ok) { releaseJog(); return; }
+  hold.timer = setInterval(async () => {
+    const r = await api('/api/jog', { machine: hold.machine, argument, hold: 'renew' });
+    if (!r.ok && held === hold) {
+      showReply(false, `jog ${argument} stopped: ${r.data.error || r.data.message}`);
+      releaseJog();
+    }
+  }, 80);
+}
+
+function releaseJog() {
+  if (!held) return;
+  const hold = held;
+  held = null;
+  clearInterval(hold.timer);
+  hold.button.classList.remove('held');
+  api('/api/jog', { machine: hold.machine, hold: 'release' });
+}
+
+$('jog-axes').addEventListener('pointerdown', e => {
+  const button = e.target.closest('button');
+  if (!button || e.button !== 0) return;
+  if ($('jog-mode-hold').checked) {
+    button.setPointerCapture(e.pointerId);  // the release comes here even off the button
+    pressJog(button);
+  } else {
+    send('jog', jogArgument(button, true));
+  }
+});
+// Enter or Space on a focused jog button: a step (a hold needs a pointer held down).
+$('jog-axes').addEventListener('click', e => {
+  const button = e.target.closest('button');
+  if (button && e.detail === 0 && !$('jog-mode-hold').checked) send('jog', jogArgument(button, true));
+});
+for (const ev of ['pointerup', 'pointercancel', 'lostpointercapture']) $('jog-axes').addEventListener(ev, releaseJog);
+window.addEventListener('blur', releaseJog);
+document.addEventListener('visibilitychange', () => { if (document.hidden) releaseJog(); });
 const slider = $('override-slider');
 // One override command in flight at a time, then the newest value: they reach the daemon in order.
 let overrideSending = false, overrideWanted = null;
@@ -212,8 +334,9 @@ slider.addEventListener('input', () => {
 $('login').addEventListener('submit', async e => {
   e.preventDefault();
   const { ok } = await api('/api/login', { token: $('login-token').value });
-  if (ok) { $('login').hidden = true; loadPrograms(); connect(); }
+  if (ok) { $('login').hidden = true; loadPrograms(); loadMachineInfo(); connect(); }
 });
 
 loadPrograms();
+loadMachineInfo();
 connect();
