@@ -1,6 +1,7 @@
 """nurbsd-web in a real browser: Debian's headless Chromium, driven by Selenium, against the
 shipped `nurbsd-sim --bus sim`. What the page shows is checked against what an independent DDS
-client (the Python Cyclone binding, nurbsd_dds.Client) sees the daemon do.
+client (the Python Cyclone binding, nurbsd_dds.Client) sees the daemon do: the job controls, and
+the operator's verbs (e-stop, jogs by a step and held, MDI, start at a line, enable/disable).
 
 Runs nurbsd-web and the daemon --insecure (NURBSD_INSECURE=1 from CMake): this test is about the
 page and its relay, not DDS Security (daemon_security tests that), on a loopback-only domain of
@@ -16,12 +17,14 @@ import statistics
 import subprocess
 import sys
 import tempfile
+import threading
 import time
 import unittest
 from pathlib import Path
 
 from selenium import webdriver
 from selenium.webdriver.chrome.service import Service
+from selenium.webdriver.common.action_chains import ActionChains
 from selenium.webdriver.common.by import By
 from selenium.webdriver.common.keys import Keys
 from selenium.webdriver.support.ui import Select, WebDriverWait
@@ -31,6 +34,7 @@ import nurbsd_dds  # noqa: E402  (sets this process's discovery tag before any p
 
 ARGS = None
 MACHINE = "gantry-xyz"
+STATES = nurbsd_dds.ALL_STATES | {"jogging", "mdi"}
 
 
 def parse_arguments():
@@ -76,24 +80,32 @@ class Processes:
         shipped = (Path(ARGS.source) / "machines/gantry-xyz.toml").read_text()
         assert "heartbeat_ms = 100" in shipped
         self.machine_file = self.root / "gantry-xyz.toml"
-        # Likewise the following error window (1 mm as shipped): starved simulated drives lag behind.
+        # Likewise the following error window (1 mm as shipped): starved simulated drives lag behind;
+        # and the TPDO timeout (20 ms as shipped): at a load average of 14 their TPDOs paused for 21 cycles.
         assert "following_error_window = 1000 " in shipped
+        assert "tpdo_timeout_ms = 20 " in shipped
         self.machine_file.write_text(shipped.replace("heartbeat_ms = 100", "heartbeat_ms = 500")
-                                     .replace("following_error_window = 1000 ", "following_error_window = 20000 "))
+                                     .replace("following_error_window = 1000 ", "following_error_window = 20000 ")
+                                     .replace("tpdo_timeout_ms = 20 ", "tpdo_timeout_ms = 500 "))
         self.daemon = None
         self.start_daemon()
         self.web_log = open(self.root / "web.log", "w+b")
         self.web = subprocess.Popen(
             [ARGS.web, "--port", "0", "--insecure", "--programs", str(self.programs), "--machine-file",
              str(self.machine_file), "--domain", str(ARGS.domain)],
-            stdout=subprocess.PIPE, stderr=self.web_log)
+            stdout=subprocess.PIPE, stderr=subprocess.STDOUT)
+        self.web_stdout = None
         line = ""
         while "serving http://" not in line:  # its log goes to stdout too
             line = self.web.stdout.readline().decode()
+            self.web_log.write(line.encode())
             if not line:
                 self.stop()
                 raise AssertionError(f"nurbsd-web did not start: {self.web_log_text()}")
         self.url = line.split("serving ")[1].split()[0]
+        # Its log lines follow on stdout: into the log file (a pipe nobody reads would stall it).
+        self.web_stdout = threading.Thread(target=self.copy_web_stdout, daemon=True)
+        self.web_stdout.start()
         self.host, self.port = self.url[len("http://"):].rstrip("/").rsplit(":", 1)
 
     def start_daemon(self):
@@ -111,6 +123,10 @@ class Processes:
         self.daemon.send_signal(signal.SIGTERM)
         return self.daemon.wait(20)
 
+    def copy_web_stdout(self):
+        for line in iter(self.web.stdout.readline, b""):
+            self.web_log.write(line)
+
     def web_log_text(self):
         self.web_log.flush()
         return (self.root / "web.log").read_text(errors="replace")
@@ -118,6 +134,8 @@ class Processes:
     def stop(self):
         self.web.send_signal(signal.SIGTERM)
         web_code = self.web.wait(20)
+        if self.web_stdout:
+            self.web_stdout.join(10)
         self.web.stdout.close()
         self.web_log.close()
         daemon_code = self.stop_daemon() if self.daemon.poll() is None else self.daemon.returncode
@@ -144,8 +162,8 @@ class WebPendantTest(unittest.TestCase):
         assert daemon_code == 0, f"nurbsd exit status {daemon_code}"
 
     def setUp(self):
-        state = self.dds.wait_state(MACHINE, nurbsd_dds.ALL_STATES, timeout=30).state
-        if state in ("running", "paused"):
+        state = self.dds.wait_state(MACHINE, STATES, timeout=30).state
+        if state in ("running", "paused", "jogging", "mdi"):
             self.dds.request(MACHINE, "abort")
             state = self.dds.wait_state(MACHINE, {"aborted", "done", "fault"}, timeout=30).state
         if state != "idle":
@@ -287,9 +305,181 @@ class WebPendantTest(unittest.TestCase):
         self.click(second, "pause")
         self.wait_dds(lambda s: s.state == "paused", "pause from the second browser")
         first_wait.until(lambda d: self.text(d, "state") == "paused")
-        self.click(first, "btn-estop".removeprefix("btn-"))
-        self.wait_dds(lambda s: s.state == "aborted", "stop from the big button")
+        self.click(first, "abort")
+        self.wait_dds(lambda s: s.state == "aborted", "abort from the first browser")
         second_wait.until(lambda d: self.text(d, "state") == "aborted")
+
+    def page_position(self, driver):
+        return driver.execute_script(
+            "return ['x', 'y', 'z'].map(a => parseFloat(document.getElementById(`pos-p${a}`).textContent));")
+
+    def assert_page_shows(self, driver, wait, position):
+        """The page's program readout (3 decimals) comes to `position`."""
+        def shown(d):
+            page = self.page_position(d)
+            return all(abs(p - q) <= 0.0006 for p, q in zip(page, position))
+        wait.until(shown, f"page position {self.page_position(driver)}, daemon {list(position)}")
+
+    def wait_at_rest(self, predicate, what, timeout=30.0):
+        return self.wait_dds(lambda s: s.state == "idle" and predicate(s), what, timeout)
+
+    def test_estop_while_running(self):
+        driver, wait = self.open_page()
+        self.load_and_start(driver, wait)
+        wait.until(lambda d: self.text(d, "state") == "running")
+        moving = list(self.dds_status().position)
+        self.wait_dds(lambda s: list(s.position) != moving, "move")
+        # The red button: in view wherever the page is scrolled, and much the largest control.
+        driver.execute_script("window.scrollTo(0, document.body.scrollHeight)")
+        top, bottom, area, inner, largest_other = driver.execute_script(
+            "const box = b => b.getBoundingClientRect(); const r = box(document.getElementById('btn-estop'));"
+            "const others = [...document.querySelectorAll('button:not(#btn-estop)')].map(b => box(b).width * box(b).height);"
+            "return [r.top, r.bottom, r.width * r.height, innerHeight, Math.max(...others)];")
+        self.assertGreaterEqual(top, 0)
+        self.assertLessEqual(bottom, inner)
+        self.assertGreater(area, 3 * largest_other)
+        self.click(driver, "estop")
+        status = self.wait_dds(lambda s: s.state == "fault", "latch the e-stop fault", timeout=10)
+        self.assertEqual(status.error, "e-stop")
+        wait.until(lambda d: self.text(d, "state") == "fault")
+        wait.until(lambda d: self.text(d, "error") == "e-stop")
+        wait.until(lambda d: "estop: e-stop" in self.text(d, "reply"))
+        # A quick stop, not a path: the position stops changing (the simulated drives' ramp takes ms).
+        time.sleep(0.3)
+        stopped = list(self.dds_status().position)
+        time.sleep(1.0)
+        self.assertEqual(list(self.dds_status().position), stopped)
+        self.assert_page_shows(driver, wait, stopped)
+        # Latched: start is refused until reset, with the daemon's reason on the page.
+        self.click(driver, "start")
+        wait.until(lambda d: "start refused" in self.text(d, "reply") and "reset first" in self.text(d, "reply"))
+        self.assertEqual(self.dds_status().state, "fault")
+        driver.save_screenshot(str(self.artifacts / "web-pendant-estop.png"))
+        self.click(driver, "reset")
+        self.wait_dds(lambda s: s.state == "idle", "reset after the e-stop")
+        wait.until(lambda d: self.text(d, "state") == "idle")
+        self.assertEqual(list(self.dds_status().position), stopped)
+
+    def test_step_jogs_and_mdi(self):
+        driver, wait = self.open_page()
+        wait.until(lambda d: self.text(d, "state") == "idle")
+        wait.until(lambda d: d.find_elements(By.ID, "jog-X-plus"))
+        self.assertEqual(driver.find_elements(By.ID, "jog-A1-plus"), [], "a gantry jogs X, Y, Z only")
+        Select(driver.find_element(By.ID, "jog-step")).select_by_visible_text("10")
+        speed = driver.find_element(By.ID, "jog-speed")
+        speed.clear()
+        speed.send_keys("50")
+        # A step moves the readout by the step, exactly (the daemon's target is the step).
+        x0, y0, z0 = self.dds_status().position
+        driver.find_element(By.ID, "jog-X-plus").click()
+        at = self.wait_at_rest(lambda s: abs(s.position[0] - (x0 + 10)) < 1e-6, "jog X by +10")
+        self.assertAlmostEqual(at.position[1], y0, delta=1e-9)
+        self.assert_page_shows(driver, wait, at.position)
+        Select(driver.find_element(By.ID, "jog-step")).select_by_visible_text("1")
+        driver.find_element(By.ID, "jog-Z-minus").click()
+        at = self.wait_at_rest(lambda s: abs(s.position[2] - (z0 - 1)) < 1e-6, "jog Z by -1")
+        self.assert_page_shows(driver, wait, at.position)
+        wait.until(lambda d: "jog Z 50 -1: now jogging" in self.text(d, "reply"))
+
+        # MDI: a rapid to X12 by the observer first (the sample's path may have left X far away), then
+        # the page's block at F600.
+        self.assertTrue(self.dds.request(MACHINE, "mdi", "G90 G0 X12").accepted)
+        self.wait_at_rest(lambda s: abs(s.position[0] - 12) < 1e-6, "rapid to X12")
+        mdi = driver.find_element(By.ID, "mdi-text")
+        mdi.clear()
+        mdi.send_keys("G1 X10 F600")
+        self.click(driver, "mdi")
+        at = self.wait_at_rest(lambda s: abs(s.position[0] - 10) < 1e-6, "run the MDI block to X10")
+        self.assert_page_shows(driver, wait, at.position)
+        wait.until(lambda d: "mdi G1 X10 F600: now mdi" in self.text(d, "reply"))
+        # A bad line among good ones: the daemon's error, with its line and column, on the page; nothing moves.
+        mdi.clear()
+        mdi.send_keys("G1 X20 F600\nG1 X30 Q5")  # Enter makes a new line; Ctrl+Enter would run it
+        self.assertEqual(mdi.get_attribute("value"), "G1 X20 F600\nG1 X30 Q5")
+        self.click(driver, "mdi")
+        wait.until(lambda d: "refused" in self.text(d, "reply"))
+        reply = self.text(driver, "reply")
+        self.assertIn("mdi G1 X20 F600 | G1 X30 Q5 refused", reply)
+        self.assertIn("mdi:2:8:", reply)
+        self.assertIn("Q5", reply)
+        self.assertEqual(driver.find_element(By.ID, "reply").get_attribute("class"), "reply refused")
+        driver.save_screenshot(str(self.artifacts / "web-pendant-mdi-error.png"))
+        time.sleep(0.3)
+        self.assertEqual(list(self.dds_status().position), list(at.position))
+        self.assertEqual(self.dds_status().state, "idle")
+
+    def test_held_jog_and_its_dead_man(self):
+        driver, wait = self.open_page()
+        wait.until(lambda d: self.text(d, "state") == "idle")
+        wait.until(lambda d: d.find_elements(By.ID, "jog-Y-plus"))
+        driver.find_element(By.ID, "jog-mode-hold").click()
+        speed = driver.find_element(By.ID, "jog-speed")
+        speed.clear()
+        speed.send_keys("20")
+        # Toward the middle of the travel, so that no soft limit ends the jog.
+        y0 = self.dds_status().position[1]
+        button = "jog-Y-plus" if y0 < 0 else "jog-Y-minus"
+        sign = 1 if y0 < 0 else -1
+        ActionChains(driver).click_and_hold(driver.find_element(By.ID, button)).perform()
+        self.wait_dds(lambda s: s.state == "jogging", "jog while the button is held", timeout=10)
+        # Held far longer than the daemon's 120 ms dead-man and the pendant's 250 ms lease: still jogging.
+        time.sleep(1.0)
+        self.assertEqual(self.dds_status().state, "jogging")
+        driver.save_screenshot(str(self.artifacts / "web-pendant-jogging.png"))
+        ActionChains(driver).release().perform()
+        released = time.monotonic()
+        at = self.wait_at_rest(lambda s: True, "stop the jog when the button is let go", timeout=10)
+        self.assertLess(time.monotonic() - released, 3.0)
+        moved = sign * (at.position[1] - y0)
+        self.assertGreater(moved, 20 * 0.8, "moved for as long as it was held")
+        wait.until(lambda d: "(held)" in self.text(d, "reply"))
+
+        # A page that hangs while the button is held (its script busy for 4 s: no renewal, no release
+        # ever sent): the pendant's lease lapses and the jog stops, with the button still down.
+        y1 = at.position[1]
+        ActionChains(driver).click_and_hold(driver.find_element(By.ID, button)).perform()
+        self.wait_dds(lambda s: s.state == "jogging", "jog again", timeout=10)
+        driver.execute_script("setTimeout(() => { const t = Date.now() + 4000; while (Date.now() < t); }, 0)")
+        hung = time.monotonic()
+        self.wait_at_rest(lambda s: True, "stop the jog of a hung page", timeout=10)
+        self.assertLess(time.monotonic() - hung, 3.0)
+        self.assertIn("hold lapsed", self.procs.web_log_text())
+        self.assertNotEqual(self.dds_status().position[1], y1)
+        # Awake again with the button still down, the page is told the hold ended; it does not restart.
+        wait.until(lambda d: "the hold lapsed" in self.text(d, "reply"))
+        ActionChains(driver).release().perform()
+        self.assertEqual(self.dds_status().state, "idle")
+
+    def test_start_at_line_and_drives(self):
+        driver, wait = self.open_page()
+        wait.until(lambda d: self.text(d, "state") == "idle")
+        for verb in ("enable", "disable"):
+            self.click(driver, verb)
+            wait.until(lambda d: self.text(d, "reply").startswith(f"{verb}: "))
+        wait.until(lambda d: "sample-mix.ngc" in [o.get_attribute("value") for o in
+                                                  d.find_elements(By.CSS_SELECTOR, "#program-select option")])
+        Select(driver.find_element(By.ID, "program-select")).select_by_value("sample-mix.ngc")
+        self.click(driver, "load")
+        self.wait_dds(lambda s: s.state == "loaded", "load the program")
+        wait.until(lambda d: len(d.find_elements(By.CSS_SELECTOR, "#program-text .ln")) == 22)
+        # A click on line 17 of the program picks it; Check shows the daemon's plan and moves nothing.
+        driver.find_element(By.CSS_SELECTOR, '#program-text .ln[data-line="17"]').click()
+        self.assertEqual(driver.find_element(By.ID, "start-line").get_attribute("value"), "17")
+        before = list(self.dds_status().position)
+        self.click(driver, "start-check")
+        wait.until(lambda d: "line 17: approach" in self.text(d, "reply"))
+        self.assertEqual(self.dds_status().state, "loaded")
+        self.assertEqual(list(self.dds_status().position), before)
+        # Start there: the approach (its own few lines), then lines 17 on; none of 7-16 (the NURBS) run.
+        self.click(driver, "start-line")
+        lines = set()
+        def ended(s):
+            lines.add(s.line)
+            return s.state == "done"
+        self.wait_dds(ended, "run from line 17 to the end", timeout=60)
+        self.assertFalse(lines & set(range(7, 17)), sorted(lines))
+        self.assertIn(21, lines)
+        wait.until(lambda d: self.text(d, "state") == "done")
 
     def test_daemon_restart(self):
         driver, wait = self.open_page()
@@ -318,6 +508,7 @@ class WebPendantTest(unittest.TestCase):
         return self.request("POST", "/api/command", body=body, headers=headers)
 
     def test_bad_input_is_refused_with_the_reason(self):
+        before = list(self.dds_status().position)
         cases = [
             (self.command(json.dumps({"machine": MACHINE, "verb": "selfdestruct"})), 400, "unknown verb 'selfdestruct'"),
             (self.command('{"machine": "gantry-xyz", "verb": '), 400, "malformed JSON"),
@@ -344,6 +535,35 @@ class WebPendantTest(unittest.TestCase):
              421, "not this pendant"),
             (self.request("GET", "/../../etc/passwd"), 404, "no file"),
             (self.request("GET", "/api/command"), 405, "POST only"),
+            # The operator's verbs: jogs and MDI whose shape is wrong never reach the daemon.
+            (self.command(json.dumps({"machine": MACHINE, "verb": "jog", "argument": "X 20"})), 400, "dead-man"),
+            (self.command(json.dumps({"machine": MACHINE, "verb": "jog", "argument": "X nan 1"})), 400, "finite"),
+            (self.command(json.dumps({"machine": MACHINE, "verb": "jog", "argument": "X"})), 400,
+             "expected [base|tool] AXIS SPEED [DISTANCE]"),
+            (self.command(json.dumps({"machine": MACHINE, "verb": "jog", "argument": "X 1 " + "0" * 1100 + "1"})),
+             400, "at most 1024"),
+            (self.command(json.dumps({"machine": MACHINE, "verb": "mdi", "argument": " \n  \n"})), 400, "no line"),
+            (self.command(json.dumps({"machine": MACHINE, "verb": "mdi", "argument": "G1 X1\nG1 \u0001X2"})), 400,
+             "mdi:2:4: control character"),
+            (self.command(json.dumps({"machine": MACHINE, "verb": "mdi", "argument": "G4 P0\n" * 200})), 400,
+             "at most 1024"),
+            (self.request("POST", "/api/jog", json.dumps({"machine": MACHINE, "argument": "X 20", "hold": "grab"})),
+             400, "press, renew or release"),
+            (self.request("POST", "/api/jog", json.dumps({"machine": MACHINE, "argument": "X 20 5", "hold": "press"})),
+             400, "a jog by a distance"),
+            (self.request("POST", "/api/jog", json.dumps({"machine": MACHINE, "argument": "X 20", "hold": "renew"})),
+             409, "not held"),
+            (self.request("POST", "/api/jog", json.dumps({"machine": MACHINE, "hold": 1})), 400, "'hold' must be a string"),
+            # ... and what only the daemon can judge comes back with its reason.
+            (self.command(json.dumps({"machine": MACHINE, "verb": "jog", "argument": "Q 10 1"})), 409, "unknown axis 'Q'"),
+            (self.command(json.dumps({"machine": MACHINE, "verb": "jog", "argument": "X 10 1000"})), 409, "soft limit"),
+            (self.request("POST", "/api/jog", json.dumps({"machine": MACHINE, "argument": "Q 20", "hold": "press"})),
+             409, "unknown axis 'Q'"),
+            (self.command(json.dumps({"machine": MACHINE, "verb": "mdi", "argument": "G1 X10 F600\nG1 X20 Q5"})), 409,
+             "mdi:2:8:"),
+            (self.command(json.dumps({"machine": MACHINE, "verb": "estop", "argument": "now"})), 409, "takes no argument"),
+            (self.command(json.dumps({"machine": MACHINE, "verb": "start", "argument": "seventeen"})), 409,
+             "expected a line number"),
         ]
         for (status, body), want_status, want_reason in cases:
             with self.subTest(want_reason or want_status):
@@ -354,8 +574,9 @@ class WebPendantTest(unittest.TestCase):
         status, body = self.command(json.dumps({"machine": MACHINE, "verb": "override", "argument": "banana"}))
         self.assertFalse(body["accepted"])
         self.assertTrue(body["message"])
-        # Unharmed: the daemon is idle, answers, and took none of these.
+        # Unharmed: the daemon is idle, answers, and took none of these (nothing moved).
         self.assertEqual(self.dds_status().state, "idle")
+        self.assertEqual(list(self.dds_status().position), before)
         self.assertTrue(self.dds.request(MACHINE, "load", "sample-mix.ngc").accepted)
         status, body = self.command(json.dumps({"machine": MACHINE, "verb": "reset"}))
         self.assertEqual((status, body["accepted"]), (200, True), body)

@@ -20,7 +20,7 @@ RelayResult JogHold::press(const std::string& machine, const std::string& argume
     if (const auto held = holds_.find(machine); held != holds_.end() && held->second.argument != argument)
       return {true, false, "jog '" + held->second.argument + "' is held (from another browser?): let it go first"};
   }
-  const RelayResult first = send_(machine, argument);
+  const RelayResult first = send_(machine, argument, false);
   if (!first.delivered || !first.accepted) return first;
   {
     std::lock_guard lock(mutex_);
@@ -72,7 +72,7 @@ void JogHold::keep_alive(std::stop_token stop) {
     }
     for (const auto& [machine, argument] : due) {
       lock.unlock();
-      const RelayResult r = send_(machine, argument);
+      const RelayResult r = send_(machine, argument, true);
       lock.lock();
       if (r.delivered && r.accepted) continue;
       const auto held = holds_.find(machine);

@@ -23,8 +23,8 @@ namespace nurbsd::web {
 class JogHold {
  public:
   using Clock = std::chrono::steady_clock;
-  // Sends one `jog ARGUMENT` to MACHINE, answered by the daemon.
-  using Send = std::function<RelayResult(const std::string& machine, const std::string& argument)>;
+  // Sends one `jog ARGUMENT` to MACHINE, answered by the daemon; `keep_alive`: not the first one.
+  using Send = std::function<RelayResult(const std::string& machine, const std::string& argument, bool keep_alive)>;
 
   struct Timing {
     std::chrono::milliseconds lease{250};             // the browser's dead-man

@@ -118,7 +118,8 @@ PendantApi::PendantApi(PendantOptions options, DdsBridge& bridge)
       program_path_(options_.programs),
       machine_(machine::load_machine_file(options_.machine_file)),
       jog_hold_(
-          [this](const std::string& machine, const std::string& argument) {
+          [this](const std::string& machine, const std::string& argument, bool keep_alive) {
+            if (!keep_alive) return bridge_.relay(machine, "jog", argument, options_.command_timeout);
             // A keep-alive answered later than the daemon's own dead-man is no use: it stopped the jog.
             return bridge_.relay(machine, "jog", argument, std::chrono::milliseconds(1000), false);
           },

@@ -31,7 +31,8 @@ async function send(verb, argument) {
   const body = { machine: selected, verb };
   if (argument !== undefined) body.argument = String(argument);
   const { ok, data } = await api('/api/command', body);
-  const what = argument === undefined || argument === '' ? verb : `${verb} ${argument}`;
+  const shown = String(argument ?? '').trim().split('\n').join(' | ');
+  const what = shown === '' ? verb : `${verb} ${shown}`;
   showReply(ok, ok ? `${what}: ${data.message}` : `${what} refused: ${data.error || data.message}`);
   return ok;
 }
@@ -132,7 +133,10 @@ function render() {
     $(`pos-m${axis}`).textContent = machinePos ? fixed(machinePos[k]) : '–';
   });
   $('joints-row').hidden = !(s.joints && s.joints.length);
-  $('joints').textContent = (s.joints || []).map(q => fixed(q, 4)).join('  ');
+  // Named as the machine file names them (a robot's A1..A6 in degrees, a gantry's drives in mm).
+  const named = machineInfo && machineInfo.name === s.machine && machineInfo.joints.length === (s.joints || []).length;
+  $('joints').textContent = (s.joints || []).map((q, i) =>
+    named ? `${machineInfo.joints[i].name} ${fixed(q, 3)} ${machineInfo.joints[i].unit}` : fixed(q, 4)).join('   ');
   $('feed').textContent = fixed(s.feed_mm_s * 60, 0);
   $('override-value').textContent = fixed(s.feed_override * 100, 0);
   if (Date.now() > sliderHeldUntil) {
@@ -140,7 +144,9 @@ function render() {
     $('override-slider-value').textContent = `${Math.round(s.feed_override * 100)} %`;
   }
   $('program').textContent = s.program || '–';
-  $('line').textContent = s.line > 0 ? String(s.line) : '–';
+  // A jog's or an MDI's own lines are not the program's.
+  const manual = { jogging: 'jog', mdi: 'MDI line ' }[s.state];
+  $('line').textContent = manual === 'jog' ? 'jog' : s.line > 0 ? `${manual || ''}${s.line}` : '–';
   $('progress').value = s.progress;
   $('progress-text').textContent = `${fixed(s.progress * 100, 1)} %`;
   $('cycles').textContent = String(s.cycles);
@@ -223,8 +229,9 @@ $('mdi-text').addEventListener('keydown', e => {
 // dead-man alive while this page renews its hold every 80 ms (its lease is 250 ms): let go,
 // close the page or lose the connection and the jog stops on its ramp.
 function jogAxes() {
+  // Another machine than the pendant's machine file: a robot has six joints (a gantry X, Y1, Y2, Z).
   const robot = machineInfo && machineInfo.name === selected ? machineInfo.kind !== 'gantry_xyz'
-    : (machines.get(selected)?.joints?.length ?? 3) > 3;
+    : (machines.get(selected)?.joints?.length ?? 0) === 6;
   const axes = ['X', 'Y', 'Z'].map(a => ({ axis: a, label: a, cartesian: true }));
   if (!robot) return { robot, axes };
   const joints = machineInfo && machineInfo.name === selected ? machineInfo.joints.map(j => j.name)
@@ -239,6 +246,7 @@ function renderJogAxes(s) {
   jogAxesFor = key;
   const { robot, axes } = jogAxes();
   $('jog-frame-label').hidden = !robot;
+  $('jog-speed-unit').textContent = robot ? 'mm/s, joints deg/s' : 'mm/s';
   $('jog-axes').replaceChildren(...axes.map(a => {
     const row = document.createElement('div');
     row.className = 'jog-axis';
