@@ -422,12 +422,14 @@ class WebPendantTest(unittest.TestCase):
         sign = 1 if y0 < 0 else -1
         ActionChains(driver).click_and_hold(driver.find_element(By.ID, button)).perform()
         self.wait_dds(lambda s: s.state == "jogging", "jog while the button is held", timeout=10)
-        # Held far longer than the daemon's 120 ms dead-man and the pendant's 250 ms lease: still jogging.
+        # Held far longer than the daemon's 120 ms dead-man and the pendant's 400 ms lease: still jogging.
         time.sleep(1.0)
         self.assertEqual(self.dds_status().state, "jogging")
         driver.save_screenshot(str(self.artifacts / "web-pendant-jogging.png"))
         ActionChains(driver).release().perform()
         released = time.monotonic()
+        print(f"held jog: longest gap between the page's renewals {driver.execute_script('return window.nurbsdMetrics.renewGapMaxMs')} ms",
+              file=sys.stderr)
         at = self.wait_at_rest(lambda s: True, "stop the jog when the button is let go", timeout=10)
         self.assertLess(time.monotonic() - released, 3.0)
         moved = sign * (at.position[1] - y0)

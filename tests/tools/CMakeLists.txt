@@ -60,6 +60,7 @@ target_compile_definitions(machine_kinematics_tests PRIVATE NURBSD_SOURCE_DIR="$
 gtest_discover_tests(machine_kinematics_tests PROPERTIES LABELS unit)
 
 add_subdirectory(nurbsd)
+add_subdirectory(nurbsd-web)
 
 # Property: random programs on the three shipped machines at random cycle rates keep every limit on the
 # setpoints (issue #13). A short run here; tools/plan-limits-soak runs the long one.

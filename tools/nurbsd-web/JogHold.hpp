@@ -27,7 +27,7 @@ class JogHold {
   using Send = std::function<RelayResult(const std::string& machine, const std::string& argument, bool keep_alive)>;
 
   struct Timing {
-    std::chrono::milliseconds lease{250};             // the browser's dead-man
+    std::chrono::milliseconds lease{400};             // the browser's dead-man (250 lapsed at a load average of 12)
     std::chrono::milliseconds keep_alive_every{40};   // the daemon's, well inside its 120 ms
   };
 

@@ -44,7 +44,6 @@ struct PendantOptions {
 class PendantApi {
  public:
   static constexpr std::size_t max_body_bytes = 4096;
-  static constexpr std::size_t max_argument_chars = 1024;
 
   // Throws when the assets, program directory or machine file cannot be read.
   PendantApi(PendantOptions options, DdsBridge& bridge);

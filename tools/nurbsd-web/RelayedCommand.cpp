@@ -44,6 +44,8 @@ RelayedCommand mdi(const std::string& text) {
 }  // namespace
 
 std::string jog_refusal(const std::string& argument, JogKind kind) {
+  if (argument.size() > hal::SampleLimits::argument_chars)
+    return fmt::format("jog: argument of {} characters: at most {}", argument.size(), hal::SampleLimits::argument_chars);
   const daemon::JogParse parsed = daemon::parse_jog(argument);
   if (!parsed.command) return parsed.error;
   if (kind == JogKind::incremental && parsed.command->continuous())

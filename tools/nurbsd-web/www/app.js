@@ -226,7 +226,7 @@ $('mdi-text').addEventListener('keydown', e => {
 
 // -- jogging ----------------------------------------------------------------------------------
 // Step: one `jog AXIS SPEED DISTANCE` command. Hold: pressed, nurbsd-web keeps the daemon's
-// dead-man alive while this page renews its hold every 80 ms (its lease is 250 ms): let go,
+// dead-man alive while this page renews its hold every 80 ms (its lease is 400 ms): let go,
 // close the page or lose the connection and the jog stops on its ramp.
 function jogAxes() {
   // Another machine than the pendant's machine file: a robot has six joints (a gantry X, Y1, Y2, Z).
@@ -285,8 +285,13 @@ async function pressJog(button) {
   if (held !== hold) return;  // let go while the daemon answered: the release is on its way
   showReply(ok, ok ? `jog ${argument}: ${data.message} (held)` : `jog ${argument} refused: ${data.error || data.message}`);
   if (!ok) { releaseJog(); return; }
+  let renewed = performance.now();
   hold.timer = setInterval(async () => {
     const r = await api('/api/jog', { machine: hold.machine, argument, hold: 'renew' });
+    // How long the lease went without a renewal reaching the pendant (for tests and the curious).
+    const now = performance.now();
+    metrics.renewGapMaxMs = Math.max(metrics.renewGapMaxMs || 0, now - renewed);
+    renewed = now;
     if (!r.ok && held === hold) {
       showReply(false, `jog ${argument} stopped: ${r.data.error || r.data.message}`);
       releaseJog();
