@@ -125,8 +125,11 @@ function render() {
   state.className = `state ${s.state.replace(' ', '-')}`;
   // The daemon reports program coordinates; machine ones add the work offset the dry run planned for this line.
   const pos = s.present ? s.position : null;
-  // No plan to ask (nothing loaded, or a jog or MDI between lines): the machine file's G54.
-  const offset = pos ? (views.offsetAt(s.line) || (machineInfo && machineInfo.name === s.machine ? machineInfo.g54 : null)) : null;
+  // No plan to ask (nothing loaded, or a jog or MDI, whose line numbers are their own): the machine
+  // file's G54, in which a jog is written (an MDI that selects another offset is not followed).
+  const g54 = machineInfo && machineInfo.name === s.machine ? machineInfo.g54 : null;
+  const ownLines = s.state === 'jogging' || s.state === 'mdi';
+  const offset = pos ? ((!ownLines && views.offsetAt(s.line)) || g54) : null;
   const machinePos = offset ? pos.map((v, k) => v + offset[k]) : null;
   ['x', 'y', 'z'].forEach((axis, k) => {
     $(`pos-p${axis}`).textContent = pos ? fixed(pos[k]) : '–';
