@@ -338,8 +338,11 @@ class WebPendantTest(unittest.TestCase):
         self.assertGreaterEqual(top, 0)
         self.assertLessEqual(bottom, inner)
         self.assertGreater(area, 3 * largest_other)
+        pressed = time.monotonic()
         self.click(driver, "estop")
         status = self.wait_dds(lambda s: s.state == "fault", "latch the e-stop fault", timeout=10)
+        print(f"e-stop: the press (Selenium's click) to the daemon's fault status on DDS "
+              f"{1000 * (time.monotonic() - pressed):.0f} ms", file=sys.stderr)
         self.assertEqual(status.error, "e-stop")
         wait.until(lambda d: self.text(d, "state") == "fault")
         wait.until(lambda d: self.text(d, "error") == "e-stop")
