@@ -212,7 +212,12 @@ $('btn-load').addEventListener('click', () => send('load', $('program-select').v
 for (const verb of ['start', 'pause', 'resume', 'abort', 'reset', 'enable', 'disable'])
   $(`btn-${verb}`).addEventListener('click', () => send(verb));
 // E-stop on the press, not the release; a keyboard's Enter or Space comes as a click without a press.
-const estop = () => { releaseJog(); send('estop'); };
+const estop = () => {
+  releaseJog();
+  const pressed = performance.now();
+  // From the press to the daemon's reply (its quick stop is already under way then), for tests and the curious.
+  send('estop').then(() => { metrics.estopReplyMs = performance.now() - pressed; });
+};
 $('btn-estop').addEventListener('pointerdown', e => { if (e.button === 0) estop(); });
 $('btn-estop').addEventListener('click', e => { if (e.detail === 0) estop(); });
 $('btn-start-line').addEventListener('click', () => send('start', $('start-line').value.trim()));
