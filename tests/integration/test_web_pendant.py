@@ -341,11 +341,12 @@ class WebPendantTest(unittest.TestCase):
         pressed = time.monotonic()
         self.click(driver, "estop")
         status = self.wait_dds(lambda s: s.state == "fault", "latch the e-stop fault", timeout=10)
+        faulted_ms = 1000 * (time.monotonic() - pressed)
         self.assertEqual(status.error, "e-stop")
         wait.until(lambda d: d.execute_script("return window.nurbsdMetrics.estopReplyMs") is not None)
         print(f"e-stop: the page's press to the daemon's reply "
               f"{driver.execute_script('return window.nurbsdMetrics.estopReplyMs'):.1f} ms; Selenium's click to the "
-              f"fault status on DDS {1000 * (time.monotonic() - pressed):.0f} ms", file=sys.stderr)
+              f"fault status on DDS {faulted_ms:.0f} ms", file=sys.stderr)
         wait.until(lambda d: self.text(d, "state") == "fault")
         wait.until(lambda d: self.text(d, "error") == "e-stop")
         wait.until(lambda d: "estop: e-stop" in self.text(d, "reply"))
