@@ -61,6 +61,18 @@ run_job_test(run_job_cam_sample gantry-xyz cam-drill-contour.ngc "last line 45")
 # A KRL job (.src: PTP, LIN, CIRC, WAIT, SPLINE) on the KR6 driven over CAN.
 run_job_test(run_job_krl_kr6 kr6r900-can kr6-sample.src "last line 23")
 
+# tools/main-job takes run-job's order (machine, program); the old order and one argument are
+# refused before anything is installed or built, so these cost nothing.
+add_test(NAME main_job_old_argument_order
+  COMMAND ${PROJECT_SOURCE_DIR}/tools/main-job ${PROJECT_SOURCE_DIR}/machines/samples/sample-mix.ngc
+    ${PROJECT_SOURCE_DIR}/machines/gantry-xyz.toml)
+set_tests_properties(main_job_old_argument_order PROPERTIES LABELS integration TIMEOUT 10
+  PASS_REGULAR_EXPRESSION "main-job: the machine file comes first: tools/main-job [^ ]*gantry-xyz.toml [^ ]*sample-mix.ngc")
+add_test(NAME main_job_one_argument
+  COMMAND ${PROJECT_SOURCE_DIR}/tools/main-job ${PROJECT_SOURCE_DIR}/machines/gantry-xyz.toml)
+set_tests_properties(main_job_one_argument PROPERTIES LABELS integration TIMEOUT 10
+  PASS_REGULAR_EXPRESSION "usage: tools/main-job \\[MACHINE_FILE PROGRAM_FILE\\]")
+
 
 # nurbsd-web in Debian's headless Chromium, driven by Selenium, against the shipped nurbsd on
 # simulated drives (nurbsd-sim); screenshots of the running job land in web-pendant/ of this build folder.
