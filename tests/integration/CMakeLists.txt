@@ -61,6 +61,12 @@ run_job_test(run_job_cam_sample gantry-xyz cam-drill-contour.ngc "last line 45")
 # A KRL job (.src: PTP, LIN, CIRC, WAIT, SPLINE) on the KR6 driven over CAN.
 run_job_test(run_job_krl_kr6 kr6r900-can kr6-sample.src "last line 23")
 
+# README.md's first screen pastes the main job's output: the same lines (numbers masked), in order.
+add_test(NAME readme_main_job_output
+  COMMAND ${python} ${CMAKE_CURRENT_SOURCE_DIR}/test_readme_main_job.py ${PROJECT_SOURCE_DIR})
+set_tests_properties(readme_main_job_output PROPERTIES LABELS integration TIMEOUT 120 RUN_SERIAL TRUE
+  ENVIRONMENT "NURBSD_DAEMON=$<TARGET_FILE:nurbsd-sim>;NURBSD_CTL=$<TARGET_FILE:nurbsctl>;PYTHONDONTWRITEBYTECODE=1")
+
 # tools/main-job takes run-job's order (machine, program); the old order and one argument are
 # refused before anything is installed or built, so these cost nothing.
 add_test(NAME main_job_old_argument_order
