@@ -38,7 +38,7 @@ if(NURBSD_BENCHMARKS)
   endif()
 endif()
 
-# Command round trip over DDS on loopback (nurbsd_dds against an in-process responder).
+# Command round trip and status latency over DDS on loopback, secured and not (the daemon side in a process of its own).
 if(NURBSD_BENCHMARKS)
   add_executable(bench_dds_round_trip DdsRoundTripBench.cpp)
   target_link_libraries(bench_dds_round_trip PRIVATE nurbsd_dds benchmark::benchmark)
@@ -51,17 +51,7 @@ endif()
 # `benchmarks` builds every bench_* target of the project, wherever its area defines it (tools/bench).
 # tests/bench is the last directory added, so every other area's targets exist here.
 if(NURBSD_BENCHMARKS)
-  function(collect_benchmarks dir out)
-    get_property(targets DIRECTORY ${dir} PROPERTY BUILDSYSTEM_TARGETS)
-    list(FILTER targets INCLUDE REGEX "^bench_")
-    get_property(subdirs DIRECTORY ${dir} PROPERTY SUBDIRECTORIES)
-    foreach(sub ${subdirs})
-      collect_benchmarks(${sub} sub_targets)
-      list(APPEND targets ${sub_targets})
-    endforeach()
-    set(${out} ${targets} PARENT_SCOPE)
-  endfunction()
-  collect_benchmarks(${PROJECT_SOURCE_DIR} all_benchmarks)
+  nurbsd_collect_targets(${PROJECT_SOURCE_DIR} "^bench_" all_benchmarks)
   add_custom_target(benchmarks)
   # and the programs tools/bench times besides them: the limits property, nurbs-plan, the web pendant.
   add_dependencies(benchmarks ${all_benchmarks} web_status_source nurbsd-web nurbs-plan plan_limits_property_tests)
