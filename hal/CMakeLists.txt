@@ -7,6 +7,7 @@ add_library(nurbsd_hal
   CanControllerRestart.cpp
   CanErrorFrame.cpp
   CanOpenMaster.cpp
+  Cia402Homing.cpp
   Cia402Master.cpp
   Cia402State.cpp
   Cia402StateMachine.cpp
@@ -20,6 +21,7 @@ add_library(nurbsd_hal
   HeartbeatConsumer.cpp
   HeartbeatProducer.cpp
   LatencyHistogram.cpp
+  LoopSdoBus.cpp
   LoopbackCanBus.cpp
   NmtMaster.cpp
   RealtimeLoop.cpp

@@ -19,7 +19,8 @@ CanOpenMaster::CanOpenMaster(CanBus& bus, const BusConfig& config)
       sync_(bus),
       heartbeat_out_(config.master_node, std::int64_t(config.master_heartbeat_ms) * 1'000'000),
       // Per cycle each drive sends one TPDO, now and then a heartbeat or EMCY; the rest waits a cycle.
-      max_frames_per_cycle_(16 + 4 * config.drives.size()) {}
+      max_frames_per_cycle_(16 + 4 * config.drives.size()),
+      sdo_bus_(bus) {}
 
 void CanOpenMaster::seed_heartbeats(std::span<const CanFrame> heartbeats) {
   for (const auto& f : heartbeats) heartbeat_.on_frame(f, f.timestamp_ns);
@@ -47,6 +48,7 @@ void CanOpenMaster::dispatch(const CanFrame& f, const CycleContext& context) {
     return;
   }
   if (heartbeat_.on_frame(f, context.wake_time_ns)) return;
+  if (sdo_bus_.offer(f)) return;
   if (auto e = emcy_.on_frame(f))
     raise_in_loop({DriveFault::Kind::emergency, e->node, e->code, e->error_register, 0, context.cycle});
 }
@@ -86,6 +88,7 @@ void CanOpenMaster::read(const CycleContext& context) noexcept {
     raise_in_loop({DriveFault::Kind::left_operational, hb.node, 0, 0, std::int64_t(hb.state), context.cycle});
 
   sync_fault();
+  drives_.set_homing(homing_hold_.load(std::memory_order_relaxed), homing_start_.load(std::memory_order_relaxed));
   drives_.update(context.cycle);
   sync_fault();
   enabled_.store(drives_.joints().enabled, std::memory_order_relaxed);

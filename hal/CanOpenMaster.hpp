@@ -19,6 +19,7 @@
 #include "hal/FaultLatch.hpp"
 #include "hal/HeartbeatConsumer.hpp"
 #include "hal/HeartbeatProducer.hpp"
+#include "hal/LoopSdoBus.hpp"
 #include "hal/SyncProducer.hpp"
 
 namespace nurbsd::hal {
@@ -50,6 +51,14 @@ class CanOpenMaster final : public CycleHardware {
     requests_.fetch_or(emergency_stop_bit);
     latch_.raise({DriveFault::Kind::emergency_stop});
   }
+
+  // From any thread: the drives that home (Cia402Master::set_homing), acted on at the next cycle.
+  void request_homing(std::uint64_t hold, std::uint64_t start) {
+    homing_hold_.store(hold, std::memory_order_relaxed);
+    homing_start_.store(start, std::memory_order_relaxed);
+  }
+  // For one SdoClient at a time while the loop runs (homing): SDO answers reach it through the loop.
+  CanBus& sdo_bus() { return sdo_bus_; }
 
   // From any thread: true once a fault stopped the machine; fault() is then stable until a reset.
   bool has_fault() const { return latch_.latched(); }
@@ -95,6 +104,9 @@ class CanOpenMaster final : public CycleHardware {
   std::atomic<bool> enabled_{false};
   std::atomic<bool> heard_all_{false};
   std::atomic<bool> stopping_on_path_{false};
+  LoopSdoBus sdo_bus_;
+  std::atomic<std::uint64_t> homing_hold_{0};
+  std::atomic<std::uint64_t> homing_start_{0};
   // A drive whose TPDOs stopped may not hear its RPDOs either: NMT Stop makes it react by itself (0x6007).
   std::uint8_t nmt_stop_node_ = 0;
 };

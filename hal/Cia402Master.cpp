@@ -8,6 +8,10 @@ namespace nurbsd::hal {
 
 using Goal = Cia402StateMachine::Goal;
 
+namespace {
+constexpr std::uint16_t homing_start_bit = 1u << 4;  // CiA 402-2: controlword bit 4 in homing mode
+}  // namespace
+
 Cia402Master::Cia402Master(const BusConfig& config)
     : config_(config),
       drives_(config.drives.size()),
@@ -94,6 +98,18 @@ void Cia402Master::raise(const DriveFault& fault) {
   quick_stop();
 }
 
+void Cia402Master::set_homing(std::uint64_t hold, std::uint64_t start) {
+  const std::uint64_t changed = hold ^ homing_hold_;
+  for (std::size_t i = 0; i < drives_.size() && i < 64; ++i) {
+    if (!((changed >> i) & 1u)) continue;
+    // Following error counts afresh from the targets sent after the change; the homing's new zero is no jump.
+    drives_[i].enabled_sends = 0;
+    drives_[i].jump = 0;
+  }
+  homing_hold_ = hold;
+  homing_start_ = start & hold;
+}
+
 void Cia402Master::watch_path_stop(std::int64_t cycle) {
   if (!io_.stopping_on_path) return;
   if (io_.path_stopped || --path_stop_cycles_left_ <= 0) {
@@ -114,7 +130,7 @@ void Cia402Master::watch_feedback(std::size_t i, std::int64_t cycle) {
 
 void Cia402Master::on_feedback(std::size_t drive, std::uint16_t statusword, std::int32_t position_actual) {
   auto& d = drives_[drive];
-  if (d.heard && d.step_limit) {
+  if (d.heard && d.step_limit && !homing(drive)) {
     // One TPDO per SYNC: since the last one the drive moved at most one cycle per SYNC missed.
     const std::int64_t change = std::llabs(std::int64_t(position_actual) - d.actual);
     if (change > std::int64_t(d.step_limit) * (1 + d.silent_cycles) && change > d.jump) d.jump = change;
@@ -126,6 +142,7 @@ void Cia402Master::on_feedback(std::size_t drive, std::uint16_t statusword, std:
 }
 
 bool Cia402Master::all_enabled() const {
+  if (homing_hold_) return false;  // the controller holds while a drive homes
   for (const auto& d : drives_) {
     if (!d.heard || d.machine.goal() != Goal::operation_enabled || d.machine.state() != Cia402State::operation_enabled)
       return false;
@@ -135,7 +152,8 @@ bool Cia402Master::all_enabled() const {
 
 void Cia402Master::watch_following_error(std::size_t i, std::int64_t cycle) {
   const auto& d = drives_[i];
-  if (!d.fresh || d.enabled_sends < following_error_lag || d.machine.state() != Cia402State::operation_enabled)
+  if (!d.fresh || d.enabled_sends < following_error_lag || d.machine.state() != Cia402State::operation_enabled ||
+      homing(i))
     return;
   const std::int32_t target = d.sent[(d.sends - following_error_lag) % d.sent.size()];
   const std::int64_t error = std::llabs(std::int64_t(d.actual) - target);
@@ -199,7 +217,9 @@ void Cia402Master::finish(std::int64_t cycle) {
       }
     }
     // A fault raised above has already turned every controlword into the stop (set_goal acts at once).
-    d.command = {d.heard ? d.machine.controlword() : controlword::disable_voltage, target};
+    std::uint16_t cw = d.heard ? d.machine.controlword() : controlword::disable_voltage;
+    if (i < 64 && ((homing_start_ >> i) & 1u) && d.machine.state() == Cia402State::operation_enabled) cw |= homing_start_bit;
+    d.command = {cw, target};
     d.sent[d.sends % d.sent.size()] = target;
     ++d.sends;
     d.enabled_sends = d.machine.state() == Cia402State::operation_enabled ? d.enabled_sends + 1 : 0;

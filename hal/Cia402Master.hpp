@@ -51,6 +51,11 @@ class Cia402Master {
   // the path. Default: every joint alone. Before the loop runs.
   void set_joint_groups(const std::vector<int>& group);
 
+  // Homing (Cia402Homing): drives of `hold` (bit = drive index) run a homing of their own: their
+  // following error and position jumps are not watched and no joint target is followed (the
+  // controller holds); those of `start` also get controlword bit 4 (homing operation start).
+  void set_homing(std::uint64_t hold, std::uint64_t start);
+
   JointIo& joints() { return io_; }
   const DriveFault& fault() const { return fault_; }
   bool faulted() const { return fault_.kind != DriveFault::Kind::none; }
@@ -103,6 +108,9 @@ class Cia402Master {
   JointIo io_;
   DriveFault fault_;
   std::int64_t path_stop_cycles_left_ = 0;
+  std::uint64_t homing_hold_ = 0;
+  std::uint64_t homing_start_ = 0;
+  bool homing(std::size_t drive) const { return drive < 64 && (homing_hold_ >> drive) & 1u; }
 };
 
 }  // namespace nurbsd::hal

@@ -16,6 +16,11 @@ target_compile_definitions(drive_sim_tests PRIVATE
   NURBSD_DRIVE_EDS="${PROJECT_SOURCE_DIR}/machines/nurbsd-drive.eds")
 gtest_discover_tests(drive_sim_tests PROPERTIES LABELS unit)
 
+# The master's homing against the simulated drives, the real-time loop running: alone (RUN_SERIAL).
+add_executable(homing_tests HomingTest.cpp)
+target_link_libraries(homing_tests PRIVATE nurbsd_drive_sim GTest::gtest_main)
+gtest_discover_tests(homing_tests PROPERTIES LABELS unit RUN_SERIAL TRUE)
+
 if(NURBSD_BENCHMARKS)
   # Cost of one CSP cycle of simulated drives (SYNC + one RPDO in, one TPDO out per drive).
   add_executable(bench_drive_sim DriveSimBench.cpp)

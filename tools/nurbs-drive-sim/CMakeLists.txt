@@ -7,6 +7,7 @@ add_library(nurbsd_drive_sim
   DriveSimulator.cpp
   EdsWriter.cpp
   HeartbeatConsumer.cpp
+  HomingProcedure.cpp
   MotorModel.cpp
   NmtSlave.cpp
   NodeSet.cpp

@@ -74,10 +74,17 @@ void add_drive_objects(ObjectDictionary& od, const DriveSettings& settings) {
   var(od, o::following_error_time_out, "Following error time out", T::unsigned16, A::rw, 0);
   var(od, o::velocity_actual_value, "Velocity actual value", T::integer32, A::ro, 0, true);
   var(od, o::target_position, "Target position", T::integer32, A::rw, 0, true);
+  var(od, o::home_offset, "Home offset", T::integer32, A::rw, 0);
   var(od, o::max_profile_velocity, "Max profile velocity", T::unsigned32, A::rw, settings.max_velocity)
       .low_limit = 1;
   var(od, o::profile_deceleration, "Profile deceleration", T::unsigned32, A::rw, 5'000'000).low_limit = 1;
   var(od, o::quick_stop_deceleration, "Quick stop deceleration", T::unsigned32, A::rw, 20'000'000).low_limit = 1;
+  var(od, o::homing_method, "Homing method", T::integer8, A::rw, 0);
+  od.add_object(o::homing_speeds, "Homing speeds", ObjectCode::array);
+  od.add_entry(o::homing_speeds, 0, "Highest sub-index supported", T::unsigned8, A::const_, 2);
+  od.add_entry(o::homing_speeds, 1, "Speed during search for switch", T::unsigned32, A::rw, 100'000);
+  od.add_entry(o::homing_speeds, 2, "Speed during search for zero", T::unsigned32, A::rw, 10'000);
+  var(od, o::homing_acceleration, "Homing acceleration", T::unsigned32, A::rw, 1'000'000);
   od.add_object(o::interpolation_time_period, "Interpolation time period", ObjectCode::record);
   od.add_entry(o::interpolation_time_period, 0, "Highest sub-index supported", T::unsigned8, A::const_, 2);
   od.add_entry(o::interpolation_time_period, 1, "Interpolation time period value", T::unsigned8, A::rw, 1)
@@ -87,8 +94,13 @@ void add_drive_objects(ObjectDictionary& od, const DriveSettings& settings) {
   exponent.low_limit = -6;  // 1 us .. 1 s
   exponent.high_limit = 0;
   var(od, o::max_acceleration, "Max acceleration", T::unsigned32, A::rw, settings.max_acceleration).low_limit = 1;
+  od.add_object(o::supported_homing_methods, "Supported homing methods", ObjectCode::array);
+  constexpr std::int8_t methods[] = {17, 18, 35, 37};
+  od.add_entry(o::supported_homing_methods, 0, "Highest sub-index supported", T::unsigned8, A::const_, 4);
+  for (std::uint8_t sub = 1; sub <= 4; ++sub)
+    od.add_entry(o::supported_homing_methods, sub, "Supported homing method", T::integer8, A::const_, methods[sub - 1]);
   var(od, o::following_error_actual_value, "Following error actual value", T::integer32, A::ro, 0, true);
-  var(od, o::supported_drive_modes, "Supported drive modes", T::unsigned32, A::ro, kSupportsCyclicSynchronousPosition);
+  var(od, o::supported_drive_modes, "Supported drive modes", T::unsigned32, A::ro, kSupportsCyclicSynchronousPosition | kSupportsHoming);
 }
 
 }  // namespace nurbsd::drive_sim

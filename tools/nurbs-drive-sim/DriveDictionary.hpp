@@ -44,11 +44,16 @@ constexpr std::uint16_t following_error_window = 0x6065;
 constexpr std::uint16_t following_error_time_out = 0x6066;
 constexpr std::uint16_t velocity_actual_value = 0x606C;
 constexpr std::uint16_t target_position = 0x607A;
+constexpr std::uint16_t home_offset = 0x607C;
 constexpr std::uint16_t max_profile_velocity = 0x607F;
 constexpr std::uint16_t profile_deceleration = 0x6084;
 constexpr std::uint16_t quick_stop_deceleration = 0x6085;
+constexpr std::uint16_t homing_method = 0x6098;
+constexpr std::uint16_t homing_speeds = 0x6099;        // 1: search for switch, 2: search for zero
+constexpr std::uint16_t homing_acceleration = 0x609A;
 constexpr std::uint16_t interpolation_time_period = 0x60C2;
 constexpr std::uint16_t max_acceleration = 0x60C5;
+constexpr std::uint16_t supported_homing_methods = 0x60E3;
 constexpr std::uint16_t following_error_actual_value = 0x60F4;
 constexpr std::uint16_t supported_drive_modes = 0x6502;
 }  // namespace object
@@ -56,6 +61,9 @@ constexpr std::uint16_t supported_drive_modes = 0x6502;
 // Mode of operation 8, and its bit in 0x6502.
 constexpr std::int8_t kCyclicSynchronousPosition = 8;
 constexpr std::uint32_t kSupportsCyclicSynchronousPosition = 1u << 7;
+// Homing mode 6, and its bit in 0x6502.
+constexpr std::int8_t kHomingMode = 6;
+constexpr std::uint32_t kSupportsHoming = 1u << 5;
 
 // 0x6007 values (CiA 402-2).
 enum class AbortConnection : std::int16_t { no_action = 0, fault_signal = 1, disable_voltage = 2, quick_stop = 3 };

@@ -1,6 +1,7 @@
 #pragma once
 // Power-on settings of one simulated drive; the dictionary defaults that a master may change.
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 #include "tools/nurbs-drive-sim/ScheduledFault.hpp"
@@ -16,6 +17,10 @@ struct DriveSettings {
   // SYNC monitoring: a gap longer than this many communication cycles (0x1006) after the first SYNC is
   // a SYNC loss (EMCY 0x8100, then the 0x6007 reaction). 0: not monitored (CiA 301 leaves it optional).
   double sync_loss_cycles = 0;
+  // Simulated limit switches for homing methods 17 / 18, in motor counts: closed at and below the
+  // negative one, at and above the positive one. None: a homing on that switch fails.
+  std::optional<std::int32_t> negative_limit_switch;
+  std::optional<std::int32_t> positive_limit_switch;
   std::vector<ScheduledFault> faults;         // those of this node
 };
 

@@ -51,15 +51,23 @@ SimulatedDrive::SimulatedDrive(const DriveSettings& settings, hal::CanBus& bus, 
   }
   install_behaviour();
   motor_.place(settings_.initial_position);
+  if (settings_.negative_limit_switch) switches_.negative = double(*settings_.negative_limit_switch);
+  if (settings_.positive_limit_switch) switches_.positive = double(*settings_.positive_limit_switch);
 }
 
 void SimulatedDrive::install_behaviour() {
   ObjectDictionary& od = dictionary_;
   od.find(o::controlword, 0)->on_written = [this] { on_controlword(); };
   od.find(o::modes_of_operation, 0)->check = [](std::int64_t v) {
-    return v == 0 || v == kCyclicSynchronousPosition ? SdoAbort::none : SdoAbort::invalid_value;
+    return v == 0 || v == kCyclicSynchronousPosition || v == kHomingMode ? SdoAbort::none : SdoAbort::invalid_value;
+  };
+  od.find(o::homing_method, 0)->check = [](std::int64_t v) {
+    return v == 0 || HomingProcedure::supported(v) ? SdoAbort::none : SdoAbort::invalid_value;
   };
   od.find(o::modes_of_operation, 0)->on_written = [this] {
+    // A homing left by a mode change stops where it is.
+    homing_.interrupt();
+    homing_.hold(motor_.position());
     dictionary_.set(o::modes_of_operation_display, 0, dictionary_.get(o::modes_of_operation, 0));
     motor_.start_following();
     publish();
@@ -313,19 +321,47 @@ void SimulatedDrive::send_tpdo(PdoMapping& pdo) {
 void SimulatedDrive::on_controlword() {
   const auto controlword = std::uint16_t(dictionary_.get(o::controlword, 0));
   const Cia402Command command = decode_controlword(controlword, previous_controlword_);
+  const std::uint16_t previous = previous_controlword_;
   previous_controlword_ = controlword;
   const Cia402State before = machine_.state();
   const std::int64_t option = dictionary_.get(o::quick_stop_option_code, 0);
   machine_.command(command, option >= 5);
   if (machine_.state() != before) after_state_change(before);
+  on_homing_start_bit(controlword, previous);
+}
+
+bool SimulatedDrive::in_homing_mode() const {
+  return dictionary_.get(o::modes_of_operation_display, 0) == kHomingMode;
+}
+
+void SimulatedDrive::on_homing_start_bit(std::uint16_t controlword, std::uint16_t previous) {
+  constexpr std::uint16_t start_bit = 1u << 4;
+  if (!in_homing_mode()) return;
+  if (machine_.state() != Cia402State::operation_enabled) {
+    homing_.interrupt();
+    return;
+  }
+  if ((controlword & start_bit) && !(previous & start_bit)) {
+    const HomingParameters p{dictionary_.get(o::homing_method, 0), double(dictionary_.get(o::homing_speeds, 1)),
+                             double(dictionary_.get(o::homing_speeds, 2)),
+                             double(dictionary_.get(o::homing_acceleration, 0)), double(dictionary_.get(o::home_offset, 0))};
+    motor_.start_following();
+    homing_.start(p, motor_.position(), switches_);
+    record("homing", fmt::format("method {}", p.method));
+    publish();
+  } else if (!(controlword & start_bit) && (previous & start_bit)) {
+    homing_.interrupt();
+  }
 }
 
 void SimulatedDrive::after_state_change(Cia402State before) {
   const Cia402State now = machine_.state();
   if (now == Cia402State::operation_enabled && before != now) {
     motor_.start_following();
+    homing_.hold(motor_.position());
     following_error_time_s_ = 0;
   }
+  if (before == Cia402State::operation_enabled && now != before) homing_.interrupt();
   // A ramp starts now, whenever the last SYNC was: with none coming it runs on the drive's clock.
   if (now == Cia402State::quick_stop_active || now == Cia402State::fault_reaction_active) last_motion_ns_ = now_ns_;
   if (now == Cia402State::quick_stop_active) {
@@ -357,8 +393,10 @@ void SimulatedDrive::step_motion(double dt) {
   bool monitoring = false;
   if (state == Cia402State::operation_enabled && csp) {
     position_demand_ = double(dictionary_.get(o::target_position, 0));
-    motor_.follow(position_demand_, dt, limits);
+    motor_.follow(position_demand_ - homing_.shift(), dt, limits);
     monitoring = true;
+  } else if (state == Cia402State::operation_enabled && in_homing_mode()) {
+    motor_.follow(homing_.step(dt, motor_.position(), switches_), dt, limits);
   } else if (state == Cia402State::quick_stop_active) {
     const std::int64_t option = dictionary_.get(o::quick_stop_option_code, 0);
     const auto ramp = option == 1 || option == 5 ? o::profile_deceleration : o::quick_stop_deceleration;
@@ -456,7 +494,7 @@ std::int32_t SimulatedDrive::reported_position() const {
   // The injected following error is a lag between motor and encoder that the loop cannot see.
   const double lag = double(dictionary_.get(o::fault_following_error, 0));
   const double jump = double(dictionary_.get(o::fault_position_jump, 0));
-  const double reported = std::round(motor_.position() - lag + jump);
+  const double reported = std::round(motor_.position() + homing_.shift() - lag + jump);
   constexpr double lo = std::numeric_limits<std::int32_t>::min();
   constexpr double hi = std::numeric_limits<std::int32_t>::max();
   return std::int32_t(reported < lo ? lo : reported > hi ? hi : reported);  // an int32 encoder wraps; this one saturates
@@ -476,6 +514,7 @@ void SimulatedDrive::publish() {
   if (motor_.limited()) statusword |= 0x0800;                      // bit 11 internal limit active
   if (following) statusword |= 0x1000;                             // bit 12 (CSP): drive follows the target
   if (following_error_exceeded_) statusword |= 0x2000;             // bit 13 (CSP): following error
+  if (machine_.state() == Cia402State::operation_enabled && in_homing_mode()) statusword |= homing_.status_bits();
   dictionary_.set(o::statusword, 0, statusword);
 }
 

@@ -23,6 +23,7 @@
 #include "tools/nurbs-drive-sim/DriveRecorder.hpp"
 #include "tools/nurbs-drive-sim/DriveSettings.hpp"
 #include "tools/nurbs-drive-sim/HeartbeatConsumer.hpp"
+#include "tools/nurbs-drive-sim/HomingProcedure.hpp"
 #include "tools/nurbs-drive-sim/MotorModel.hpp"
 #include "tools/nurbs-drive-sim/NmtSlave.hpp"
 #include "tools/nurbs-drive-sim/ObjectDictionary.hpp"
@@ -90,6 +91,9 @@ class SimulatedDrive {
   void quick_stop_by_itself();
   void watch_sync(std::int64_t now_ns);
   void record(const char* event, std::string_view detail = {});
+  bool in_homing_mode() const;
+  // Controlword bit 4 in homing mode: its rising edge in Operation enabled starts, its fall interrupts.
+  void on_homing_start_bit(std::uint16_t controlword, std::uint16_t previous);
 
   DriveSettings settings_;
   hal::CanBus& bus_;
@@ -102,6 +106,8 @@ class SimulatedDrive {
   NmtSlave nmt_;
   Cia402StateMachine machine_;
   MotorModel motor_;
+  HomingProcedure homing_;
+  LimitSwitches switches_;
   HeartbeatConsumer consumer_;
   std::int64_t last_sync_ns_ = 0;
   bool sync_monitored_ = false;  // from the first SYNC in Operational until a SYNC loss or reset

@@ -67,7 +67,14 @@ int main(int argc, char** argv) {
                  "SYNC monitoring: a gap of more than this many 0x1006 periods is a SYNC loss (0x6007 reaction); "
                  "0 = off")
       ->check(CLI::NonNegativeNumber)->capture_default_str();
+  std::optional<std::int32_t> negative_switch, positive_switch;
+  app.add_option("--negative-limit-switch", negative_switch,
+                 "COUNTS: every node's negative limit switch closes at and below this motor position (homing method 17)");
+  app.add_option("--positive-limit-switch", positive_switch,
+                 "COUNTS: every node's positive limit switch closes at and above this motor position (homing method 18)");
   CLI11_PARSE(app, argc, argv);
+  defaults.negative_limit_switch = negative_switch;
+  defaults.positive_limit_switch = positive_switch;
 
   try {
     if (!eds_path.empty()) {
