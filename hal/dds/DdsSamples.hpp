@@ -40,6 +40,8 @@ struct StatusSample {
   std::uint64_t overruns = 0;
   double max_cycle_us = 0.0;
   std::string error;
+  std::string homed;      // joint names, comma-separated (machines with [homing])
+  std::string not_homed;
 };
 
 }  // namespace nurbsd::hal

@@ -36,6 +36,8 @@ std::string DdsStatusPublisher::publish(const StatusSample& status) {
   sample.overruns = out.overruns;
   sample.max_cycle_us = out.max_cycle_us;
   copy_into(sample.error, out.error);
+  copy_into(sample.homed, out.homed);
+  copy_into(sample.not_homed, out.not_homed);
   if (const dds_return_t rc = dds_write(writer_.get(), &sample); rc < 0) {
     spdlog::error("writing the status failed: {}", dds_strretcode(rc));
     return dds_strretcode(rc);

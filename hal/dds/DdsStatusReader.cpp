@@ -40,6 +40,8 @@ StatusSample from_raw(const nurbsd_v2_Status& raw) {
   s.overruns = raw.overruns;
   s.max_cycle_us = raw.max_cycle_us;
   s.error = bounded_copy(raw.error, SampleLimits::text_chars);
+  s.homed = bounded_copy(raw.homed, SampleLimits::joint_list_chars);
+  s.not_homed = bounded_copy(raw.not_homed, SampleLimits::joint_list_chars);
   return s;
 }
 

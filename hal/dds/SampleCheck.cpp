@@ -60,7 +60,9 @@ std::string status_problem(const StatusSample& s) {
       text_problem("machine", s.machine.c_str(), SampleLimits::machine_chars),
       text_problem("state", s.state.c_str(), SampleLimits::verb_chars),
       text_problem("program", s.program.c_str(), SampleLimits::argument_chars),
-      text_problem("error", s.error.c_str(), SampleLimits::text_chars), number_problem("progress", s.progress),
+      text_problem("error", s.error.c_str(), SampleLimits::text_chars),
+      text_problem("homed", s.homed.c_str(), SampleLimits::joint_list_chars),
+      text_problem("not_homed", s.not_homed.c_str(), SampleLimits::joint_list_chars), number_problem("progress", s.progress),
       number_problem("position[0]", s.position[0]), number_problem("position[1]", s.position[1]),
       number_problem("position[2]", s.position[2]), number_problem("feed_mm_s", s.feed_mm_s),
       number_problem("feed_override", s.feed_override), number_problem("max_cycle_us", s.max_cycle_us));

@@ -16,6 +16,7 @@ struct SampleLimits {
   static constexpr std::size_t client_chars = 128;
   static constexpr std::size_t text_chars = 1024;  // status and reply texts
   static constexpr std::size_t sender_chars = 256;
+  static constexpr std::size_t joint_list_chars = 256;  // status homed / not_homed
   static constexpr std::size_t joints = 32;
 };
 

@@ -85,6 +85,8 @@ class Status(IdlStruct, typename="nurbsd::v2::Status"):
     overruns: types.uint64
     max_cycle_us: types.float64
     error: types.bounded_str[1024]
+    homed: types.bounded_str[256]
+    not_homed: types.bounded_str[256]
 
 
 COMMAND_TOPIC, REPLY_TOPIC, STATUS_TOPIC = "nurbsd_v2_command", "nurbsd_v2_reply", "nurbsd_v2_status"

@@ -210,6 +210,7 @@ MachineFile load_machine_file(const std::filesystem::path& file) {
   if (const std::string err = planner::check_limits(m.limits); !err.empty())
     throw MachineFileError(file.string() + ": [path]: " + err);
   read_bus(file, root, m);
+  m.homing = read_homing_plan(file, root, m.kinematics);
   return m;
 }
 

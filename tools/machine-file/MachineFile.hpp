@@ -17,6 +17,7 @@
 #include "planner/blending/LineRunFitter.hpp"
 #include "planner/limits/MotionLimits.hpp"
 #include "planner/orientation/OrientationMode.hpp"
+#include "tools/machine-file/HomingPlan.hpp"
 #include "tools/machine-file/MachineFileError.hpp"
 #include "tools/machine-file/SoftLimits.hpp"
 
@@ -37,6 +38,8 @@ struct MachineFile {
   std::optional<hal::BusConfig> bus;
   // [[joints]] soft_min / soft_max, one per joint (the hard travel where not given).
   SoftLimits soft_limits;
+  // [homing] (HomingPlan.hpp): none when the machine has no homing.
+  std::optional<HomingPlan> homing;
 };
 
 // Throws MachineFileError.

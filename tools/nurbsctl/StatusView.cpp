@@ -22,6 +22,9 @@ std::string status_report(const hal::StatusSample& s) {
       s.machine, s.state, s.program.empty() ? "-" : s.program, s.line, 100.0 * s.progress, s.position[0],
       s.position[1], s.position[2], fmt::join(s.joints, " "), s.feed_mm_s, s.feed_override, s.cycles, s.overruns,
       s.max_cycle_us);
+  if (!s.homed.empty() || !s.not_homed.empty())
+    out += fmt::format("homed          {}{}\n", s.homed.empty() ? "-" : s.homed,
+                       s.not_homed.empty() ? "" : "  (not homed: " + s.not_homed + ")");
   if (!s.error.empty()) out += fmt::format("error          {}\n", s.error);
   return out;
 }

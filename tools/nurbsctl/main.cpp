@@ -280,6 +280,10 @@ int main(int argc, char** argv) {
                             "modal state carries over")
       ->add_option("LINE", mdi_lines, "one or more lines; each argument is a line")
       ->required();
+  std::string home_axis;
+  app.add_subcommand("home", "find home as the machine file's [homing] says (every axis, in its order), and "
+                             "follow it until it ends; a machine that requires it refuses start and MDI before")
+      ->add_option("AXIS", home_axis, "only this axis or joint (a gantry's Y: both motors)");
   app.add_subcommand("status", "show the machine's status")->add_flag("--watch", watch_flag, "follow it until Ctrl-C");
   auto* run_cmd = app.add_subcommand("run", "load, start and follow a program until it ends");
   run_cmd->add_option("FILE", file)->required();
@@ -323,6 +327,10 @@ int main(int argc, char** argv) {
       std::string argument = (jog_frame.empty() ? "" : jog_frame + " ") + jog_axis + " " + fmt::format("{}", jog_speed);
       if (jog_distance) argument += fmt::format(" {}", *jog_distance);
       return jog(client, argument, jog_for_s, jog_distance.has_value(), timeout);
+    }
+    if (verb == "home") {
+      if (const Exit e = command(client, "home", home_axis, timeout); e != ok) return e;
+      return follow_until_not(client, "homing", timeout);
     }
     if (verb == "mdi") {
       std::string lines;

@@ -6,7 +6,8 @@
 
 namespace nurbsd::daemon {
 
-SimulatedDrives::SimulatedDrives(const hal::BusConfig& config, std::span<const double> joints)
+SimulatedDrives::SimulatedDrives(const hal::BusConfig& config, std::span<const double> joints,
+                                 const machine::HomingPlan* homing)
     : segment_(hal::LoopbackSegment::create()), drives_end_(segment_->attach()), master_end_(segment_->attach()) {
   std::vector<drive_sim::DriveSettings> drives;
   for (const hal::DriveMapping& m : config.drives) {
@@ -17,6 +18,12 @@ SimulatedDrives::SimulatedDrives(const hal::BusConfig& config, std::span<const d
       throw std::invalid_argument(fmt::format("simulated drive {}: joint {} at {} does not fit its counts", m.node,
                                               m.joint, joints[m.joint_index]));
     s.initial_position = *counts;
+    if (homing && m.joint_index < homing->joints.size()) {
+      const machine::JointHoming& h = homing->joints[m.joint_index];
+      const auto at = m.to_counts(h.position);
+      if (h.method == 17) s.negative_limit_switch = at;
+      if (h.method == 18) s.positive_limit_switch = at;
+    }
     drives.push_back(s);
   }
   simulator_ = std::make_unique<drive_sim::DriveSimulator>(*drives_end_, drives, nullptr);

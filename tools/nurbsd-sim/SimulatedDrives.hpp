@@ -8,6 +8,7 @@
 
 #include "hal/BusConfig.hpp"
 #include "hal/LoopbackCanBus.hpp"
+#include "tools/machine-file/HomingPlan.hpp"
 #include "tools/nurbs-drive-sim/DriveSimulator.hpp"
 
 namespace nurbsd::daemon {
@@ -16,7 +17,10 @@ class SimulatedDrives {
  public:
   // joints: one value per [[joints]] entry, mm or deg. Throws std::invalid_argument when a position
   // does not fit the drive's counts.
-  SimulatedDrives(const hal::BusConfig& config, std::span<const double> joints);
+  // homing: the machine's, if any: a joint homed on a limit switch (17 / 18) gets a simulated switch
+  // at its home position.
+  SimulatedDrives(const hal::BusConfig& config, std::span<const double> joints,
+                  const machine::HomingPlan* homing = nullptr);
   ~SimulatedDrives();
   SimulatedDrives(const SimulatedDrives&) = delete;
   SimulatedDrives& operator=(const SimulatedDrives&) = delete;

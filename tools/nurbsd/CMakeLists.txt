@@ -21,6 +21,7 @@ add_library(nurbsd_motion STATIC
   DriveBus.cpp
   JobPlanner.cpp
   JogProgram.cpp
+  MachineHoming.cpp
   RunFromLine.cpp
   PlannerFaultHook.cpp
   MotionJobExecutor.cpp

@@ -14,8 +14,8 @@ namespace {
 bool takes_argument(JobVerb verb) {
   return verb == JobVerb::load || verb == JobVerb::override_feed || verb == JobVerb::jog || verb == JobVerb::mdi;
 }
-// `start LINE [check]`: run from a line (check: validate and describe only).
-bool may_take_argument(JobVerb verb) { return verb == JobVerb::start; }
+// `start LINE [check]`: run from a line (check: validate and describe only); `home [AXIS]`.
+bool may_take_argument(JobVerb verb) { return verb == JobVerb::start || verb == JobVerb::home; }
 
 struct StartAt {
   int line = 0;
@@ -47,7 +47,7 @@ hal::Verdict JobDaemon::handle(const hal::CommandSample& command) {
   if (!verb) {
     verdict = {false, "unknown verb '" + command.verb +
                           "' (expected load, start, pause, resume, abort, override, reset, enable, disable, estop, "
-                          "jog, mdi)"};
+                          "jog, mdi, home)"};
   } else if (!may_take_argument(*verb) && takes_argument(*verb) != !command.argument.empty()) {
     verdict = {false, command.verb + (takes_argument(*verb) ? " needs an argument" : " takes no argument")};
   } else if (*verb == JobVerb::start && !command.argument.empty() && !parse_start_at(command.argument).error.empty()) {
@@ -99,6 +99,7 @@ hal::Verdict JobDaemon::decide(JobVerb verb, const hal::CommandSample& command) 
       return {true, jogged.message.empty() ? "now " + std::string(to_string(job_.state())) : jogged.message};
     }
     case JobVerb::mdi: return act(verb, executor_.mdi(command.argument));
+    case JobVerb::home: return act(verb, executor_.home(command.argument));
     case JobVerb::start: {
       if (command.argument.empty()) {
         const ExecutorResult started = executor_.start();
@@ -159,7 +160,8 @@ bool JobDaemon::poll() {
 
 void JobDaemon::shutdown() {
   const JobState s = job_.state();
-  if (s == JobState::running || s == JobState::paused || s == JobState::jogging || s == JobState::mdi) {
+  if (s == JobState::running || s == JobState::paused || s == JobState::jogging || s == JobState::mdi ||
+      s == JobState::homing) {
     spdlog::info("stopping: aborting job '{}'", program_);
     const ExecutorResult aborted = executor_.abort();
     if (aborted.ok) {
@@ -187,6 +189,8 @@ hal::StatusSample JobDaemon::status() const {
   s.overruns = snapshot_.overruns;
   s.max_cycle_us = snapshot_.max_cycle_us;
   s.error = job_.state() == JobState::fault ? job_.fault_error() : notice_;
+  s.homed = snapshot_.homed;
+  s.not_homed = snapshot_.not_homed;
   return s;
 }
 

@@ -31,6 +31,9 @@ struct ExecutorSnapshot {
   std::uint64_t overruns = 0;        // cycles that missed their deadline
   double max_cycle_us = 0.0;         // longest cycle so far
   bool finished = false;             // the started job reached its end and stands still; false again after load
+  // A machine with [homing]: its joints homed and not homed, comma-separated; both empty without.
+  std::string homed;
+  std::string not_homed;
   std::string fault;                 // a drive, the bus or the planner failed; empty again after reset
 };
 
@@ -77,6 +80,11 @@ class JobExecutor {
   // kept from the MDI commands before.
   virtual ExecutorResult mdi(const std::string& lines) {
     return ExecutorResult::failure("mdi '" + lines + "': this executor cannot run MDI");
+  }
+  // Homes the machine as its [homing] says: every joint (`axes` empty), or one axis or joint, in the
+  // background; poll() reports the end (finished) or the failure (a fault).
+  virtual ExecutorResult home(const std::string& axes) {
+    return ExecutorResult::failure("home '" + axes + "': this executor cannot home");
   }
   // Fills `snapshot` with the current progress and any fault.
   virtual void poll(ExecutorSnapshot& snapshot) = 0;

@@ -8,7 +8,7 @@ namespace nurbsd::daemon {
 
 namespace {
 
-constexpr std::array<std::pair<JobVerb, std::string_view>, 12> verb_names{{
+constexpr std::array<std::pair<JobVerb, std::string_view>, 13> verb_names{{
     {JobVerb::load, "load"},
     {JobVerb::start, "start"},
     {JobVerb::pause, "pause"},
@@ -21,6 +21,7 @@ constexpr std::array<std::pair<JobVerb, std::string_view>, 12> verb_names{{
     {JobVerb::estop, "estop"},
     {JobVerb::jog, "jog"},
     {JobVerb::mdi, "mdi"},
+    {JobVerb::home, "home"},
 }};
 
 struct Transition {
@@ -38,7 +39,7 @@ Transition transition(JobState s, JobVerb v, JobState rest) {
   const bool active = s == S::running || s == S::paused;
   const bool ended = s == S::done || s == S::aborted;
   const bool at_rest = s == S::idle || s == S::loaded || ended;
-  const bool manual = s == S::jogging || s == S::mdi;
+  const bool manual = s == S::jogging || s == S::mdi || s == S::homing;
   switch (v) {
     case JobVerb::load:
       if (active) return refuse("a job is active: abort it before loading another program");
@@ -49,7 +50,13 @@ Transition transition(JobState s, JobVerb v, JobState rest) {
     case JobVerb::jog:
       if (at_rest || s == S::jogging) return to(S::jogging);
       if (active) return refuse("a job is active: jog only between jobs");
+      if (s == S::homing) return refuse("the machine is homing: wait for the end or abort it");
       return refuse("an MDI command is moving the machine");
+    case JobVerb::home:
+      if (at_rest) return to(S::homing);
+      if (active) return refuse("a job is active: home only between jobs");
+      if (s == S::homing) return refuse("the machine is homing already");
+      return refuse("the machine is moving by hand: wait for the end or abort it");
     case JobVerb::mdi:
       if (at_rest) return to(S::mdi);
       if (active) return refuse("a job is active: MDI only between jobs");
@@ -106,6 +113,7 @@ std::string_view to_string(JobState state) {
     case JobState::fault: return "fault";
     case JobState::jogging: return "jogging";
     case JobState::mdi: return "mdi";
+    case JobState::homing: return "homing";
   }
   return "?";
 }
@@ -156,7 +164,7 @@ void JobStateMachine::accept(JobVerb verb) {
 }
 
 bool JobStateMachine::job_finished() {
-  if (state_ == JobState::jogging || state_ == JobState::mdi) {
+  if (state_ == JobState::jogging || state_ == JobState::mdi || state_ == JobState::homing) {
     state_ = rest();
     return true;
   }

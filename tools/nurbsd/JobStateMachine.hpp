@@ -2,7 +2,7 @@
 // The job life cycle of one machine, as pure logic (the daemon asks it, then does the work):
 //
 //   idle -> loaded -> running <-> paused -> done | aborted       (load again from done/aborted)
-//   at rest (idle, loaded, done, aborted) -> jogging | mdi -> back at rest (loaded if a program
+//   at rest (idle, loaded, done, aborted) -> jogging | mdi | homing -> back at rest (loaded if a program
 //   is loaded, else idle) when the motion ends or is aborted
 //   any state -> fault when the executor reports one or on estop; fault is left only by reset -> idle
 //   enable / disable (the drives) in any state but running, paused, jogging, mdi and fault; the state stays
@@ -14,8 +14,8 @@
 
 namespace nurbsd::daemon {
 
-enum class JobState { idle, loaded, running, paused, done, aborted, fault, jogging, mdi };
-enum class JobVerb { load, start, pause, resume, abort, override_feed, reset, enable, disable, estop, jog, mdi };
+enum class JobState { idle, loaded, running, paused, done, aborted, fault, jogging, mdi, homing };
+enum class JobVerb { load, start, pause, resume, abort, override_feed, reset, enable, disable, estop, jog, mdi, home };
 
 std::string_view to_string(JobState state);
 std::string_view to_string(JobVerb verb);

@@ -91,6 +91,7 @@ MotionJobExecutor::MotionJobExecutor(std::shared_ptr<const machine::MachineFile>
   // The planner runs `lead` cycles ahead: a planning thread silent for as long has let the queue run dry.
   follower_->set_planner_deadline(std::int64_t(double(lead) / bus_config_.cycle_hz * 1e9), 0);
   loop_ = std::make_unique<hal::RealtimeLoop>(*master_, *follower_, hal::RealtimeLoop::Options{.hz = bus_config_.cycle_hz});
+  homing_ = std::make_unique<MachineHoming>(machine_, *master_);
   loop_->start();
   // Where the machine stands (status, the first job's start) is known once every drive has reported.
   const auto until = std::chrono::steady_clock::now() + options_.first_position_timeout;
@@ -185,6 +186,7 @@ ExecutorResult MotionJobExecutor::load(const ProgramText& program) {
 
 ExecutorResult MotionJobExecutor::start() {
   if (!loaded_) return ExecutorResult::failure("no program is loaded");
+  if (const std::string why = homing_->refusal(); !why.empty()) return ExecutorResult::failure(why);
   if ((machine_position() - loaded_->at).norm() > at_start_mm) {
     // Jogged or moved by MDI since LOAD: the program starts from here, so it is validated from here.
     DryRun plan = dry_run(loaded_->program, machine_, machine_position(), joint_position());
@@ -197,6 +199,7 @@ ExecutorResult MotionJobExecutor::start() {
 
 ExecutorResult MotionJobExecutor::start_at(int line, bool check) {
   if (!loaded_) return ExecutorResult::failure("no program is loaded");
+  if (const std::string why = homing_->refusal(); !why.empty()) return ExecutorResult::failure(why);
   // The lines before are taken as run from the machine's program start ([path].start_mm), where a
   // full run of the program starts after power-on.
   const Eigen::Vector3d origin = interp::start_position(machine_.interpreter);
@@ -233,6 +236,7 @@ ExecutorResult MotionJobExecutor::run_job(const ProgramText& program, const DryR
                                          std::optional<Eigen::Vector3d> start) {
   if (!fault_.empty()) return ExecutorResult::failure("fault: " + fault_);
   if (moving()) return ExecutorResult::failure("the last motion is still coming to a stop");
+  if (homing_->running()) return ExecutorResult::failure("homing is running");
   if (ExecutorResult enabled = enable(); !enabled.ok) return enabled;
   drop_job();
   running_ = program;
@@ -253,6 +257,7 @@ ExecutorResult MotionJobExecutor::run_job(const ProgramText& program, const DryR
 ExecutorResult MotionJobExecutor::emergency_stop() {
   // The stop first (the next cycle acts on it), then the job: nothing waits for the planner before.
   master_->request_emergency_stop();
+  homing_->cancel();
   jog_.reset();
   drop_job();
   if (fault_.empty()) {
@@ -320,6 +325,7 @@ ExecutorResult MotionJobExecutor::jog(const std::string& argument) {
 
 ExecutorResult MotionJobExecutor::mdi(const std::string& lines) {
   if (!fault_.empty()) return ExecutorResult::failure("fault: " + fault_);
+  if (const std::string why = homing_->refusal(); !why.empty()) return ExecutorResult::failure(why);
   if (moving()) return ExecutorResult::failure("the last motion is still coming to a stop");
   const MdiSession::Program m = mdi_.program(lines);
   if (!m.error.empty()) return ExecutorResult::failure(m.error);
@@ -328,6 +334,16 @@ ExecutorResult MotionJobExecutor::mdi(const std::string& lines) {
   if (ExecutorResult r = run_job(m.program, plan); !r.ok) return r;
   mdi_.accept(lines);
   return ExecutorResult::success();
+}
+
+ExecutorResult MotionJobExecutor::home(const std::string& axes) {
+  if (!fault_.empty()) return ExecutorResult::failure("fault: " + fault_);
+  if (moving()) return ExecutorResult::failure("the last motion is still coming to a stop");
+  if (homing_->running()) return ExecutorResult::failure("homing is running already");
+  // The drives home in Operation enabled, the loop holding the others where they stand.
+  if (ExecutorResult enabled = enable(); !enabled.ok) return enabled;
+  drop_job();
+  return homing_->begin(axes);
 }
 
 void MotionJobExecutor::watch_dead_man() {
@@ -349,6 +365,7 @@ ExecutorResult MotionJobExecutor::pause() { return act(JobPlanner::Action::hold)
 ExecutorResult MotionJobExecutor::resume() { return act(JobPlanner::Action::resume); }
 
 ExecutorResult MotionJobExecutor::abort() {
+  homing_->cancel();  // a drive's homing stops on its own ramp
   if (!moving()) return ExecutorResult::success();
   if (jog_) jog_->stopping = true;
   after_approach_.reset();
@@ -451,12 +468,23 @@ void MotionJobExecutor::poll(ExecutorSnapshot& snapshot) {
   snapshot.overruns = stats.overruns;
   snapshot.max_cycle_us = double(stats.compute.max_ns()) / 1e3;
   snapshot.finished = job_ && phase == SetpointFollower::Phase::ended;
+  if (const std::optional<std::string> homed = homing_->take_result()) {
+    if (homed->empty()) {
+      snapshot.finished = true;
+    } else if (fault_.empty()) {
+      fault_ = "homing: " + *homed;
+      master_->request_quick_stop();
+    }
+  }
+  snapshot.homed = homing_->homed_names();
+  snapshot.not_homed = homing_->not_homed_names();
   snapshot.fault = fault_;
 }
 
 void MotionJobExecutor::shutdown() {
   if (shut_down_ || !loop_) return;
   shut_down_ = true;
+  homing_->stop();
   // The daemon aborts an active job before; a job left moving is stopped along its path here.
   if (moving()) (void)act(JobPlanner::Action::abort);
   const auto until = std::chrono::steady_clock::now() + options_.stop_timeout;

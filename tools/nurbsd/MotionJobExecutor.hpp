@@ -30,6 +30,7 @@
 #include "tools/nurbsd/JobExecutor.hpp"
 #include "tools/nurbsd/JogCommand.hpp"
 #include "tools/nurbsd/JobPlanner.hpp"
+#include "tools/nurbsd/MachineHoming.hpp"
 #include "tools/nurbsd/MdiSession.hpp"
 #include "tools/nurbsd/ProgramDryRun.hpp"
 #include "tools/nurbsd/SetpointFollower.hpp"
@@ -70,6 +71,7 @@ class MotionJobExecutor final : public JobExecutor {
   void trip_emergency_stop() noexcept override { master_->request_emergency_stop(); }
   ExecutorResult jog(const std::string& argument) override;
   ExecutorResult mdi(const std::string& lines) override;
+  ExecutorResult home(const std::string& axes) override;
   void poll(ExecutorSnapshot& snapshot) override;
   void shutdown() override;
 
@@ -117,6 +119,7 @@ class MotionJobExecutor final : public JobExecutor {
   std::unique_ptr<hal::CanOpenMaster> master_;
   std::unique_ptr<SetpointFollower> follower_;
   std::unique_ptr<hal::RealtimeLoop> loop_;
+  std::unique_ptr<MachineHoming> homing_;
 
   std::optional<Loaded> loaded_;
   ProgramText running_;         // the job's program (the planner reads it while it runs)
