@@ -51,6 +51,25 @@ class Homing(unittest.TestCase):
         return subprocess.run([ARGS.nurbsctl, "--domain", str(ARGS.domain), "--machine", MACHINE, "--timeout", "10",
                                *args], capture_output=True, text=True, timeout=120)
 
+    def test_abort_and_estop_interrupt_homing(self):
+        self.client.wait_state(MACHINE, {"idle"})
+        reply = self.client.request(MACHINE, "home", "Z")
+        self.assertTrue(reply.accepted, reply.message)
+        self.client.wait_state(MACHINE, {"homing"})
+        self.assertTrue(self.client.request(MACHINE, "abort").accepted)
+        status = self.client.wait_state(MACHINE, {"idle"})
+        self.assertEqual(status.error, "")
+        self.assertIn("Z", status.not_homed.split(","))
+        self.assertTrue(self.client.request(MACHINE, "home").accepted)
+        self.client.wait_state(MACHINE, {"homing"})
+        self.assertTrue(self.client.request(MACHINE, "estop").accepted)
+        status = self.client.wait_state(MACHINE, {"fault"})
+        self.assertEqual(status.error, "e-stop")
+        reply = self.client.request(MACHINE, "reset", timeout=20)
+        self.assertTrue(reply.accepted, reply.message)
+        status = self.client.wait_state(MACHINE, {"idle"})
+        self.assertEqual(status.not_homed, "X,Y1,Y2,Z")
+
     def test_start_waits_for_homing_then_runs(self):
         status = self.client.wait_state(MACHINE, {"idle"})
         self.assertEqual((status.homed, status.not_homed), ("", "X,Y1,Y2,Z"))

@@ -85,6 +85,33 @@ TEST(MachineFile, SoftLimitsAreInsideTheTravelPerJoint) {
   expect_error(variant("soft_min = 10.0", "soft_min = \"low\""), R"(\[\[joints\]\]\[0\]\.soft_min: expected a number \(mm\))");
 }
 
+TEST(MachineFile, HomingPlanHasEveryJointInItsSteps) {
+  const machine::MachineFile m = machine::load_machine_file(NURBSD_GANTRY_TOML);
+  ASSERT_TRUE(m.homing);
+  EXPECT_FALSE(m.homing->required);
+  // Z first, then X, then both Y motors together (joint indices X 0, Y1 1, Y2 2, Z 3).
+  EXPECT_EQ(m.homing->steps, (std::vector<std::vector<std::size_t>>{{3}, {0}, {1, 2}}));
+  EXPECT_EQ(m.homing->joints[2].method, 18);
+  EXPECT_DOUBLE_EQ(m.homing->joints[2].position, 590.0);
+  EXPECT_DOUBLE_EQ(m.homing->joints[0].search_speed, 100.0);
+  const machine::MachineFile kr6 = machine::load_machine_file(NURBSD_KR6_CAN_TOML);
+  ASSERT_TRUE(kr6.homing);
+  EXPECT_EQ(kr6.homing->steps.size(), 6u);
+  EXPECT_FALSE(kr6.homing->joints[5].method) << "absolute encoders";
+  EXPECT_FALSE(machine::load_machine_file(NURBSD_KR6_TOML).homing);
+  expect_error(variant(R"(order = [["Z"], ["X"], ["Y1", "Y2"]])", R"(order = [["Z"], ["X"], ["Y1"]])"),
+               R"(variant\.toml:\d+:\d+: \[homing\]\.order: joint 'Y2' is in no step: every joint homes)");
+  expect_error(variant(R"(order = [["Z"], ["X"], ["Y1", "Y2"]])", R"(order = [["Z"], ["X", "Z"], ["Y1", "Y2"]])"),
+               R"(\[homing\]\.order: joint 'Z' is named twice)");
+  expect_error(variant(R"(order = [["Z"], ["X"], ["Y1", "Y2"]])", R"(order = [["Q"], ["X"], ["Y1", "Y2"], ["Z"]])"),
+               R"(\[homing\]\.order: no joint 'Q' in \[\[joints\]\])");
+  expect_error(variant("method = 18 ", "method = 0 "), R"(\[homing\.Y2\]\.method: expected a CiA 402 homing method)");
+  expect_error(variant("position = 590.0", "position = 700.0"),
+               R"(\[homing\.Y2\]\.position: expected a position inside the travel 0\.\.600 mm)");
+  expect_error(variant("zero_speed = 2.0\nacceleration = 1000.0\n\n[bus]", "acceleration = 1000.0\n\n[bus]"),
+               R"(\[homing\.Y2\]\.zero_speed: missing)");
+}
+
 TEST(MachineFile, G64WithoutPBlendsOnlyWhereTheMachineSaysWithinWhat) {
   EXPECT_DOUBLE_EQ(machine::load_machine_file(NURBSD_GANTRY_TOML).interpreter.blend_tolerance_mm, 0.0);
   EXPECT_DOUBLE_EQ(machine::load_machine_file(NURBSD_KR6_TOML).interpreter.blend_tolerance_mm, 0.0);

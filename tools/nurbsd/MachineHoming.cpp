@@ -119,8 +119,13 @@ void MachineHoming::run(std::vector<std::vector<std::size_t>> steps) {
       spdlog::info("homed {}", names);
     }
   } catch (const std::exception& e) {
-    failure = e.what();
-    spdlog::error("homing: {}", failure);
+    // Cancelled (abort, e-stop): the step is not homed, and no fault of its own.
+    if (cancel_.load()) {
+      spdlog::info("homing cancelled: {}", e.what());
+    } else {
+      failure = e.what();
+      spdlog::error("homing: {}", failure);
+    }
   }
   {
     const std::lock_guard lock(mutex_);

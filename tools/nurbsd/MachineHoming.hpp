@@ -29,11 +29,11 @@ class MachineHoming {
   // Starts homing `axes` ("" for all); the drives must be enabled and no job moving.
   ExecutorResult begin(const std::string& axes);
   bool running() const { return running_.load(); }
-  // Once after each homing ended: "" when it succeeded, else why it failed.
+  // Once after each homing ended: "" when it succeeded or was cancelled, else why it failed.
   std::optional<std::string> take_result();
-  // Stops a homing that runs (the drive's homing is interrupted), without waiting: e-stop, abort.
+  // Stops a homing that runs (the drive's homing is interrupted), without waiting: e-stop.
   void cancel() { cancel_.store(true); }
-  // cancel() and wait for the thread.
+  // cancel() and wait for the thread (the drives back in CSP): abort, shutdown.
   void stop();
   // The joint names homed and not homed, comma-separated ("" for a machine without [homing]).
   std::string homed_names() const { return names(true); }

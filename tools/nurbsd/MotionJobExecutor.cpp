@@ -365,7 +365,7 @@ ExecutorResult MotionJobExecutor::pause() { return act(JobPlanner::Action::hold)
 ExecutorResult MotionJobExecutor::resume() { return act(JobPlanner::Action::resume); }
 
 ExecutorResult MotionJobExecutor::abort() {
-  homing_->cancel();  // a drive's homing stops on its own ramp
+  homing_->stop();  // a drive's homing stops on its own ramp; the drives are back in CSP after it
   if (!moving()) return ExecutorResult::success();
   if (jog_) jog_->stopping = true;
   after_approach_.reset();

@@ -118,7 +118,7 @@ TEST(JobStateMachine, FaultKeepsTheFirstError) {
 TEST(JobStateMachine, VerbsParseByTheirContractNamesOnly) {
   for (V v : verbs) EXPECT_EQ(parse_verb(to_string(v)), v);
   EXPECT_EQ(to_string(V::override_feed), "override");
-  for (const char* other : {"", "LOAD", "Start", "stop", "override_feed", "load ", "home"}) {
+  for (const char* other : {"", "LOAD", "Start", "stop", "override_feed", "load ", "homing"}) {
     EXPECT_EQ(parse_verb(other), std::nullopt) << other;
   }
 }

@@ -65,6 +65,28 @@ TEST(OperatorStates, JogsAndMdiRunBetweenJobsAndReturnWhereTheyCameFrom) {
   EXPECT_EQ(m.state(), S::idle) << "a finished program is not loaded any more";
 }
 
+TEST(OperatorStates, HomingRunsBetweenJobsAndReturnsWhereItCameFrom) {
+  JobStateMachine m;
+  m.accept(V::load);
+  ASSERT_EQ(m.refusal(V::home), "");
+  m.accept(V::home);
+  EXPECT_EQ(m.state(), S::homing);
+  EXPECT_EQ(m.refusal(V::home), "the machine is homing already");
+  EXPECT_EQ(m.refusal(V::jog), "the machine is homing: wait for the end or abort it");
+  for (V v : {V::start, V::mdi, V::load, V::reset, V::pause}) EXPECT_FALSE(m.refusal(v).empty());
+  EXPECT_TRUE(m.job_finished());
+  EXPECT_EQ(m.state(), S::loaded) << "the program stays loaded through homing";
+  m.accept(V::home);
+  m.accept(V::abort);
+  EXPECT_EQ(m.state(), S::loaded);
+  m.accept(V::start);
+  EXPECT_EQ(m.refusal(V::home), "a job is active: home only between jobs");
+  m.accept(V::estop);
+  EXPECT_FALSE(m.refusal(V::home).empty());
+  EXPECT_EQ(parse_verb("home"), V::home);
+  EXPECT_EQ(to_string(S::homing), "homing");
+}
+
 TEST(OperatorArguments, JogSyntaxAndNumbers) {
   const auto c = parse_jog("X -25.5");
   ASSERT_TRUE(c.command) << c.error;
