@@ -67,7 +67,7 @@ class DaemonCommands(OneDaemonTestCase):
         self.accept("override", "1")
 
     def test_unknown_verb(self):
-        for verb in ("home", "LOAD", "start now", ""):
+        for verb in ("homing", "LOAD", "start now", ""):
             self.refuse(verb, "", "unknown verb")
         self.refuse("start", "fast", "start: expected a line number")
 
