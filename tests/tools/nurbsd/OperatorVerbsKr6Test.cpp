@@ -54,6 +54,29 @@ class OperatorVerbsKr6 : public ::testing::Test {
 MotionJobExecutor* OperatorVerbsKr6::executor_ = nullptr;
 std::shared_ptr<nurbsd::daemon::SimulatedDrives> OperatorVerbsKr6::drives_;
 
+// The KR6's absolute encoders: `home` confirms every joint, joint by joint, and nothing moves.
+TEST_F(OperatorVerbsKr6, HomingWithAbsoluteEncodersMovesNothing) {
+  const auto q0 = joints();
+  ExecutorSnapshot s;
+  executor_->poll(s);
+  EXPECT_EQ(s.not_homed, "joint_a1,joint_a2,joint_a3,joint_a4,joint_a5,joint_a6");
+  EXPECT_FALSE(executor_->home("A7").ok);
+  const auto a3 = executor_->home("joint_a3");
+  ASSERT_TRUE(a3.ok) << a3.message;
+  EXPECT_EQ(a3.message, "homing 'joint_a3' in 1 step(s)");
+  s = wait_end();
+  ASSERT_EQ(s.fault, "");
+  EXPECT_EQ(s.homed, "joint_a3");
+  const auto all = executor_->home("");
+  ASSERT_TRUE(all.ok) << all.message;
+  EXPECT_EQ(all.message, "homing every joint in 6 step(s)");
+  s = wait_end();
+  ASSERT_EQ(s.fault, "");
+  EXPECT_EQ(s.homed, "joint_a1,joint_a2,joint_a3,joint_a4,joint_a5,joint_a6");
+  EXPECT_EQ(s.not_homed, "");
+  EXPECT_LT((joints() - q0).cwiseAbs().maxCoeff(), 1e-9);
+}
+
 TEST_F(OperatorVerbsKr6, JointJogMovesThatJointOnly) {
   const auto q0 = joints();
   const auto a1 = executor_->jog("A1 20 5");
