@@ -12,6 +12,8 @@ namespace nurbsd::hal {
 namespace {
 constexpr std::uint16_t modes_of_operation = 0x6060, modes_display = 0x6061, statusword = 0x6041;
 constexpr std::uint16_t home_offset = 0x607C, homing_method = 0x6098, homing_speeds = 0x6099, homing_acceleration = 0x609A;
+constexpr std::uint16_t supported_drive_modes = 0x6502;
+constexpr std::uint32_t supports_homing = 1u << 5;
 constexpr std::int8_t homing_mode = 6, csp_mode = 8;
 // A drive may show the start bit's effect one SYNC after it went out: "not started" is believed after this.
 constexpr auto start_grace = std::chrono::milliseconds(100);
@@ -42,6 +44,8 @@ Cia402Homing::Cia402Homing(CanOpenMaster& master, const BusConfig& config, Optio
 void Cia402Homing::configure(const DriveHoming& d) {
   SdoClient sdo(master_.sdo_bus());
   const std::uint8_t n = node(d);
+  if (const auto modes = sdo.upload_value<std::uint32_t>(n, supported_drive_modes, 0); !(modes & supports_homing))
+    throw std::runtime_error(fmt::format("node {}: the drive has no homing mode (0x6502 = 0x{:08X})", n, modes));
   sdo.download_value<std::int32_t>(n, home_offset, 0, d.home_offset);
   sdo.download_value<std::int8_t>(n, homing_method, 0, d.method);
   sdo.download_value<std::uint32_t>(n, homing_speeds, 1, d.search_speed);
@@ -98,6 +102,8 @@ void Cia402Homing::home(const std::vector<DriveHoming>& step, const std::atomic<
       throw std::invalid_argument(fmt::format("homing: no drive {} on this bus", d.drive));
     mask |= std::uint64_t(1) << d.drive;
   }
+  // Answers a timed-out transfer left behind are not this homing's.
+  for (CanFrame stale; master_.sdo_bus().receive(stale);) {}
   for (const DriveHoming& d : step) configure(d);
   // The loop holds the other drives and stops watching these for following error before they move.
   master_.request_homing(mask, 0);

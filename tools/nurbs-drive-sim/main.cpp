@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <cstdio>
 #include <fstream>
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
@@ -28,6 +29,33 @@ std::shared_ptr<nurbsd::hal::CanBus> open_bus(const std::string& spec) {
   if (spec.rfind("socketcan:", 0) != 0)
     throw std::invalid_argument("--bus: expected socketcan:INTERFACE (e.g. socketcan:vcan0), got '" + spec + "'");
   return nurbsd::hal::open_can_bus(spec).bus;
+}
+}  // namespace
+
+namespace {
+// NODE:COUNTS, one per node of `nodes`.
+std::map<std::uint8_t, std::int32_t> parse_switches(const std::vector<std::string>& texts,
+                                                    const std::vector<std::uint8_t>& nodes) {
+  std::map<std::uint8_t, std::int32_t> out;
+  for (const std::string& text : texts) {
+    const auto colon = text.find(':');
+    std::size_t used = 0, used_counts = 0;
+    long node = -1;
+    long long counts = 0;
+    try {
+      node = std::stol(text.substr(0, colon), &used);
+      counts = colon == std::string::npos ? 0 : std::stoll(text.substr(colon + 1), &used_counts);
+    } catch (const std::exception&) {
+      node = -1;  // refused below
+    }
+    if (colon == std::string::npos || used != colon || used_counts != text.size() - colon - 1 || node < 1 ||
+        node > 127 || counts < INT32_MIN || counts > INT32_MAX)
+      throw std::invalid_argument("'" + text + "': expected NODE:COUNTS (a limit switch's motor position)");
+    if (!std::binary_search(nodes.begin(), nodes.end(), std::uint8_t(node)))
+      throw std::invalid_argument("a limit switch names node " + std::to_string(node) + ", which --nodes does not");
+    out[std::uint8_t(node)] = std::int32_t(counts);
+  }
+  return out;
 }
 }  // namespace
 
@@ -67,14 +95,12 @@ int main(int argc, char** argv) {
                  "SYNC monitoring: a gap of more than this many 0x1006 periods is a SYNC loss (0x6007 reaction); "
                  "0 = off")
       ->check(CLI::NonNegativeNumber)->capture_default_str();
-  std::optional<std::int32_t> negative_switch, positive_switch;
+  std::vector<std::string> negative_switch, positive_switch;
   app.add_option("--negative-limit-switch", negative_switch,
-                 "COUNTS: every node's negative limit switch closes at and below this motor position (homing method 17)");
+                 "NODE:COUNTS: the node's negative limit switch closes at and below this motor position (homing method 17)");
   app.add_option("--positive-limit-switch", positive_switch,
-                 "COUNTS: every node's positive limit switch closes at and above this motor position (homing method 18)");
+                 "NODE:COUNTS: the node's positive limit switch closes at and above this motor position (homing method 18)");
   CLI11_PARSE(app, argc, argv);
-  defaults.negative_limit_switch = negative_switch;
-  defaults.positive_limit_switch = positive_switch;
 
   try {
     if (!eds_path.empty()) {
@@ -108,10 +134,13 @@ int main(int argc, char** argv) {
     add_faults(FaultKind::ignore_sync, ignore_sync);
 
     const std::vector<std::uint8_t> nodes = parse_node_set(nodes_text);
+    const auto negative = parse_switches(negative_switch, nodes), positive = parse_switches(positive_switch, nodes);
     std::vector<DriveSettings> drives;
     for (std::uint8_t node : nodes) {
       DriveSettings settings = defaults;
       settings.node_id = node;
+      if (const auto at = negative.find(node); at != negative.end()) settings.negative_limit_switch = at->second;
+      if (const auto at = positive.find(node); at != positive.end()) settings.positive_limit_switch = at->second;
       for (const ScheduledFault& fault : faults)
         if (fault.node == node) settings.faults.push_back(fault);
       drives.push_back(settings);
