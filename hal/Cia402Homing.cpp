@@ -12,7 +12,9 @@ namespace nurbsd::hal {
 namespace {
 constexpr std::uint16_t modes_of_operation = 0x6060, modes_display = 0x6061, statusword = 0x6041;
 constexpr std::uint16_t home_offset = 0x607C, homing_method = 0x6098, homing_speeds = 0x6099, homing_acceleration = 0x609A;
-constexpr std::uint16_t supported_drive_modes = 0x6502;
+constexpr std::uint16_t supported_drive_modes = 0x6502, velocity_actual = 0x606C;
+// A homing stopped half-way: how long its drives may take to come to rest before the mode changes.
+constexpr auto stop_timeout = std::chrono::seconds(5);
 constexpr std::uint32_t supports_homing = 1u << 5;
 constexpr std::int8_t homing_mode = 6, csp_mode = 8;
 // A drive may show the start bit's effect one SYNC after it went out: "not started" is believed after this.
@@ -95,6 +97,19 @@ void Cia402Homing::wait_homed(const std::vector<DriveHoming>& step, const std::a
   }
 }
 
+void Cia402Homing::wait_at_rest(const std::vector<DriveHoming>& step) {
+  SdoClient sdo(master_.sdo_bus());
+  const auto until = std::chrono::steady_clock::now() + stop_timeout;
+  for (const DriveHoming& d : step) {
+    while (sdo.upload_value<std::int32_t>(node(d), velocity_actual, 0) != 0) {
+      if (std::chrono::steady_clock::now() > until)
+        throw std::runtime_error(fmt::format("node {}: still moving {} s after its homing was stopped", node(d),
+                                             std::chrono::duration_cast<std::chrono::seconds>(stop_timeout).count()));
+      std::this_thread::sleep_for(options_.poll);
+    }
+  }
+}
+
 void Cia402Homing::home(const std::vector<DriveHoming>& step, const std::atomic<bool>* cancel) {
   std::uint64_t mask = 0;
   for (const DriveHoming& d : step) {
@@ -119,6 +134,7 @@ void Cia402Homing::home(const std::vector<DriveHoming>& step, const std::atomic<
   master_.request_homing(mask, 0);  // bit 4 falls: a homing still running stops
   std::this_thread::sleep_for(cycle);
   try {
+    if (!failure.empty()) wait_at_rest(step);
     set_mode(step, csp_mode);
   } catch (const std::exception& e) {
     if (failure.empty()) failure = e.what();

@@ -51,6 +51,8 @@ class Cia402Homing {
   void configure(const DriveHoming& d);
   void set_mode(const std::vector<DriveHoming>& step, std::int8_t mode);
   void wait_homed(const std::vector<DriveHoming>& step, const std::atomic<bool>* cancel);
+  // A homing stopped half-way (bit 4 fell): its drives ramp down before the mode changes.
+  void wait_at_rest(const std::vector<DriveHoming>& step);
   std::uint8_t node(const DriveHoming& d) const { return config_.drives[d.drive].node; }
 
   CanOpenMaster& master_;

@@ -3,6 +3,7 @@
 // the statusword's homing bits as python-canopen's BaseNode402 reads them, and the failures.
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <cmath>
 #include <thread>
 
@@ -184,6 +185,35 @@ TEST(Cia402Homing, FailuresSayWhyAndLeaveTheDriveInCsp) {
   bench.stop();
   EXPECT_EQ(bench.drive(0).dictionary().get(0x6061, 0), 8);
   EXPECT_EQ(bench.drive(0).dictionary().get(0x6064, 0), 1'000);
+}
+
+// Cancelled half-way (abort): the drive ramps down in homing mode, then goes back to CSP at rest, not homed.
+TEST(Cia402Homing, CancelStopsTheSearchAndHomesNothing) {
+  drive_sim::DriveSettings s = at(1, 100'000);
+  s.negative_limit_switch = 0;
+  HomingBench bench({s, at(2, 0)});
+  Cia402Homing homing(bench.master(), bench.config());
+  std::atomic<bool> cancel{false};
+  std::jthread canceller([&cancel] {
+    std::this_thread::sleep_for(std::chrono::milliseconds(300));
+    cancel.store(true);
+  });
+  try {
+    homing.home({{0, 17, 50'000, 2'000, 500'000, 0}}, &cancel);
+    ADD_FAILURE() << "not cancelled";
+  } catch (const std::runtime_error& e) {
+    EXPECT_EQ(std::string(e.what()), "homing cancelled");
+  }
+  bench.settle(50);
+  EXPECT_FALSE(bench.master().has_fault()) << describe(bench.master().fault());
+  bench.stop();
+  EXPECT_EQ(bench.drive(0).dictionary().get(0x6061, 0), 8);
+  EXPECT_EQ(bench.drive(0).dictionary().get(0x606C, 0), 0) << "at rest";
+  // About 0.3 s at 50 mm/s from 100 mm: on the way, far from the switch; the coordinate unchanged.
+  const double motor = bench.drive(0).motor_position();
+  EXPECT_GT(motor, 50'000);
+  EXPECT_LT(motor, 95'000);
+  EXPECT_NEAR(double(bench.drive(0).dictionary().get(0x6064, 0)), motor, 1.0);
 }
 
 }  // namespace
