@@ -382,6 +382,7 @@ ExecutorResult MotionJobExecutor::set_feed_override(double factor) {
 
 ExecutorResult MotionJobExecutor::reset() {
   if (master_->stopping_on_path()) return ExecutorResult::failure("the stop along the path is still running");
+  homing_->stop();  // an e-stopped homing puts its drives back in CSP first
   drop_job();
   loaded_.reset();
   std::string restarted;
