@@ -64,6 +64,8 @@ class Reader {
 std::vector<std::uint8_t> BusConfig::nodes() const {
   std::vector<std::uint8_t> out;
   for (const auto& d : drives) out.push_back(d.node);
+  if (spindle) out.push_back(spindle->node);
+  if (io) out.push_back(io->node);
   return out;
 }
 
@@ -107,6 +109,26 @@ BusConfig read_bus_config(const toml::table& machine, std::string_view source_na
     m.offset_counts =
         std::int32_t(r.integer_or(*d, "offset_counts", key("offset_counts"), -0x7FFFFFFF, 0x7FFFFFFF, 0));
     c.drives.push_back(std::move(m));
+  }
+  const auto node_taken = [&c](std::uint8_t node) {
+    return std::any_of(c.drives.begin(), c.drives.end(), [&](const DriveMapping& o) { return o.node == node; }) ||
+           (c.spindle && c.spindle->node == node);
+  };
+  if (const toml::table* s = machine.get_as<toml::table>("spindle")) {
+    SpindleMapping m;
+    m.node = std::uint8_t(r.integer(*s, "node", "[spindle].node", 1, 127));
+    if (node_taken(m.node)) r.fail(s->get("node"), "[spindle].node", fmt::format("a node id no drive uses ({} is)", m.node));
+    m.counts_per_rpm = s->contains("counts_per_rpm") ? r.number(*s, "counts_per_rpm", "[spindle].counts_per_rpm", 0, 1e6) : 1.0;
+    m.max_rpm = r.number(*s, "max_rpm", "[spindle].max_rpm", 0, 1e6);
+    m.accel_rpm_s = r.number(*s, "accel_rpm_s", "[spindle].accel_rpm_s", 0, 1e7);
+    c.spindle = m;
+  }
+  if (const toml::table* io = machine.get_as<toml::table>("io")) {
+    IoNodeMapping m;
+    m.node = std::uint8_t(r.integer(*io, "node", "[io].node", 1, 127));
+    if (node_taken(m.node))
+      r.fail(io->get("node"), "[io].node", fmt::format("a node id no drive or spindle uses ({} is)", m.node));
+    c.io = m;
   }
   for (std::size_t j = 0; j < c.joints.size(); ++j) {
     if (std::none_of(c.drives.begin(), c.drives.end(), [j](const DriveMapping& m) { return m.joint_index == j; }))

@@ -1,6 +1,7 @@
 add_subdirectory(dds)
 
 add_library(nurbsd_hal
+  AuxiliaryConfigurator.cpp
   BusConfig.cpp
   BusLoad.cpp
   CanBusSpec.cpp
@@ -23,6 +24,7 @@ add_library(nurbsd_hal
   SdoAbort.cpp
   SdoClient.cpp
   SocketCanBus.cpp
+  SpindleDrive.cpp
   SyncProducer.cpp
 )
 target_include_directories(nurbsd_hal PUBLIC ${PROJECT_SOURCE_DIR})

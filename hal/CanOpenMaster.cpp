@@ -1,5 +1,6 @@
 #include "hal/CanOpenMaster.hpp"
 
+#include "hal/CanOpenIds.hpp"
 #include "hal/CspPdo.hpp"
 
 namespace nurbsd::hal {
@@ -16,8 +17,16 @@ CanOpenMaster::CanOpenMaster(CanBus& bus, const BusConfig& config)
       heartbeat_(config.nodes(), config.heartbeat_timeout_ns()),
       emcy_(config.nodes()),
       sync_(bus),
-      // Per cycle each drive sends one TPDO, now and then a heartbeat or EMCY; the rest waits a cycle.
-      max_frames_per_cycle_(16 + 4 * config.drives.size()) {}
+      // Per cycle each node sends one TPDO, now and then a heartbeat or EMCY; the rest waits a cycle.
+      max_frames_per_cycle_(16 + 4 * config.nodes().size()) {
+  if (config.spindle) spindle_.emplace(*config.spindle);
+}
+
+CanOpenMaster::AuxiliaryReport CanOpenMaster::auxiliary_report() const {
+  return {spindle_.has_value(), spindle_commanded_.load(std::memory_order_relaxed),
+          spindle_actual_.load(std::memory_order_relaxed), spindle_enabled_.load(std::memory_order_relaxed),
+          outputs_.load(std::memory_order_relaxed)};
+}
 
 void CanOpenMaster::seed_heartbeats(std::span<const CanFrame> heartbeats) {
   for (const auto& f : heartbeats) heartbeat_.on_frame(f, f.timestamp_ns);
@@ -38,6 +47,10 @@ void CanOpenMaster::dispatch(const CanFrame& f, const CycleContext& context) {
   ++frames_received_;
   if (f.error) return;  // the bus folds error frames into state(), checked once per cycle
   if (auto pdo = decode_tpdo1(f)) {
+    if (spindle_ && pdo->node == spindle_->node()) {
+      spindle_->on_feedback(pdo->statusword, pdo->position_actual);  // velocity actual in the spindle's TPDO1
+      return;
+    }
     if (const int d = drives_.drive_of_node(pdo->node); d >= 0)
       drives_.on_feedback(std::size_t(d), pdo->statusword, pdo->position_actual);
     return;
@@ -58,6 +71,54 @@ void CanOpenMaster::apply_requests() {
   if (r & disable_bit) drives_.disable();
   if (r & quick_stop_bit) drives_.quick_stop();
   if (r & enable_bit) drives_.enable();
+  if (spindle_) {
+    using Goal = Cia402StateMachine::Goal;
+    if (r & fault_reset_bit) spindle_->request_fault_reset();
+    if (r & disable_bit) spindle_->set_goal(Goal::disabled);
+    if (r & quick_stop_bit) spindle_->set_goal(Goal::quick_stop);
+    if (r & enable_bit) spindle_->set_goal(Goal::operation_enabled);
+  }
+  if (r & auxiliary_stop_bit) aux_.spindle_rpm = 0.0, aux_.outputs = 0;
+}
+
+void CanOpenMaster::update_spindle(const CycleContext& context) {
+  if (!spindle_) return;
+  spindle_->update();
+  // Every fault of the machine stops the spindle on its ramp, and a fault of the spindle is one.
+  if (drives_.faulted()) spindle_->set_goal(Cia402StateMachine::Goal::quick_stop);
+  else if (spindle_->faulted() && spindle_->goal() == Cia402StateMachine::Goal::operation_enabled)
+    raise({DriveFault::Kind::drive_fault, spindle_->node(), 0, 0, spindle_->statusword(), context.cycle});
+  aux_.spindle_actual_rpm = spindle_->actual_rpm();
+  aux_.spindle_enabled = spindle_->enabled();
+  spindle_actual_.store(aux_.spindle_actual_rpm, std::memory_order_relaxed);
+  spindle_enabled_.store(aux_.spindle_enabled, std::memory_order_relaxed);
+}
+
+std::uint64_t CanOpenMaster::send_auxiliary() {
+  std::uint64_t refused = 0;
+  if (spindle_ && spindle_->heard()) {
+    const double rpm = drives_.faulted() || !spindle_->enabled() ? 0.0 : aux_.spindle_rpm;
+    refused += bus_.send(encode_rpdo1(spindle_->node(), spindle_->command(rpm))) ? 0 : 1;
+    spindle_commanded_.store(rpm, std::memory_order_relaxed);
+  }
+  if (config_.io) {
+    // A fault leaves every output off (coolant included).
+    const std::uint8_t outputs = drives_.faulted() ? 0 : aux_.outputs;
+    if (outputs != outputs_sent_ || ++outputs_age_ >= outputs_refresh_cycles) {
+      CanFrame f;
+      f.id = cob::rpdo1_base + config_.io->node;
+      f.dlc = 1;
+      f.data[0] = outputs;
+      if (bus_.send(f)) {
+        outputs_sent_ = outputs;
+        outputs_age_ = 0;
+        outputs_.store(outputs, std::memory_order_relaxed);
+      } else {
+        ++refused;
+      }
+    }
+  }
+  return refused;
 }
 
 void CanOpenMaster::read(const CycleContext& context) noexcept {
@@ -77,8 +138,9 @@ void CanOpenMaster::read(const CycleContext& context) noexcept {
     raise({DriveFault::Kind::left_operational, hb.node, 0, 0, std::int64_t(hb.state), context.cycle});
 
   drives_.update(context.cycle);
+  update_spindle(context);
   publish_fault();
-  enabled_.store(drives_.joints().enabled, std::memory_order_relaxed);
+  enabled_.store(drives_.joints().enabled && (!spindle_ || spindle_->enabled()), std::memory_order_relaxed);
 }
 
 void CanOpenMaster::write(const CycleContext& context) noexcept {
@@ -89,6 +151,7 @@ void CanOpenMaster::write(const CycleContext& context) noexcept {
     if (!drives_.heard(d)) continue;
     refused += bus_.send(encode_rpdo1(drives_.node(d), drives_.command(d))) ? 0 : 1;
   }
+  refused += send_auxiliary();
   refused_in_a_row_ = refused ? refused_in_a_row_ + 1 : 0;
   if (refused_in_a_row_ >= refused_cycles_limit)
     raise({DriveFault::Kind::send_failed, 0, 0, 0, std::int64_t(refused), context.cycle});

@@ -1,20 +1,25 @@
 #pragma once
 // The cyclic CANopen master: the CycleHardware the real-time loop drives. read() takes the frames that
 // arrived (TPDO1 feedback, heartbeats, EMCY, error frames), write() sends SYNC and one RPDO1 per drive.
-// Start-up configuration (SDO, NMT) is done before, by bring_up_drives(). Allocation- and lock-free
-// per cycle on SocketCanBus; requests and reports cross threads through atomics.
+// Beside the axes it cycles the spindle drive (SpindleDrive, its RPDO1/TPDO1 on the same SYNC) and the
+// I/O node's outputs (an asynchronous RPDO1 when they change). Start-up configuration (SDO, NMT) is
+// done before, by bring_up_drives(). Allocation- and lock-free per cycle on SocketCanBus; requests
+// and reports cross threads through atomics.
 #include <atomic>
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <span>
 
 #include "hal/BusConfig.hpp"
+#include "hal/AuxiliaryIo.hpp"
 #include "hal/CanBus.hpp"
 #include "hal/Cia402Master.hpp"
 #include "hal/CycleInterface.hpp"
 #include "hal/DriveFault.hpp"
 #include "hal/EmcyConsumer.hpp"
 #include "hal/HeartbeatConsumer.hpp"
+#include "hal/SpindleDrive.hpp"
 #include "hal/SyncProducer.hpp"
 
 namespace nurbsd::hal {
@@ -30,12 +35,27 @@ class CanOpenMaster final : public CycleHardware {
   void read(const CycleContext& context) noexcept override;
   void write(const CycleContext& context) noexcept override;
   JointIo& joints() noexcept override { return drives_.joints(); }
+  // The spindle and the outputs: the controller writes its commands in its update, between read()
+  // and write(). Loop thread.
+  AuxiliaryIo& auxiliary() noexcept { return aux_; }
 
   // From any thread; acted on at the next cycle.
   void request_enable() { requests_.fetch_or(enable_bit); }
   void request_quick_stop() { requests_.fetch_or(quick_stop_bit); }
   void request_disable() { requests_.fetch_or(disable_bit); }
   void request_fault_reset() { requests_.fetch_or(fault_reset_bit); }
+  // Spindle to 0 and every output off (a job dropped before its end).
+  void request_auxiliary_stop() { requests_.fetch_or(auxiliary_stop_bit); }
+
+  // From any thread: the spindle and outputs as the last cycle sent and heard them.
+  struct AuxiliaryReport {
+    bool has_spindle = false;
+    double spindle_commanded_rpm = 0.0;  // sent to the drive (0 while it is not enabled or a fault stops it)
+    double spindle_actual_rpm = 0.0;
+    bool spindle_enabled = false;
+    std::uint8_t outputs = 0;            // last sent to the I/O node
+  };
+  AuxiliaryReport auxiliary_report() const;
 
   // From any thread: true once a fault stopped the machine; fault() is then stable until a reset.
   bool has_fault() const { return has_fault_.load(std::memory_order_acquire); }
@@ -50,16 +70,25 @@ class CanOpenMaster final : public CycleHardware {
   std::uint64_t frames_received() const { return frames_received_; }
 
  private:
-  static constexpr int enable_bit = 1, quick_stop_bit = 2, disable_bit = 4, fault_reset_bit = 8;
+  static constexpr int enable_bit = 1, quick_stop_bit = 2, disable_bit = 4, fault_reset_bit = 8,
+                       auxiliary_stop_bit = 16;
+  // The outputs go out again this often when they do not change (a node that rebooted gets them back).
+  static constexpr int outputs_refresh_cycles = 100;
   void dispatch(const CanFrame& frame, const CycleContext& context);
   void apply_requests();
   void raise(const DriveFault& fault);
   // Hands the latched fault to other threads once.
   void publish_fault();
+  void update_spindle(const CycleContext& context);
+  std::uint64_t send_auxiliary();
 
   CanBus& bus_;
   BusConfig config_;
   Cia402Master drives_;
+  std::optional<SpindleDrive> spindle_;
+  AuxiliaryIo aux_;
+  int outputs_age_ = outputs_refresh_cycles;  // cycles since the outputs were last sent
+  std::optional<std::uint8_t> outputs_sent_;
   HeartbeatConsumer heartbeat_;
   EmcyConsumer emcy_;
   SyncProducer sync_;
@@ -71,6 +100,9 @@ class CanOpenMaster final : public CycleHardware {
   std::atomic<bool> has_fault_{false};
   std::atomic<bool> enabled_{false};
   DriveFault published_fault_;
+  std::atomic<double> spindle_commanded_{0.0}, spindle_actual_{0.0};
+  std::atomic<bool> spindle_enabled_{false};
+  std::atomic<std::uint8_t> outputs_{0};
 };
 
 }  // namespace nurbsd::hal

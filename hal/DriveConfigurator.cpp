@@ -103,19 +103,23 @@ void DriveConfigurator::check_identity(std::uint8_t node) {
   }
 }
 
-void DriveConfigurator::configure(std::uint8_t node) {
-  check_identity(node);
-  for (const auto& w : drive_configuration(node, config_)) {
+void download(SdoClient& sdo, std::uint8_t node, const std::vector<SdoWrite>& writes) {
+  for (const auto& w : writes) {
     try {
       switch (w.size) {
-        case 1: sdo_.download_value<std::uint8_t>(node, w.index, w.sub, std::uint8_t(w.value)); break;
-        case 2: sdo_.download_value<std::uint16_t>(node, w.index, w.sub, std::uint16_t(w.value)); break;
-        default: sdo_.download_value<std::uint32_t>(node, w.index, w.sub, w.value); break;
+        case 1: sdo.download_value<std::uint8_t>(node, w.index, w.sub, std::uint8_t(w.value)); break;
+        case 2: sdo.download_value<std::uint16_t>(node, w.index, w.sub, std::uint16_t(w.value)); break;
+        default: sdo.download_value<std::uint32_t>(node, w.index, w.sub, w.value); break;
       }
     } catch (const SdoError& e) {
       if (!(w.optional && missing_object(e))) throw;
     }
   }
+}
+
+void DriveConfigurator::configure(std::uint8_t node) {
+  check_identity(node);
+  download(sdo_, node, drive_configuration(node, config_));
 }
 
 }  // namespace nurbsd::hal

@@ -24,6 +24,9 @@ struct SdoWrite {
 // not a whole number of microseconds or too long for 0x60C2).
 std::vector<SdoWrite> drive_configuration(std::uint8_t node, const BusConfig& config);
 
+// Writes them in order; an optional object the device lacks is skipped. Throws SdoError.
+void download(SdoClient& sdo, std::uint8_t node, const std::vector<SdoWrite>& writes);
+
 class DriveConfigurator {
  public:
   DriveConfigurator(SdoClient& sdo, const BusConfig& config) : sdo_(sdo), config_(config) {}

@@ -6,6 +6,7 @@
 
 #include <stdexcept>
 
+#include "hal/AuxiliaryConfigurator.hpp"
 #include "hal/Deadline.hpp"
 #include "hal/DriveConfigurator.hpp"
 #include "hal/NmtMaster.hpp"
@@ -16,7 +17,8 @@ namespace nurbsd::hal {
 namespace {
 
 BusLoadInput load_input(const BusConfig& c) {
-  return {c.bitrate, c.cycle_hz, int(c.drives.size()), c.heartbeat_ms};
+  // The spindle and the I/O node count as drives: each sends and receives at most a drive's frames.
+  return {c.bitrate, c.cycle_hz, int(c.nodes().size()), c.heartbeat_ms};
 }
 
 // After NMT start every node's heartbeat must say Operational within one consumer time.
@@ -65,9 +67,18 @@ std::vector<CanFrame> bring_up_drives(CanBus& bus, const BusConfig& config, cons
 
   SdoClient sdo(bus, options.sdo_timeout);
   DriveConfigurator configurator(sdo, config);
-  for (auto node : nodes) {
-    configurator.configure(node);
-    spdlog::info("node {}: configured for CSP at {:g} Hz", node, config.cycle_hz);
+  for (const DriveMapping& drive : config.drives) {
+    configurator.configure(drive.node);
+    spdlog::info("node {}: configured for CSP at {:g} Hz", drive.node, config.cycle_hz);
+  }
+  if (config.spindle) {
+    configure_spindle(sdo, *config.spindle, config);
+    spdlog::info("node {}: spindle configured for profile velocity, up to {:g} rpm", config.spindle->node,
+                 config.spindle->max_rpm);
+  }
+  if (config.io) {
+    configure_io_node(sdo, *config.io, config);
+    spdlog::info("node {}: digital I/O configured", config.io->node);
   }
   nmt.start(0);
   return wait_operational(bus, config);

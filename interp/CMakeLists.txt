@@ -5,6 +5,7 @@ add_library(nurbsd_interp
   CurveBuilder.cpp
   DecodedBlock.cpp
   GcodeInterpreter.cpp
+  MachineCodeCheck.cpp
   LineLexer.cpp
   MotionBlock.cpp
   NurbsCurveAssembler.cpp
@@ -12,6 +13,7 @@ add_library(nurbsd_interp
   ProgramError.cpp
   ProgramPathSource.cpp
   ProgramSource.cpp
+  ProgramStops.cpp
   UniformNurbsAssembler.cpp
 )
 target_include_directories(nurbsd_interp PUBLIC ${PROJECT_SOURCE_DIR})

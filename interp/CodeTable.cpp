@@ -22,6 +22,7 @@ const char* to_string(CodeGroup group) {
     case CodeGroup::tool_change: return "tool change";
     case CodeGroup::spindle: return "spindle";
     case CodeGroup::coolant: return "coolant";
+    case CodeGroup::output: return "digital output";
     case CodeGroup::count: break;
   }
   return "?";
@@ -81,15 +82,17 @@ CodeLookup lookup_g(int key) {
 CodeLookup lookup_m(int number) {
   using G = CodeGroup;
   switch (number) {
-    case 0: case 1: case 2: case 30: return {G::stop, {}};
+    case 0: case 1: case 2: case 30: case 60: return {G::stop, {}};
     case 3: case 4: case 5: return {G::spindle, {}};
     case 6: return {G::tool_change, {}};
     case 7: case 8: case 9: return {G::coolant, {}};
-    case 60: return {{}, "M60 (pallet change) is not supported"};
     case 48: case 49: case 50: case 51: case 52: case 53:
       return {{}, fmt::format("M{} (override switches) is not supported", number)};
-    case 61: case 62: case 63: case 64: case 65: case 66: case 67: case 68:
-      return {{}, fmt::format("M{} (digital and analog outputs) is not supported", number)};
+    case 62: case 63: case 64: case 65: return {G::output, {}};
+    case 61: return {{}, "M61 (set the current tool) is not supported: change tools with T and M6"};
+    case 66: case 67: case 68:
+      return {{}, fmt::format("M{} (waiting on inputs, analog outputs) is not supported: M62-M65 switch digital "
+                              "outputs", number)};
     case 70: case 71: case 72: case 73:
       return {{}, fmt::format("M{} (saving modal state) is not supported", number)};
     case 98: case 99: return {{}, fmt::format("M{} (subprograms) is not supported", number)};
@@ -97,7 +100,8 @@ CodeLookup lookup_m(int number) {
   }
   if (number >= 100 && number <= 199)
     return {{}, fmt::format("M{} (user-defined M code) is not supported", number)};
-  return {{}, fmt::format("M{} is not a supported M code: expected M0 M1 M2 M3 M4 M5 M6 M7 M8 M9 M30",
+  return {{}, fmt::format("M{} is not a supported M code: expected M0 M1 M2 M3 M4 M5 M6 M7 M8 M9 M30 "
+                          "M60 M62 M63 M64 M65",
                           number)};
 }
 

@@ -21,10 +21,11 @@ enum class CodeGroup {
   work_offset,    // G54..G59
   path_control,   // G61 G64
   spindle_mode,   // G96 G97
-  stop,          // M0 M1 M2 M30
+  stop,          // M0 M1 M2 M30 M60
   tool_change,    // M6
   spindle,       // M3 M4 M5
   coolant,       // M7 M8 M9 (M7 and M8 may share a line)
+  output,        // M62 M63 M64 M65 (digital outputs)
   count
 };
 

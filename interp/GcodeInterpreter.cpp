@@ -171,6 +171,7 @@ void GcodeInterpreter::execute_ordinary() {
                                    : EventKind::coolant_off;
     emit_event(kind, 0, *c->word);
   }
+  if (const CodeWord& c = block_.code(G::output)) set_output(c);
   const CodeWord& non_modal = block_.code(G::non_modal);
   if (non_modal && non_modal.key == 40) {
     const Word* p = block_.take('P', "G4");
@@ -203,11 +204,22 @@ void GcodeInterpreter::execute_ordinary() {
     throw ProgramError(block_.at(*non_modal.word), "G5.3 without a G5.2 spline to end");
   execute_motion(block_.code(G::motion));
   if (const CodeWord& c = block_.code(G::stop)) {
-    EventKind kind = c.key == 0 ? EventKind::pause : c.key == 1 ? EventKind::optional_pause
-                                                                : EventKind::program_end;
+    EventKind kind = c.key == 0 || c.key == 60 ? EventKind::pause
+                     : c.key == 1             ? EventKind::optional_pause
+                                              : EventKind::program_end;
     emit_event(kind, c.key, *c.word);
     if (kind == EventKind::program_end) finished_ = true;
   }
+}
+
+// M62/M63 (with the motion) and M64/M65 (at once) P: both switch the output where the program stands.
+void GcodeInterpreter::set_output(const CodeWord& code) {
+  static constexpr const char* names[] = {"M62", "M63", "M64", "M65"};
+  const char* name = names[code.key - 62];
+  const Word* p = block_.take('P', name);
+  if (!p) throw ProgramError(block_.at(*code.word), fmt::format("{} needs P, the output number", name));
+  const int output = integer_word(*p, 0, 31, "output number");
+  emit_event(code.key % 2 == 0 ? EventKind::output_on : EventKind::output_off, output, *p);
 }
 
 void GcodeInterpreter::set_tool_length(const CodeWord& code) {

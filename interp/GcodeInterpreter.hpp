@@ -48,6 +48,7 @@ class GcodeInterpreter {
   void begin_nurbs(const CodeWord& code);
   void begin_uniform_nurbs(const CodeWord& code);
   void set_tool_length(const CodeWord& code);
+  void set_output(const CodeWord& code);
   void set_work_offset(const CodeWord& code);
   void check_end_of_program();
   // Inside a curve only its own words may stand: the first other word on the line, or nullptr.

@@ -1,9 +1,12 @@
 #pragma once
 // What the interpreter needs to know about the machine, filled from the machine file by the
-// tool that runs it: work offsets, tool lengths, where the program starts.
+// tool that runs it: work offsets, tool lengths, where the program starts, the machine codes it offers.
 
 #include <Eigen/Core>
 #include <map>
+#include <optional>
+
+#include "interp/MachineCodeSettings.hpp"
 
 namespace nurbsd::interp {
 
@@ -24,6 +27,9 @@ struct InterpreterSettings {
   bool nurbs_p_is_degree = false;
   // Block delete switch: lines starting with `/` are skipped when set.
   bool block_delete = true;
+  // The machine's spindle, coolant and outputs, against which the program's machine codes are checked
+  // (MachineCodeCheck); empty, as for the interpreter alone: they are read and not checked.
+  std::optional<MachineCodeSettings> machine_codes;
 };
 
 }  // namespace nurbsd::interp

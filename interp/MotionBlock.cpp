@@ -19,6 +19,8 @@ const char* to_string(EventKind kind) {
     case EventKind::optional_pause: return "optional pause";
     case EventKind::program_end: return "program end";
     case EventKind::nurbs_method: return "NURBS method";
+    case EventKind::output_on: return "output on";
+    case EventKind::output_off: return "output off";
   }
   return "?";
 }

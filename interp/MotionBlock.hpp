@@ -83,10 +83,12 @@ enum class EventKind {
   coolant_off,            // M9
   tool_select,            // T: value = tool number
   tool_change,            // M6: value = tool number now loaded
-  pause,                 // M0
+  pause,                 // M0, M60: value = 0 or 60
   optional_pause,         // M1
   program_end,            // M2, M30
   nurbs_method,           // LinuxCNC G6.2 Q: value = Q, reported before its curve
+  output_on,              // M62, M64: value = P, the output number
+  output_off,             // M63, M65: value = P
 };
 
 struct MachineEvent {

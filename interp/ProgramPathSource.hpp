@@ -1,12 +1,18 @@
 #pragma once
 // The planner's PathSource over a G-code program: pulls blocks from the interpreter on demand,
-// turns moves into curves (CurveBuilder), dwells and pauses into stops, and counts the rest
-// (spindle, coolant, tool events), which have no motion of their own.
+// turns moves into curves (CurveBuilder), dwells and pauses into stops, and the machine codes
+// (spindle, coolant, outputs, tool changes) into stops too once someone keeps them (keep_stops):
+// the machine comes to rest at each run of them, and waits there where they ask it to (M0, M1,
+// M60, M6 to another tool; the spindle reaching its speed before the next feed move). The machine
+// file's settings check every code (MachineCodeCheck) as the blocks come.
 
 #include <cstddef>
+#include <optional>
 
 #include "interp/CurveBuilder.hpp"
 #include "interp/GcodeInterpreter.hpp"
+#include "interp/MachineCodeCheck.hpp"
+#include "interp/ProgramStops.hpp"
 #include "planner/orientation/OrientationMode.hpp"
 #include "planner/trajectory/PathSource.hpp"
 
@@ -15,8 +21,7 @@ namespace nurbsd::interp {
 class ProgramPathSource final : public planner::PathSource {
  public:
   // Keeps a reference to the interpreter. start_machine: the machine's position before the program.
-  ProgramPathSource(GcodeInterpreter& interpreter, const Eigen::Vector3d& start_machine)
-      : interpreter_(&interpreter), builder_(start_machine) {}
+  ProgramPathSource(GcodeInterpreter& interpreter, const Eigen::Vector3d& start_machine);
 
   // How the tool turns along G-code moves on a robot: FixedOrient (the default) leaves each item's
   // orientation null, the machine's fixed one; XTangentPose turns tool X along the path, keeping the
@@ -24,14 +29,36 @@ class ProgramPathSource final : public planner::PathSource {
   // target orientation, which G-code's XYZ does not give.
   void set_orientation(planner::OrientationMode mode, const Eigen::Quaterniond& tool);
 
+  // Keeps the machine codes in `stops` (by reference) under the numbers of the stops they make, and
+  // makes the stops that wait (PathItem::wait). Without it M0 and M1 only bring the machine to rest
+  // and the other codes pass (the motion alone, as a planner without a machine sees it).
+  void keep_stops(ProgramStops& stops) { stops_ = &stops; }
+
   std::optional<planner::PathItem> next() override;
 
   std::size_t blocks() const { return blocks_; }  // every block read, events included
   std::size_t moves() const { return moves_; }    // moves that became curves
 
  private:
+  std::optional<MotionBlock> next_block();
+  // Adds an event to the stop being gathered (its first opens it).
+  void gather(const MachineEvent& event, const MotionBlock& block);
+  planner::PathItem stop_item(ProgramStop stop, int line, const Eigen::Vector3d& offset_mm);
+  // The stop of the codes gathered so far, which ends their run.
+  planner::PathItem gathered_stop();
+  std::optional<planner::PathItem> move_item(MotionBlock& block);
+
   GcodeInterpreter* interpreter_;
   CurveBuilder builder_;
+  std::optional<MachineCodeCheck> check_;  // with the machine file's settings
+  ProgramStops* stops_ = nullptr;
+  std::optional<ProgramStop> gathering_;   // a run of machine codes, until the next other block
+  Eigen::Vector3d gathering_offset_ = Eigen::Vector3d::Zero();
+  std::optional<MotionBlock> held_;        // the block that ended a run, given after its stop
+  bool spindle_wait_ = false;              // the next feed move waits for the spindle's speed
+  double spindle_rpm_ = 0.0;               // S
+  int spindle_direction_ = 0;              // 1: M3, -1: M4, 0: stopped
+  int loaded_tool_ = 0;
   std::size_t blocks_ = 0;
   std::size_t moves_ = 0;
   planner::OrientationMode orientation_mode_ = planner::OrientationMode::fixed_orient;

@@ -74,6 +74,10 @@ void ProgramSource::set_gcode_orientation(planner::OrientationMode mode, const E
   if (gcode_) gcode_->source.set_orientation(mode, tool);
 }
 
+void ProgramSource::keep_stops(ProgramStops& stops) {
+  if (gcode_) gcode_->source.keep_stops(stops);
+}
+
 std::size_t ProgramSource::blocks() const { return krl_ ? krl_->source.blocks() : gcode_->source.blocks(); }
 std::size_t ProgramSource::moves() const { return krl_ ? krl_->source.moves() : gcode_->source.moves(); }
 

@@ -12,6 +12,7 @@
 
 #include "interp/InterpreterSettings.hpp"
 #include "interp/ProgramCheck.hpp"
+#include "interp/ProgramStops.hpp"
 #include "kinematics/KinematicsFactory.hpp"
 #include "planner/limits/MotionLimits.hpp"
 #include "planner/orientation/OrientationMode.hpp"
@@ -44,6 +45,9 @@ class ProgramSource final : public planner::PathSource {
   // The tool orientation of a G-code program's moves on a robot (ProgramPathSource::set_orientation);
   // a KRL program gives its own, so there it changes nothing.
   void set_gcode_orientation(planner::OrientationMode mode, const Eigen::Quaterniond& tool);
+  // A G-code program's machine codes become stops kept in `stops` (ProgramPathSource::keep_stops); a KRL
+  // program has none.
+  void keep_stops(ProgramStops& stops);
 
   ProgramKind kind() const { return kind_; }
   std::size_t blocks() const;  // blocks read

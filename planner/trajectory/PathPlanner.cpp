@@ -33,11 +33,17 @@ void PathPlanner::plan_until(double t) {
     publish();
     const bool at_rest = lookahead_.end_time() <= clock_;
     if (dwell_s_ >= 0.0 && at_rest) {
-      resume_at_ = lookahead_.end_time() + dwell_s_;
+      if (next_stop_) {
+        next_stop_->t = lookahead_.end_time();
+        waiting_ = next_stop_->wait;
+        stops_.push_back(*next_stop_);
+        next_stop_.reset();
+      }
+      if (!waiting_) resume_at_ = lookahead_.end_time() + dwell_s_;
       dwell_s_ = -1.0;
     }
-    // A stop the operator asked for is no end of the program.
-    if (source_done_ && !splice_.waiting() && at_rest && resume_at_ < 0.0 && !operator_stop()) {
+    // A stop the operator asked for, or one that waits, is no end of the program.
+    if (source_done_ && !splice_.waiting() && at_rest && resume_at_ < 0.0 && !operator_stop() && !waiting_) {
       finished_ = true;
       break;
     }
@@ -71,7 +77,7 @@ void PathPlanner::replan() {
 }
 
 void PathPlanner::pull() {
-  while (!source_done_ && dwell_s_ < 0.0 && resume_at_ < 0.0 && lookahead_.wants_segments(clock_)) {
+  while (!source_done_ && dwell_s_ < 0.0 && resume_at_ < 0.0 && !waiting_ && lookahead_.wants_segments(clock_)) {
     std::optional<PathItem> item = source_->next();
     if (!item) {
       source_done_ = true;
@@ -87,6 +93,7 @@ void PathPlanner::add(PathItem& item) {
   if (!item.curve) {
     flush_pending();
     dwell_s_ = std::max(0.0, item.stop_s);
+    if (item.event != 0 || item.wait) next_stop_ = PlannedStop{0.0, item.event, item.line, item.wait};
     return;
   }
   splice_.add(item, spliced_);
@@ -137,7 +144,23 @@ void PathPlanner::publish() {
 
 bool PathPlanner::operator_stop() const { return lookahead_.holding() || lookahead_.override_factor() == 0.0; }
 
-bool PathPlanner::standing() const { return operator_stop() && lookahead_.end_time() <= published_until_; }
+bool PathPlanner::standing() const {
+  return (operator_stop() || waiting_) && lookahead_.end_time() <= published_until_;
+}
+
+std::optional<PlannedStop> PathPlanner::take_stop(double t) {
+  if (stops_.empty() || stops_.front().t > t) return std::nullopt;
+  const PlannedStop stop = stops_.front();
+  stops_.pop_front();
+  return stop;
+}
+
+void PathPlanner::release_stop(double now) {
+  if (!waiting_) return;
+  waiting_ = false;
+  // Planning goes on from now: the rest since the stop is no dwell to step through.
+  clock_ = std::max(clock_, now);
+}
 
 bool PathPlanner::hold(double now) { return republish(lookahead_.hold(now), now); }
 bool PathPlanner::resume(double now) { return republish(lookahead_.resume(now), now); }
@@ -146,12 +169,15 @@ bool PathPlanner::set_override(double factor, double now) {
 }
 
 bool PathPlanner::abort(double now) {
-  const bool stopped = lookahead_.abort(now);
+  // Standing at a stop that waits, the machine is at rest already: the abort ends the program there.
+  const bool stopped = lookahead_.abort(now) || waiting_;
   if (stopped) {
     // The path beyond the stop is gone: nothing more is read or appended.
     splice_.clear();
     source_done_ = true;
     dwell_s_ = resume_at_ = -1.0;
+    next_stop_.reset();
+    waiting_ = false;
   }
   return republish(stopped, now);
 }

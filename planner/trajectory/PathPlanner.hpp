@@ -40,6 +40,15 @@ struct PathPlannerOptions {
   Eigen::Quaterniond tool_orientation = Eigen::Quaterniond::Identity();  // of moves without their own
 };
 
+// A stop of the path as planned: the plan time the machine comes to rest there, and what its item
+// said of it (PathItem::event, ::wait).
+struct PlannedStop {
+  double t = 0.0;
+  std::uint64_t event = 0;
+  int line = 0;
+  bool wait = false;
+};
+
 struct PathPlannerStats {
   std::size_t items = 0;        // items pulled from the source (moves and stops)
   std::size_t segments = 0;     // segments planned: moves, the pieces blends leave of them, blends
@@ -80,9 +89,17 @@ class PathPlanner {
   bool set_override(double factor, double now);
   // The interpolator is at plan time t: the lookahead keeps its plan from t on, for the actions.
   void keep_from(double t) { keep_from_ = t; }
-  // The plan ends at rest and stays there until an action (a hold, an override of 0): nothing
-  // more is published, and an interpolator should stand at its end rather than starve.
+  // The plan ends at rest and stays there until an action (a hold, an override of 0, a stop that
+  // waits): nothing more is published, and an interpolator should stand at its end rather than starve.
   bool standing() const;
+
+  // Stops of items with an event or a wait, in path order, once planned: the first whose rest
+  // begins by plan time t, taken out; empty when there is none.
+  std::optional<PlannedStop> take_stop(double t);
+  // The plan stands at a stop that waits (PathItem::wait): nothing more is read or planned until
+  // release_stop(now) lets the motion go on from `now` (>= the time it came to rest).
+  bool waiting() const { return waiting_; }
+  void release_stop(double now);
 
  private:
   void replan();
@@ -97,6 +114,9 @@ class PathPlanner {
   bool operator_stop() const;
 
   PathSource* source_;
+  std::optional<PlannedStop> next_stop_;  // read, until the machine rests there
+  std::deque<PlannedStop> stops_;         // planned, until taken
+  bool waiting_ = false;
   PathPlannerOptions options_;
   LookaheadPlanner lookahead_;
   std::optional<JointSpeedLimit> joints_;  // with options.kinematics

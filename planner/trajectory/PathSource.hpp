@@ -4,6 +4,7 @@
 // type so the planner never depends on the interpreter (interp/ProgramPathSource adapts it).
 
 #include <Eigen/Core>
+#include <cstdint>
 #include <limits>
 #include <memory>
 #include <optional>
@@ -34,6 +35,13 @@ struct PathItem {
   // The program's own orientation speed limit ($VEL.ORI1), rad/s; the machine's applies as well.
   double max_orientation_speed_rad_s = std::numeric_limits<double>::infinity();
   double stop_s = 0.0;                 // for a stop: how long to stay at rest
+  // For a stop: the machine stays at rest there until PathPlanner::release_stop(), whatever stop_s
+  // says (a program stop, a tool change, the spindle coming up to speed).
+  bool wait = false;
+  // For a stop: the number under which the source keeps what happens there (the machine codes of a
+  // program); the planner hands it on with the time the machine comes to rest (PathPlanner::take_stop).
+  // 0: nothing but the stop itself.
+  std::uint64_t event = 0;
   int line = 0;                        // source line of the block
   std::unique_ptr<const SourceLines> lines;  // a curve of many lines (LineRunFitter): line along it
   Eigen::Vector3d offset_mm = Eigen::Vector3d::Zero();  // machine - program coordinates

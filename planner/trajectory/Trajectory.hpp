@@ -36,6 +36,8 @@ class Trajectory {
   // end of the stop), and nothing is planned until an action lets it go on.
   bool standing() const { return planner_.standing() && interpolator_.time() >= planner_.published_until(); }
   const PathPlanner& planner() const { return planner_; }
+  // For the stops: take_stop, release_stop (machine::MachineCodeRunner).
+  PathPlanner& planner() { return planner_; }
 
  private:
   PathPlanner planner_;

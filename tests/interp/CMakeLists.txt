@@ -6,6 +6,7 @@ add_executable(interp_tests
   ProgramErrorTest.cpp
   StreamingTest.cpp
   ProgramPathSourceTest.cpp
+  MachineCodeCheckTest.cpp
 )
 target_link_libraries(interp_tests PRIVATE nurbsd_interp GTest::gtest_main)
 gtest_discover_tests(interp_tests PROPERTIES LABELS unit)

@@ -40,7 +40,8 @@ function(nurbs_plan_test target label)
   gtest_discover_tests(${target} PROPERTIES LABELS ${label})
 endfunction()
 
-nurbs_plan_test(nurbs_plan_tests unit NurbsPlanLimitsTest.cpp NurbsPlanActionsTest.cpp NurbsPlanOutputTest.cpp MachineFileTest.cpp)
+nurbs_plan_test(nurbs_plan_tests unit NurbsPlanLimitsTest.cpp NurbsPlanActionsTest.cpp NurbsPlanOutputTest.cpp MachineFileTest.cpp
+                NurbsPlanMachineCodesTest.cpp)
 # A robot's joints through the planner: the KR6's setpoints inside its joint limits, refusals before motion.
 nurbs_plan_test(nurbs_plan_joint_tests unit NurbsPlanJointLimitsTest.cpp)
 # KRL programs (.src) on the KR6 through nurbs-plan.

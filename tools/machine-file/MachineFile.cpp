@@ -102,6 +102,61 @@ void read_orientation_mode(const std::filesystem::path& file, const toml::table&
   else r.fail("orientation_mode", "expected " + expected + ", got \"" + mode + "\"");
 }
 
+// [spindle], [io] and [program]: what the machine codes drive, and what the interpreter checks them against.
+void read_machine_io(const std::filesystem::path& file, const toml::table& root, MachineFile& m) {
+  interp::MachineCodeSettings codes;
+  if (const toml::table* s = root["spindle"].as_table()) {
+    const kinematics::MachineTableReader r(file, *s, "[spindle]");
+    SpindleSettings spindle;
+    spindle.node = static_cast<int>(r.positive("node", "the spindle drive's node-ID (1 to 127)"));
+    spindle.counts_per_rpm = r.has("counts_per_rpm") ? r.positive("counts_per_rpm", "drive velocity units per rpm") : 1.0;
+    spindle.max_rpm = r.positive("max_rpm", "the spindle's top speed (rpm)");
+    spindle.min_rpm = r.number_or("min_rpm", 0.0, "the spindle's lowest speed (rpm, >= 0)");
+    if (spindle.min_rpm < 0.0 || spindle.min_rpm > spindle.max_rpm)
+      r.fail("min_rpm", "expected the spindle's lowest speed (rpm) from 0 to max_rpm");
+    spindle.accel_rpm_s = r.positive("accel_rpm_s", "the spindle's acceleration (rpm/s)");
+    spindle.at_speed_percent = r.number_or("at_speed_percent", 2.0, "the at-speed tolerance (% of the speed)");
+    if (!(spindle.at_speed_percent > 0.0 && spindle.at_speed_percent <= 50.0))
+      r.fail("at_speed_percent", "expected the at-speed tolerance, more than 0 and at most 50 (% of the speed)");
+    const auto required = (*s)["required_for_feed"];
+    if (required && !required.is_boolean()) r.fail("required_for_feed", "expected true or false");
+    spindle.required_for_feed = required.value_or(false);
+    codes.spindle = interp::SpindleRange{spindle.min_rpm, spindle.max_rpm, spindle.required_for_feed};
+    m.spindle = spindle;
+  }
+  if (const toml::table* io = root["io"].as_table()) {
+    const kinematics::MachineTableReader r(file, *io, "[io]");
+    m.io.node = static_cast<int>(r.positive("node", "the digital I/O node's node-ID (1 to 127)"));
+    const std::string bit = "an output bit of 0x6200:01, 0 to 7";
+    const auto read_bit = [&](const std::string& key) {
+      const double b = r.number(key, bit);
+      if (b < 0 || b > 7 || b != static_cast<int>(b)) r.fail(key, "expected " + bit);
+      return static_cast<int>(b);
+    };
+    if (r.has("mist")) m.io.mist = read_bit("mist");
+    if (r.has("flood")) m.io.flood = read_bit("flood");
+    if (const toml::array* outputs = (*io)["outputs"].as_array()) {
+      for (const toml::node& n : *outputs) {
+        const auto b = n.value<std::int64_t>();
+        if (!b || *b < 0 || *b > 7) r.fail("outputs", "expected an array of output bits (0 to 7), M62-M65 P0, P1, ...");
+        m.io.outputs.push_back(static_cast<int>(*b));
+      }
+    } else if (r.has("outputs")) {
+      r.fail("outputs", "expected an array of output bits (0 to 7), M62-M65 P0, P1, ...");
+    }
+    codes.mist = m.io.mist.has_value();
+    codes.flood = m.io.flood.has_value();
+    codes.digital_outputs = static_cast<int>(m.io.outputs.size());
+  }
+  if (const toml::table* program = root["program"].as_table()) {
+    const auto optional_stop = (*program)["optional_stop"];
+    if (optional_stop && !optional_stop.is_boolean())
+      kinematics::MachineTableReader(file, *program, "[program]").fail("optional_stop", "expected true or false");
+    m.optional_stop = optional_stop.value_or(true);
+  }
+  m.interpreter.machine_codes = codes;
+}
+
 }  // namespace
 
 MachineFile load_machine_file(const std::filesystem::path& file) {
@@ -120,6 +175,7 @@ MachineFile load_machine_file(const std::filesystem::path& file) {
   read_path(file, root, m);
   read_work_offsets(file, root, m);
   read_tools(file, root, m);
+  read_machine_io(file, root, m);
   read_axis_limits(m);
   read_orientation_mode(file, root, m);
   if (const std::string err = planner::check_limits(m.limits); !err.empty())

@@ -1,12 +1,14 @@
 #pragma once
 // A machine file (machines/NAME.toml) read once and handed out by section: the planner's limits
 // ([cycle], [path], and each axis's speed, acceleration and jerk from [[joints]]), the interpreter's
-// settings ([work_offsets], [tools], [path].start_mm) and the kinematics (kinematics factory).
+// settings ([work_offsets], [tools], [path].start_mm), the kinematics (kinematics factory), and what
+// the machine codes drive ([spindle], [io], [program]).
 // Every error names the file, the line:column and key, and what was expected.
 
 #include <filesystem>
 #include <string>
 
+#include "MachineIo.hpp"
 #include "interp/InterpreterSettings.hpp"
 #include "kinematics/KinematicsFactory.hpp"
 #include "planner/blending/LineRunFitter.hpp"
@@ -28,6 +30,9 @@ struct MachineFile {
   kinematics::MachineKinematics kinematics;
   // A robot's tool orientation along G-code moves ([kinematics] orientation_mode).
   planner::OrientationMode orientation_mode = planner::OrientationMode::fixed_orient;
+  std::optional<SpindleSettings> spindle;  // [spindle]; empty: no spindle
+  IoSettings io;                           // [io]
+  bool optional_stop = true;               // [program].optional_stop: M1 stops unless switched off
 };
 
 // Throws MachineFileError.

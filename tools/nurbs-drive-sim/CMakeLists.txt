@@ -13,6 +13,7 @@ add_library(nurbsd_drive_sim
   ScheduledFault.cpp
   SdoServer.cpp
   SimulatedDrive.cpp
+  SimulatedIoNode.cpp
 )
 target_include_directories(nurbsd_drive_sim PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(nurbsd_drive_sim PUBLIC nurbsd_hal PRIVATE fmt::fmt)

@@ -58,6 +58,7 @@ void add_drive_objects(ObjectDictionary& od, const DriveSettings& settings) {
   var(od, o::target_position, "Target position", T::integer32, A::rw, 0, true);
   var(od, o::max_profile_velocity, "Max profile velocity", T::unsigned32, A::rw, settings.max_velocity)
       .low_limit = 1;
+  var(od, o::profile_acceleration, "Profile acceleration", T::unsigned32, A::rw, 5'000'000).low_limit = 1;
   var(od, o::profile_deceleration, "Profile deceleration", T::unsigned32, A::rw, 5'000'000).low_limit = 1;
   var(od, o::quick_stop_deceleration, "Quick stop deceleration", T::unsigned32, A::rw, 20'000'000).low_limit = 1;
   od.add_object(o::interpolation_time_period, "Interpolation time period", ObjectCode::record);
@@ -70,7 +71,9 @@ void add_drive_objects(ObjectDictionary& od, const DriveSettings& settings) {
   exponent.high_limit = 0;
   var(od, o::max_acceleration, "Max acceleration", T::unsigned32, A::rw, settings.max_acceleration).low_limit = 1;
   var(od, o::following_error_actual_value, "Following error actual value", T::integer32, A::ro, 0, true);
-  var(od, o::supported_drive_modes, "Supported drive modes", T::unsigned32, A::ro, kSupportsCyclicSynchronousPosition);
+  var(od, o::target_velocity, "Target velocity", T::integer32, A::rw, 0, true);
+  var(od, o::supported_drive_modes, "Supported drive modes", T::unsigned32, A::ro,
+      kSupportsCyclicSynchronousPosition | kSupportsProfileVelocity);
 }
 
 }  // namespace nurbsd::drive_sim

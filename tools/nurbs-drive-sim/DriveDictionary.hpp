@@ -1,6 +1,7 @@
 #pragma once
 // The object dictionary of the simulated CiA 402 servo drive (CiA 301 communication objects,
-// the CiA 402 objects a cyclic-synchronous-position master uses, and the manufacturer fault
+// the CiA 402 objects a cyclic-synchronous-position master uses and those of profile velocity mode,
+// for a spindle, and the manufacturer fault
 // injection objects), less the PDO objects, which PdoMapping declares.
 // machines/nurbsd-drive.eds describes exactly this dictionary.
 #include <cstdint>
@@ -38,17 +39,21 @@ constexpr std::uint16_t following_error_time_out = 0x6066;
 constexpr std::uint16_t velocity_actual_value = 0x606C;
 constexpr std::uint16_t target_position = 0x607A;
 constexpr std::uint16_t max_profile_velocity = 0x607F;
+constexpr std::uint16_t profile_acceleration = 0x6083;
 constexpr std::uint16_t profile_deceleration = 0x6084;
 constexpr std::uint16_t quick_stop_deceleration = 0x6085;
 constexpr std::uint16_t interpolation_time_period = 0x60C2;
 constexpr std::uint16_t max_acceleration = 0x60C5;
 constexpr std::uint16_t following_error_actual_value = 0x60F4;
+constexpr std::uint16_t target_velocity = 0x60FF;
 constexpr std::uint16_t supported_drive_modes = 0x6502;
 }  // namespace object
 
-// Mode of operation 8, and its bit in 0x6502.
+// Modes of operation 8 and 3 (a spindle), and their bits in 0x6502.
 constexpr std::int8_t kCyclicSynchronousPosition = 8;
+constexpr std::int8_t kProfileVelocity = 3;
 constexpr std::uint32_t kSupportsCyclicSynchronousPosition = 1u << 7;
+constexpr std::uint32_t kSupportsProfileVelocity = 1u << 2;
 
 void add_drive_objects(ObjectDictionary& dictionary, const DriveSettings& settings);
 

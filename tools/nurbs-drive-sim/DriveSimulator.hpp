@@ -1,7 +1,7 @@
 #pragma once
-// A set of simulated drives sharing one CAN bus, as the nurbs-drive-sim executable and the
-// daemon's `--bus sim` run them: every frame from the bus goes to every drive, and the drives'
-// timers run between frames.
+// A set of simulated drives (and digital I/O nodes) sharing one CAN bus, as the nurbs-drive-sim
+// executable and the daemon's `--bus sim` run them: every frame from the bus goes to every node,
+// and the nodes' timers run between frames.
 #include <atomic>
 #include <cstdint>
 #include <memory>
@@ -12,6 +12,7 @@
 #include "tools/nurbs-drive-sim/DriveRecorder.hpp"
 #include "tools/nurbs-drive-sim/DriveSettings.hpp"
 #include "tools/nurbs-drive-sim/SimulatedDrive.hpp"
+#include "tools/nurbs-drive-sim/SimulatedIoNode.hpp"
 
 namespace nurbsd::drive_sim {
 
@@ -20,8 +21,9 @@ class DriveSimulator {
   // How long poll() waits for a frame at most, which bounds the timers' resolution.
   static constexpr std::int64_t kTimerResolutionNs = 1'000'000;
 
-  // recorder may be null.
-  DriveSimulator(hal::CanBus& bus, const std::vector<DriveSettings>& drives, DriveRecorder* recorder);
+  // recorder may be null. io_nodes: node-IDs of CiA 401 I/O modules beside the drives.
+  DriveSimulator(hal::CanBus& bus, const std::vector<DriveSettings>& drives, DriveRecorder* recorder,
+                 const std::vector<std::uint8_t>& io_nodes = {});
 
   // Boots every drive (boot-up messages).
   void power_on(std::int64_t now_ns);
@@ -38,12 +40,15 @@ class DriveSimulator {
   SimulatedDrive& drive(std::size_t i) { return *drives_[i]; }
   // The drive with this node-ID, or null.
   SimulatedDrive* find(std::uint8_t node_id);
+  // The I/O node with this node-ID, or null.
+  SimulatedIoNode* find_io(std::uint8_t node_id);
 
   static std::int64_t monotonic_ns();
 
  private:
   hal::CanBus& bus_;
   std::vector<std::unique_ptr<SimulatedDrive>> drives_;
+  std::vector<std::unique_ptr<SimulatedIoNode>> io_nodes_;
 };
 
 }  // namespace nurbsd::drive_sim

@@ -30,7 +30,24 @@ void write_object_list(std::ostream& out, const char* section, const std::vector
 }
 }  // namespace
 
-void write_eds(std::ostream& out, const ObjectDictionary& od) {
+const EdsDevice& drive_eds_device() {
+  static const EdsDevice drive{
+      "nurbsd-drive.eds", "nurbsd simulated CiA 402 servo drive (cyclic synchronous position, profile velocity)",
+      "nurbsd drive simulator", 0x402,
+      "Positions in encoder counts, velocities in counts/s, accelerations in counts/s^2.\n"
+      "0x2000..0x2003 inject faults for tests: stop heartbeat, stop SDO, fault with an EMCY code,\n"
+      "and an extra following error in counts.\n"};
+  return drive;
+}
+
+const EdsDevice& io_eds_device() {
+  static const EdsDevice io{"nurbsd-io.eds", "nurbsd simulated CiA 401 digital I/O module (8 inputs, 8 outputs)",
+                            "nurbsd I/O simulator", 0x401,
+                            "Outputs 0x6200:01 (coolant, M62-M65), inputs 0x6000:01 (not wired).\n"};
+  return io;
+}
+
+void write_eds(std::ostream& out, const ObjectDictionary& od, const EdsDevice& device) {
   unsigned rpdos = 0, tpdos = 0;
   std::vector<std::uint16_t> mandatory, optional, manufacturer;
   for (const auto& [index, info] : od.objects()) {
@@ -40,25 +57,29 @@ void write_eds(std::ostream& out, const ObjectDictionary& od) {
     else if (index >= 0x2000 && index < 0x6000) manufacturer.push_back(index);
     else optional.push_back(index);
   }
+  std::vector<std::string> comment;
+  for (std::size_t at = 0, end; (end = std::string_view(device.comment).find('\n', at)) != std::string_view::npos;
+       at = end + 1)
+    comment.emplace_back(device.comment + at, end - at);
+  std::string comment_lines;
+  for (std::size_t i = 0; i < comment.size(); ++i) comment_lines += fmt::format("Line{}={}\n", i + 1, comment[i]);
   fmt::print(out,
-             "; Electronic data sheet of the nurbsd simulated CiA 402 servo drive (tools/nurbs-drive-sim).\n"
+             "; Electronic data sheet of the {} (tools/nurbs-drive-sim).\n"
              "; Written by `nurbs-drive-sim --write-eds`; tests/tools checks it against the simulator.\n\n"
-             "[FileInfo]\nFileName=nurbsd-drive.eds\nFileVersion=1\nFileRevision=0\nEDSVersion=4.0\n"
-             "Description=nurbsd simulated CiA 402 servo drive (cyclic synchronous position)\n"
+             "[FileInfo]\nFileName={}\nFileVersion=1\nFileRevision=0\nEDSVersion=4.0\n"
+             "Description={}\n"
              "CreationTime=12:00AM\nCreationDate=12-12-2026\nCreatedBy=nurbsd\n"
              "ModificationTime=12:00AM\nModificationDate=12-12-2026\nModifiedBy=nurbsd\n\n"
-             "[DeviceInfo]\nVendorName=nurbsd\nVendorNumber=0x0\nProductName=nurbsd drive simulator\n"
-             "ProductNumber=0x402\nRevisionNumber=0x10000\nOrderCode=nurbs-drive-sim\n"
+             "[DeviceInfo]\nVendorName=nurbsd\nVendorNumber=0x0\nProductName={}\n"
+             "ProductNumber=0x{:X}\nRevisionNumber=0x10000\nOrderCode=nurbs-drive-sim\n"
              "BaudRate_10=1\nBaudRate_20=1\nBaudRate_50=1\nBaudRate_125=1\nBaudRate_250=1\nBaudRate_500=1\n"
              "BaudRate_800=1\nBaudRate_1000=1\nSimpleBootUpMaster=0\nSimpleBootUpSlave=1\nGranularity=8\n"
              "DynamicChannelsSupported=0\nGroupMessaging=0\nNrOfRXPDO={}\nNrOfTXPDO={}\nLSS_Supported=0\n\n"
              "[DummyUsage]\nDummy0001=0\nDummy0002=0\nDummy0003=0\nDummy0004=0\nDummy0005=0\nDummy0006=0\n"
              "Dummy0007=0\n\n"
-             "[Comments]\nLines=3\n"
-             "Line1=Positions in encoder counts, velocities in counts/s, accelerations in counts/s^2.\n"
-             "Line2=0x2000..0x2003 inject faults for tests: stop heartbeat, stop SDO, fault with an EMCY code,\n"
-             "Line3=and an extra following error in counts.\n\n",
-             rpdos, tpdos);
+             "[Comments]\nLines={}\n{}\n",
+             device.description, device.file_name, device.description, device.product_name, device.product_number,
+             rpdos, tpdos, comment.size(), comment_lines);
   write_object_list(out, "MandatoryObjects", mandatory);
   write_object_list(out, "OptionalObjects", optional);
   write_object_list(out, "ManufacturerObjects", manufacturer);

@@ -8,6 +8,19 @@
 
 namespace nurbsd::drive_sim {
 
-void write_eds(std::ostream& out, const ObjectDictionary& dictionary);
+// What the EDS says of the device beside its dictionary.
+struct EdsDevice {
+  const char* file_name;
+  const char* description;
+  const char* product_name;
+  unsigned product_number;
+  const char* comment;  // one or more lines, each ending in '\n'
+};
+
+// The simulated CiA 402 drive (machines/nurbsd-drive.eds) and the CiA 401 I/O node (machines/nurbsd-io.eds).
+const EdsDevice& drive_eds_device();
+const EdsDevice& io_eds_device();
+
+void write_eds(std::ostream& out, const ObjectDictionary& dictionary, const EdsDevice& device = drive_eds_device());
 
 }  // namespace nurbsd::drive_sim

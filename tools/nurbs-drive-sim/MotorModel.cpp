@@ -63,6 +63,11 @@ void MotorModel::integrate(double wanted_velocity, double dt, const Limits& limi
   velocity_ = v;
 }
 
+void MotorModel::run_at(double velocity, double dt, const Limits& limits) {
+  integrate(velocity, dt, limits);
+  last_target_ = position_;
+}
+
 bool MotorModel::brake(double deceleration, double dt) {
   limited_ = false;
   const double dv = deceleration * dt;

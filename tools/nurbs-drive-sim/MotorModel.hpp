@@ -33,6 +33,9 @@ class MotorModel {
   void start_following() { last_target_ = position_; }
   // One CSP cycle of dt seconds towards target (several loop periods).
   void follow(double target, double dt, const Limits& limits);
+  // One cycle of dt seconds towards velocity (profile velocity mode), at most limits.max_acceleration
+  // of change; the position follows.
+  void run_at(double velocity, double dt, const Limits& limits);
   // One cycle of braking at deceleration; true once the axis stands still.
   bool brake(double deceleration, double dt);
 

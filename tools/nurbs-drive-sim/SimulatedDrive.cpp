@@ -54,7 +54,7 @@ void SimulatedDrive::install_behaviour() {
   ObjectDictionary& od = dictionary_;
   od.find(o::controlword, 0)->on_written = [this] { on_controlword(); };
   od.find(o::modes_of_operation, 0)->check = [](std::int64_t v) {
-    return v == 0 || v == kCyclicSynchronousPosition ? SdoAbort::none : SdoAbort::invalid_value;
+    return v == 0 || v == kCyclicSynchronousPosition || v == kProfileVelocity ? SdoAbort::none : SdoAbort::invalid_value;
   };
   od.find(o::modes_of_operation, 0)->on_written = [this] {
     dictionary_.set(o::modes_of_operation_display, 0, dictionary_.get(o::modes_of_operation, 0));
@@ -153,6 +153,10 @@ void SimulatedDrive::on_rpdo(unsigned number, const hal::CanFrame& frame) {
   if (recorder_) {
     if (auto target = pdo.mapped_value(o::target_position, 0, data))
       recorder_->record(node_id(), sync_count_, frame.timestamp_ns, std::int32_t(*target));
+    if (auto velocity = pdo.mapped_value(o::target_velocity, 0, data); velocity && *velocity != recorded_velocity_) {
+      recorder_->record_value(node_id(), sync_count_, frame.timestamp_ns, "target_velocity", *velocity);
+      recorded_velocity_ = *velocity;
+    }
   }
   if (pdo.synchronous()) {
     pending_[number] = PendingRpdo{frame.data, frame.dlc, true};
@@ -239,7 +243,8 @@ void SimulatedDrive::after_state_change(Cia402State before) {
 }
 
 void SimulatedDrive::step_motion(double dt) {
-  const bool csp = dictionary_.get(o::modes_of_operation_display, 0) == kCyclicSynchronousPosition;
+  const std::int64_t mode = dictionary_.get(o::modes_of_operation_display, 0);
+  const bool csp = mode == kCyclicSynchronousPosition;
   const Cia402State state = machine_.state();
   const MotorModel::Limits limits{double(dictionary_.get(o::max_profile_velocity, 0)),
                                   double(dictionary_.get(o::max_acceleration, 0))};
@@ -248,6 +253,12 @@ void SimulatedDrive::step_motion(double dt) {
     position_demand_ = double(dictionary_.get(o::target_position, 0));
     motor_.follow(position_demand_, dt, limits);
     monitoring = true;
+  } else if (state == Cia402State::operation_enabled && mode == kProfileVelocity) {
+    const double target = double(dictionary_.get(o::target_velocity, 0));
+    // Away from standstill on the acceleration, towards it (or through it) on the deceleration.
+    const bool speeding_up = std::abs(target) > std::abs(motor_.velocity()) && target * motor_.velocity() >= 0;
+    const auto ramp = speeding_up ? o::profile_acceleration : o::profile_deceleration;
+    motor_.run_at(target, dt, {limits.max_velocity, double(dictionary_.get(ramp, 0))});
   } else if (state == Cia402State::quick_stop_active) {
     const std::int64_t option = dictionary_.get(o::quick_stop_option_code, 0);
     const auto ramp = option == 1 || option == 5 ? o::profile_deceleration : o::quick_stop_deceleration;
@@ -352,6 +363,12 @@ void SimulatedDrive::publish() {
   if (motor_.limited()) statusword |= 0x0800;                      // bit 11 internal limit active
   if (following) statusword |= 0x1000;                             // bit 12 (CSP): drive follows the target
   if (following_error_exceeded_) statusword |= 0x2000;             // bit 13 (CSP): following error
+  if (machine_.state() == Cia402State::operation_enabled &&
+      dictionary_.get(o::modes_of_operation_display, 0) == kProfileVelocity) {
+    const double target = double(dictionary_.get(o::target_velocity, 0));
+    if (std::abs(motor_.velocity() - target) < 0.5) statusword |= 0x0400;  // bit 10 (PV): target reached
+    if (std::abs(motor_.velocity()) < 0.5) statusword |= 0x1000;           // bit 12 (PV): speed is zero
+  }
   dictionary_.set(o::statusword, 0, statusword);
 }
 

@@ -1,7 +1,8 @@
 #pragma once
 // One simulated CiA 402 servo drive on a CAN bus: NMT slave with heartbeat, SDO server, PDOs on
 // SYNC, the drive state machine, cyclic synchronous position mode on a motor model with
-// following error monitoring, EMCY, and the injectable faults.
+// following error monitoring, profile velocity mode (a spindle: the motor ramps to the target
+// velocity on the profile acceleration), EMCY, and the injectable faults.
 //
 // On each SYNC the drive, in this order: takes the synchronous RPDO data received since the
 // last SYNC, runs one interpolation period of the position loop, then sends its synchronous
@@ -92,6 +93,7 @@ class SimulatedDrive {
   double following_error_time_s_ = 0;
   bool following_error_exceeded_ = false;
   bool applying_rpdo_ = false;
+  std::int64_t recorded_velocity_ = 0;  // the last target velocity recorded (changes only are)
 };
 
 }  // namespace nurbsd::drive_sim

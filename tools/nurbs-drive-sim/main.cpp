@@ -1,4 +1,5 @@
-// nurbs-drive-sim: simulated CiA 402 servo drives on a CAN bus, one per node-ID.
+// nurbs-drive-sim: simulated CiA 402 servo drives on a CAN bus, one per node-ID, and CiA 401 digital
+// I/O modules beside them.
 #include <algorithm>
 #include <atomic>
 #include <csignal>
@@ -37,14 +38,18 @@ int main(int argc, char** argv) {
   std::string bus_spec;
   std::string nodes_text = "1";
   std::string record_path;
-  std::string eds_path;
+  std::string eds_path, io_eds_path, record_io_path, io_nodes_text;
   double duration_s = 0;
   DriveSettings defaults;
   std::vector<std::string> stop_heartbeat, stop_sdo, emcy_fault, following_error;
   app.add_option("--bus", bus_spec, "CAN bus: socketcan:INTERFACE");
   app.add_option("--nodes", nodes_text, "node-IDs to simulate, e.g. 1-6 or 1,3,5")->capture_default_str();
   app.add_option("--record", record_path, "CSV file of every target position received");
+  app.add_option("--io-nodes", io_nodes_text, "node-IDs of CiA 401 digital I/O modules to simulate, e.g. 6");
+  app.add_option("--record-io", record_io_path,
+                 "CSV file of every change of a commanded value (a spindle's target velocity, an I/O node's outputs)");
   app.add_option("--write-eds", eds_path, "write the drive's EDS file and exit");
+  app.add_option("--write-io-eds", io_eds_path, "write the I/O module's EDS file and exit");
   app.add_option("--duration", duration_s, "seconds to run, 0 = until SIGINT/SIGTERM")->check(CLI::NonNegativeNumber);
   app.add_option("--position-gain", defaults.position_gain_per_s, "position loop gain, 1/s")
       ->check(CLI::PositiveNumber)->capture_default_str();
@@ -59,7 +64,7 @@ int main(int argc, char** argv) {
   CLI11_PARSE(app, argc, argv);
 
   try {
-    if (!eds_path.empty()) {
+    if (!eds_path.empty() || !io_eds_path.empty()) {
       // The dictionary is all that is needed: the drive is never powered on.
       struct NullBus final : nurbsd::hal::CanBus {
         bool send(const nurbsd::hal::CanFrame&) override { return true; }
@@ -68,10 +73,18 @@ int main(int argc, char** argv) {
         nurbsd::hal::BusState state() const override { return nurbsd::hal::BusState::active; }
         std::string name() const override { return "none"; }
       } null_bus;
-      SimulatedDrive drive(DriveSettings{}, null_bus, nullptr);
-      std::ofstream out(eds_path);
-      write_eds(out, drive.dictionary());
-      if (!out) throw std::runtime_error("cannot write " + eds_path);
+      if (!eds_path.empty()) {
+        SimulatedDrive drive(DriveSettings{}, null_bus, nullptr);
+        std::ofstream out(eds_path);
+        write_eds(out, drive.dictionary());
+        if (!out) throw std::runtime_error("cannot write " + eds_path);
+      }
+      if (!io_eds_path.empty()) {
+        SimulatedIoNode io(1, null_bus, nullptr);
+        std::ofstream out(io_eds_path);
+        write_eds(out, io.dictionary(), io_eds_device());
+        if (!out) throw std::runtime_error("cannot write " + io_eds_path);
+      }
       return 0;
     }
     if (bus_spec.empty()) throw std::invalid_argument("--bus is required (e.g. --bus socketcan:vcan0)");
@@ -86,6 +99,11 @@ int main(int argc, char** argv) {
     add_faults(FaultKind::following_error, following_error);
 
     const std::vector<std::uint8_t> nodes = parse_node_set(nodes_text);
+    const std::vector<std::uint8_t> io_nodes = io_nodes_text.empty() ? std::vector<std::uint8_t>{}
+                                                                      : parse_node_set(io_nodes_text);
+    for (std::uint8_t io : io_nodes)
+      if (std::binary_search(nodes.begin(), nodes.end(), io))
+        throw std::invalid_argument("--io-nodes: node " + std::to_string(io) + " is a drive of --nodes already");
     std::vector<DriveSettings> drives;
     for (std::uint8_t node : nodes) {
       DriveSettings settings = defaults;
@@ -101,12 +119,13 @@ int main(int argc, char** argv) {
 
     const std::shared_ptr<nurbsd::hal::CanBus> bus = open_bus(bus_spec);
     std::optional<DriveRecorder> recorder;
-    if (!record_path.empty()) recorder.emplace(record_path);
-    DriveSimulator simulator(*bus, drives, recorder ? &*recorder : nullptr);
+    if (!record_path.empty() || !record_io_path.empty()) recorder.emplace(record_path, record_io_path);
+    DriveSimulator simulator(*bus, drives, recorder ? &*recorder : nullptr, io_nodes);
 
     std::signal(SIGINT, request_stop);
     std::signal(SIGTERM, request_stop);
-    spdlog::info("nurbs-drive-sim: {} drive(s), nodes {}, on {}", drives.size(), nodes_text, bus->name());
+    spdlog::info("nurbs-drive-sim: {} drive(s), nodes {}{}{}, on {}", drives.size(), nodes_text,
+                 io_nodes.empty() ? "" : ", I/O nodes ", io_nodes_text, bus->name());
     const std::int64_t start = DriveSimulator::monotonic_ns();
     const std::int64_t end = duration_s > 0 ? start + std::int64_t(duration_s * 1e9) : INT64_MAX;
     simulator.power_on(start);

@@ -51,7 +51,8 @@ OperatorSchedule::OperatorSchedule(std::vector<OperatorAction> actions) : action
                    [](const OperatorAction& a, const OperatorAction& b) { return a.t < b.t; });
 }
 
-void OperatorSchedule::apply_due(planner::Trajectory& trajectory, std::vector<std::string>& refused) {
+void OperatorSchedule::apply_due(planner::Trajectory& trajectory, std::vector<std::string>& refused,
+                                 const std::function<bool()>& program_resume) {
   // The clock sums cycles: a time given to the microsecond is due at the cycle that lands on it.
   constexpr double slack_s = 1e-9;
   for (; next_ < actions_.size() && actions_[next_].t <= trajectory.time() + slack_s; ++next_) {
@@ -59,7 +60,7 @@ void OperatorSchedule::apply_due(planner::Trajectory& trajectory, std::vector<st
     bool ok = false;
     switch (a.kind) {
       case OperatorAction::Kind::hold: ok = trajectory.hold(); break;
-      case OperatorAction::Kind::resume: ok = trajectory.resume(); break;
+      case OperatorAction::Kind::resume: ok = (program_resume && program_resume()) || trajectory.resume(); break;
       case OperatorAction::Kind::set_override: ok = trajectory.set_override(a.factor); break;
       case OperatorAction::Kind::abort: ok = trajectory.abort(); break;
     }

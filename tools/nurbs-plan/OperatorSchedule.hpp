@@ -4,6 +4,7 @@
 // at the first cycle whose interpolator time has reached it.
 
 #include <cstddef>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -29,8 +30,10 @@ class OperatorSchedule {
   // std::invalid_argument on a negative or non-finite time or an override outside 0..2.
   explicit OperatorSchedule(std::vector<OperatorAction> actions);
 
-  // Applies every action due at the trajectory's time; what the lookahead refused goes to refused.
-  void apply_due(planner::Trajectory& trajectory, std::vector<std::string>& refused);
+  // Applies every action due at the trajectory's time; what the lookahead refused goes to refused. A
+  // resume first asks program_resume (a program stop that waits for the operator), then the lookahead.
+  void apply_due(planner::Trajectory& trajectory, std::vector<std::string>& refused,
+                 const std::function<bool()>& program_resume = {});
   bool done() const { return next_ == actions_.size(); }
   bool empty() const { return actions_.empty(); }
 

@@ -8,8 +8,8 @@
 
 namespace nurbsd::plan {
 
-SetpointCsv::SetpointCsv(std::ostream& out, const kinematics::MachineKinematics& machine)
-    : out_(&out), machine_(&machine), robot_(machine.kinematics->cartesian_dof() == 6) {
+SetpointCsv::SetpointCsv(std::ostream& out, const kinematics::MachineKinematics& machine, bool spindle_columns)
+    : out_(&out), machine_(&machine), robot_(machine.kinematics->cartesian_dof() == 6), spindle_columns_(spindle_columns) {
   q_ = kinematics::JointVector::Zero(machine.kinematics->joint_count());
 }
 
@@ -22,10 +22,11 @@ void SetpointCsv::write_header() {
   } else {
     for (const kinematics::JointLimit& j : joints) h += ",motor_" + j.name;
   }
+  if (spindle_columns_) h += ",spindle_rpm,spindle_actual_rpm,tool";
   *out_ << h << '\n';
 }
 
-void SetpointCsv::write(const planner::PathSetpoint& sp) {
+void SetpointCsv::write(const planner::PathSetpoint& sp, const SpindleColumns& spindle) {
   row_.clear();
   auto out = std::back_inserter(row_);
   const kinematics::Kinematics& k = *machine_->kinematics;
@@ -46,6 +47,7 @@ void SetpointCsv::write(const planner::PathSetpoint& sp) {
   const auto joints = k.joints();
   for (int i = 0; i < k.joint_count(); ++i)
     fmt::format_to(out, ",{:.9f}", kinematics::to_user_units(joints[static_cast<std::size_t>(i)], q_[i]));
+  if (spindle_columns_) fmt::format_to(out, ",{:.3f},{:.3f},{}", spindle.spindle_rpm, spindle.spindle_actual_rpm, spindle.tool);
   row_ += '\n';
   out_->write(row_.data(), static_cast<std::streamsize>(row_.size()));
 }

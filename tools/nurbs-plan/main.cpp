@@ -1,6 +1,7 @@
 // nurbs-plan: plans a G-code or KRL program offline with the machine's limits and writes the setpoints
 // of every interpolation cycle (CSV), a summary (JSON) or a plot; --check only validates.
-// --hold-at, --resume-at, --override-at and --abort-at replay operator actions at plan times.
+// --hold-at, --resume-at, --override-at and --abort-at replay operator actions at plan times; a program
+// stop (M0, M1, M60, a tool change) stands until a --resume-at, and a cut waits for the spindle.
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
@@ -14,6 +15,7 @@
 #include "ChordErrorMeter.hpp"
 #include "MachineFile.hpp"
 #include "MachinePlannerOptions.hpp"
+#include "OfflineMachineCodes.hpp"
 #include "OperatorSchedule.hpp"
 #include "ProgressBar.hpp"
 #include "SetpointCsv.hpp"
@@ -33,7 +35,7 @@ namespace {
 struct Arguments {
   std::string program, machine, csv, plot;
   std::optional<double> cycle_hz, tolerance, max_feed, max_accel, max_jerk, fit_tolerance;
-  bool json = false, check = false, no_joint_limits = false;
+  bool json = false, check = false, no_joint_limits = false, motion_only = false, spindle_columns = false;
   std::vector<double> hold_at, resume_at, abort_at;
   std::vector<std::string> override_at;
 };
@@ -51,6 +53,7 @@ plan::OperatorSchedule operator_schedule(const Arguments& a) {
 struct Summary {
   std::size_t blocks = 0, moves = 0, cycles = 0, lines_fitted = 0, fitted_curves = 0;
   double length = 0.0, duration = 0.0, peak_feed = 0.0, chord_error = 0.0;
+  std::vector<machine::ProgramWait> stops;  // each stop that waited, as it began
 };
 
 std::string json_string(const std::string& s) {
@@ -90,31 +93,48 @@ Summary plan(const Arguments& a, const machine::MachineFile& m, plan::OperatorSc
   const Eigen::Vector3d start = interp::start_position(m.interpreter);
   interp::ProgramSource source(in, a.program, {&m.interpreter, &m.kinematics, m.limits, {}}, start);
   machine::set_tool_orientation(source, m);
+  interp::ProgramStops stops;
+  if (!a.motion_only) source.keep_stops(stops);
+  machine::OfflineMachineCodes codes(stops, m, false);
   planner::LineRunFitter fitter(source, m.fit);
   planner::PathPlannerOptions options = machine::planner_options(m);
   if (a.no_joint_limits) options.kinematics = nullptr;
   planner::Trajectory trajectory(fitter, options, start);
   std::vector<std::string> refused;
   std::optional<plan::SetpointCsv> rows;
-  if (csv) rows.emplace(*csv, m.kinematics), rows->write_header();
+  if (csv) rows.emplace(*csv, m.kinematics, a.spindle_columns), rows->write_header();
   plan::ChordErrorMeter meter;
   plan::ProgressBar progress(fs::file_size(a.program));
   Summary s;
   planner::PathSetpoint sp;
+  const auto program_resume = [&] { return codes.runner().resume(trajectory.planner(), trajectory.time()); };
   while (true) {
-    actions.apply_due(trajectory, refused);
-    // Held with nothing left to let it go on: the machine stands there, and so ends the CSV.
-    if (actions.done() && trajectory.standing()) {
-      std::cerr << fmt::format("nurbs-plan: note: the machine stands held at t = {:.3f} s and no action follows: "
-                               "the setpoints end there\n", trajectory.time());
+    actions.apply_due(trajectory, refused, program_resume);
+    // Held with nothing left to let it go on: the machine stands there, and so ends the CSV. (A wait
+    // for the spindle ends by itself.)
+    if (actions.done() && trajectory.standing() && (!codes.runner().waiting() || codes.waits_for_operator())) {
+      if (const auto& wait = codes.runner().waiting())
+        std::cerr << fmt::format("nurbs-plan: note: the machine stands at {} from t = {:.3f} s and no --resume-at "
+                                 "follows: the setpoints end there\n", wait->reason, wait->since_s);
+      else
+        std::cerr << fmt::format("nurbs-plan: note: the machine stands held at t = {:.3f} s and no action follows: "
+                                 "the setpoints end there\n", trajectory.time());
       s.duration = trajectory.time();
       break;
     }
     if (!next_setpoint(trajectory, a.program, sp)) break;
     ++s.cycles;
+    codes.cycle(trajectory.planner(), sp.t);
+    if (codes.runner().waits() > s.stops.size()) {
+      const machine::ProgramWait& wait = *codes.runner().waiting();
+      std::cerr << fmt::format("nurbs-plan: note: stop at t = {:.3f} s: {}{}\n", wait.since_s, wait.reason,
+                               codes.waits_for_operator() ? " (--resume-at T goes on)" : "");
+      s.stops.push_back(wait);
+    }
     if (rows) {
       try {
-        rows->write(sp);
+        const machine::MachineIo& io = codes.runner().io();
+        rows->write(sp, {io.commanded_rpm(), codes.spindle_actual_rpm(), io.tool});
       } catch (const std::runtime_error& e) {
         throw interp::ProgramError(interp::SourceLocation{std::make_shared<const std::string>(a.program), sp.line, 1},
                                    e.what());
@@ -144,6 +164,8 @@ Summary plan(const Arguments& a, const machine::MachineFile& m, plan::OperatorSc
 int run(const Arguments& a) {
   machine::MachineFile machine = machine::load_machine_file(a.machine);
   apply_overrides(a, machine);
+  // The path alone, as on a machine without spindle, coolant or program stops: nothing is checked or waited for.
+  if (a.motion_only) machine.interpreter.machine_codes.reset();
   plan::OperatorSchedule actions = operator_schedule(a);
   std::ifstream in(a.program);
   if (!in) {
@@ -186,13 +208,20 @@ int run(const Arguments& a) {
     csv->close();
     if (to_file) fs::rename(partial, csv_path);
   }
-  if (a.json)
+  if (a.json) {
+    std::string stops;
+    for (const machine::ProgramWait& w : s.stops)
+      stops += fmt::format("{}{{\"t\": {:.6f}, \"line\": {}, \"wait\": {}, \"reason\": {}}}", stops.empty() ? "" : ", ",
+                           w.since_s, w.line, json_string(interp::to_string(w.kind)), json_string(w.reason));
     std::cout << fmt::format(
         "{{\"program\": {}, \"machine\": {}, \"blocks\": {}, \"moves\": {}, \"path_length_mm\": {:.6f}, "
         "\"duration_s\": {:.6f}, \"cycles\": {}, \"cycle_hz\": {}, \"peak_feed_mm_s\": {:.6f}, "
-        "\"tolerance_mm\": {}, \"max_chord_error_mm\": {:.9f}, \"lines_fitted\": {}, \"fitted_curves\": {}}}\n",
+        "\"tolerance_mm\": {}, \"max_chord_error_mm\": {:.9f}, \"lines_fitted\": {}, \"fitted_curves\": {}, "
+        "\"stops\": [{}]}}\n",
         json_string(a.program), json_string(machine.name), s.blocks, s.moves, s.length, s.duration, s.cycles,
-        machine.cycle_hz, s.peak_feed, machine.limits.tolerance_mm, s.chord_error, s.lines_fitted, s.fitted_curves);
+        machine.cycle_hz, s.peak_feed, machine.limits.tolerance_mm, s.chord_error, s.lines_fitted, s.fitted_curves,
+        stops);
+  }
   else
     std::cout << fmt::format("{}: {} blocks, {} moves, {:.3f} mm in {:.3f} s ({} cycles at {} Hz), peak feed {:.3f} mm/s, "
                              "max chord error {:.6f} mm (tolerance {} mm)\n",
@@ -233,8 +262,14 @@ int main(int argc, char** argv) {
   app.add_flag("--no-joint-limits", a.no_joint_limits,
                "plan a robot's Cartesian path only, as if its joints had no speed or acceleration limits (to compare)");
   app.add_option("--plot", a.plot, "draw the path and the speed over time (PNG)");
+  app.add_flag("--motion-only", a.motion_only,
+               "plan the motion alone: spindle, coolant, tool and stop codes are neither checked against the machine "
+               "nor waited for (M0/M1 only come to rest)");
+  app.add_flag("--spindle-columns", a.spindle_columns,
+               "end each CSV row with spindle_rpm (commanded, M4 negative), spindle_actual_rpm (modelled) and tool");
   app.add_option("--hold-at", a.hold_at, "feed hold at plan time T s (repeatable)");
-  app.add_option("--resume-at", a.resume_at, "resume after a hold at plan time T s (repeatable)");
+  app.add_option("--resume-at", a.resume_at,
+                 "resume after a hold, or at a program stop (M0, M1, M60, M6), at plan time T s (repeatable)");
   app.add_option("--override-at", a.override_at, "feed override F (0..2) from plan time T s, as T:F (repeatable)");
   app.add_option("--abort-at", a.abort_at, "stop along the path as fast as the limits allow at T s, and end");
   CLI11_PARSE(app, argc, argv);

@@ -4,6 +4,7 @@ add_library(nurbsd_daemon STATIC
   BusSpec.cpp
   DaemonMain.cpp
   FeedOverride.cpp
+  SpindleOverride.cpp
   JobDaemon.cpp
   JobStateMachine.cpp
   JournalLog.cpp

@@ -4,6 +4,7 @@
 #include <spdlog/spdlog.h>
 
 #include "tools/nurbsd/FeedOverride.hpp"
+#include "tools/nurbsd/SpindleOverride.hpp"
 
 namespace nurbsd::daemon {
 

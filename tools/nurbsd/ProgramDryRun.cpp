@@ -10,6 +10,7 @@
 #include "planner/joints/SetpointJoints.hpp"
 #include "planner/trajectory/Trajectory.hpp"
 #include "tools/machine-file/MachinePlannerOptions.hpp"
+#include "tools/machine-file/OfflineMachineCodes.hpp"
 
 namespace nurbsd::daemon {
 
@@ -34,12 +35,17 @@ DryRun dry_run(const ProgramText& program, const machine::MachineFile& machine, 
     interp::ProgramSource source(text, program.name, {&machine.interpreter, &machine.kinematics, machine.limits, start_joints},
                                  start_machine);
     machine::set_tool_orientation(source, machine);
+    // The job's stops as the job has them; nobody presses resume here, and the spindle is its model.
+    interp::ProgramStops stops;
+    source.keep_stops(stops);
+    machine::OfflineMachineCodes codes(stops, machine, true);
     planner::LineRunFitter fitter(source, machine.fit);  // as the job will run it
     planner::Trajectory trajectory(fitter, options, start_machine);
     planner::PathSetpoint sp;
     bool seeded = false;
     while (trajectory.next(sp)) {
       ++result.cycles;
+      codes.cycle(trajectory.planner(), sp.t);
       // The first point is solved from the zero seed; then each from the last, as the loop does.
       const kinematics::IkResult r =
           planner::setpoint_joints(sp, k, machine.kinematics.tool_orientation, seeded ? q : solved, solved);
