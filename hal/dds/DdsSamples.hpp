@@ -37,6 +37,17 @@ struct StatusSample {
   std::uint64_t overruns = 0;
   double max_cycle_us = 0.0;
   std::string error;
+  std::string stop;
+  double spindle_commanded_rpm = 0.0;
+  double spindle_actual_rpm = 0.0;
+  std::string spindle_direction = "off";
+  bool spindle_at_speed = false;
+  double spindle_override = 1.0;
+  bool mist = false;
+  bool flood = false;
+  std::uint32_t outputs = 0;
+  bool optional_stop = true;
+  std::int32_t tool = 0;
 };
 
 }  // namespace nurbsd::hal

@@ -15,6 +15,7 @@ std::string DdsStatusPublisher::publish(const StatusSample& status) {
   out.machine = machine_;
   out.error = printable_text(status.error, SampleLimits::text_chars);
   out.program = printable_text(status.program, SampleLimits::argument_chars);
+  out.stop = printable_text(status.stop, SampleLimits::text_chars);
   if (std::string problem = status_problem(out); !problem.empty()) {
     spdlog::error("status not published: {}", problem);
     return problem;
@@ -35,6 +36,17 @@ std::string DdsStatusPublisher::publish(const StatusSample& status) {
   sample.overruns = out.overruns;
   sample.max_cycle_us = out.max_cycle_us;
   sample.error = out.error.data();
+  sample.stop = out.stop.data();
+  sample.spindle_commanded_rpm = out.spindle_commanded_rpm;
+  sample.spindle_actual_rpm = out.spindle_actual_rpm;
+  sample.spindle_direction = out.spindle_direction.data();
+  sample.spindle_at_speed = out.spindle_at_speed;
+  sample.spindle_override = out.spindle_override;
+  sample.mist = out.mist;
+  sample.flood = out.flood;
+  sample.outputs = out.outputs;
+  sample.optional_stop = out.optional_stop;
+  sample.tool = out.tool;
   if (const dds_return_t rc = dds_write(writer_.get(), &sample); rc < 0) {
     spdlog::error("writing the status failed: {}", dds_strretcode(rc));
     return dds_strretcode(rc);

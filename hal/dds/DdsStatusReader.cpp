@@ -39,6 +39,17 @@ StatusSample from_raw(const nurbsd_Status& raw) {
   s.overruns = raw.overruns;
   s.max_cycle_us = raw.max_cycle_us;
   s.error = bounded_copy(raw.error, SampleLimits::text_chars);
+  s.stop = bounded_copy(raw.stop, SampleLimits::text_chars);
+  s.spindle_commanded_rpm = raw.spindle_commanded_rpm;
+  s.spindle_actual_rpm = raw.spindle_actual_rpm;
+  s.spindle_direction = bounded_copy(raw.spindle_direction, SampleLimits::verb_chars);
+  s.spindle_at_speed = raw.spindle_at_speed;
+  s.spindle_override = raw.spindle_override;
+  s.mist = raw.mist;
+  s.flood = raw.flood;
+  s.outputs = raw.outputs;
+  s.optional_stop = raw.optional_stop;
+  s.tool = raw.tool;
   return s;
 }
 

@@ -62,7 +62,11 @@ std::string status_problem(const StatusSample& s) {
       text_problem("error", s.error.c_str(), SampleLimits::text_chars), number_problem("progress", s.progress),
       number_problem("position[0]", s.position[0]), number_problem("position[1]", s.position[1]),
       number_problem("position[2]", s.position[2]), number_problem("feed_mm_s", s.feed_mm_s),
-      number_problem("feed_override", s.feed_override), number_problem("max_cycle_us", s.max_cycle_us));
+      number_problem("feed_override", s.feed_override), number_problem("max_cycle_us", s.max_cycle_us),
+      text_problem("stop", s.stop.c_str(), SampleLimits::text_chars),
+      text_problem("spindle_direction", s.spindle_direction.c_str(), SampleLimits::verb_chars),
+      number_problem("spindle_commanded_rpm", s.spindle_commanded_rpm),
+      number_problem("spindle_actual_rpm", s.spindle_actual_rpm), number_problem("spindle_override", s.spindle_override));
   if (!found.empty()) return found;
   if (s.joints.size() > SampleLimits::joints) return fmt::format("more than {} joints", SampleLimits::joints);
   for (std::size_t i = 0; i < s.joints.size(); ++i) {

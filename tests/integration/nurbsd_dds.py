@@ -70,6 +70,17 @@ class Status(IdlStruct, typename="nurbsd::Status"):
     overruns: types.uint64
     max_cycle_us: types.float64
     error: str
+    stop: str
+    spindle_commanded_rpm: types.float64
+    spindle_actual_rpm: types.float64
+    spindle_direction: str
+    spindle_at_speed: bool
+    spindle_override: types.float64
+    mist: bool
+    flood: bool
+    outputs: types.uint32
+    optional_stop: bool
+    tool: types.int32
 
 
 def test_arguments():

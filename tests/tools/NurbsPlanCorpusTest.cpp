@@ -33,7 +33,9 @@ class CorpusPlan : public testing::TestWithParam<std::string> {};
 
 TEST_P(CorpusPlan, PlansOrIsRefusedAtTheRightPlace) {
   const std::string file = (corpus / GetParam()).string();
-  const RunResult r = run_nurbs_plan(file + " --machine " NURBSD_GANTRY_TOML " --json");
+  // Most of these programs start the spindle with G96 (constant surface speed), which a mill refuses
+  // (CorpusPlanG96 below): their paths are planned with the machine codes left out.
+  const RunResult r = run_nurbs_plan(file + " --machine " NURBSD_GANTRY_TOML " --json --motion-only");
   if (GetParam() == "G5-Curva_Stella-1_G5.ngc") {  // G2.2 is no G code (the file means G5.2)
     EXPECT_NE(r.status, 0);
     EXPECT_NE(r.out.find(GetParam() + ":12:1: error: G2.2 is not a G code"), std::string::npos) << r.out;
@@ -44,6 +46,15 @@ TEST_P(CorpusPlan, PlansOrIsRefusedAtTheRightPlace) {
   ASSERT_TRUE(std::regex_search(r.out, m, std::regex(R"("max_chord_error_mm": ([0-9.e+-]+))"))) << r.out;
   EXPECT_LE(std::stod(m[1]), 0.005) << r.out;
   EXPECT_TRUE(std::regex_search(r.out, std::regex(R"("peak_feed_mm_s": [1-9])"))) << r.out;
+}
+
+// With its machine codes, a program's `G96 M3 S200` is refused at load on the gantry, at the G96.
+TEST(CorpusPlanG96, IsRefusedAtItsLine) {
+  if (!fs::is_directory(corpus)) GTEST_SKIP() << "corpus folder " << corpus << " is absent";
+  const std::string file = (corpus / "G6-UNIPA-2.ngc").string();
+  const RunResult r = run_nurbs_plan(file + " --machine " NURBSD_GANTRY_TOML " --check");
+  EXPECT_EQ(r.status, 1) << r.out;
+  EXPECT_NE(r.out.find(file + ":8:1: error: G96 (constant surface speed) is not supported"), std::string::npos) << r.out;
 }
 
 // Without the corpus folder there is nothing to instantiate; CorpusPlanFolder says so.

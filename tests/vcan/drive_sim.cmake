@@ -7,3 +7,13 @@ if(TARGET nurbs-drive-sim)
             $<TARGET_FILE:nurbs-drive-sim> ${PROJECT_SOURCE_DIR}/machines/nurbsd-drive.eds
     TIMEOUT 300)
 endif()
+
+# The simulator's spindle (profile velocity mode) and CiA 401 I/O node against python canopen as the
+# master: mode, ramp and target reached read back over SDO, the outputs written over SDO and RPDO1.
+if(TARGET nurbs-drive-sim)
+  nurbsd_add_vcan_test(NAME vcan.spindle_io_canopen_peer
+    COMMAND ${NURBSD_VENV}/bin/python ${CMAKE_CURRENT_SOURCE_DIR}/spindle_io_canopen_peer.py
+            $<TARGET_FILE:nurbs-drive-sim> ${PROJECT_SOURCE_DIR}/machines/nurbsd-drive.eds
+            ${PROJECT_SOURCE_DIR}/machines/nurbsd-io.eds
+    TIMEOUT 240)
+endif()

@@ -22,6 +22,14 @@ std::string status_report(const hal::StatusSample& s) {
       s.machine, s.state, s.program.empty() ? "-" : s.program, s.line, 100.0 * s.progress, s.position[0],
       s.position[1], s.position[2], fmt::join(s.joints, " "), s.feed_mm_s, s.feed_override, s.cycles, s.overruns,
       s.max_cycle_us);
+  if (!s.stop.empty()) out += fmt::format("stop           {}\n", s.stop);
+  out += fmt::format("spindle        {} {:.0f} rpm commanded, {:.0f} rpm actual{} (override {:.0f} %)\n",
+                     s.spindle_direction, s.spindle_commanded_rpm, s.spindle_actual_rpm,
+                     s.spindle_at_speed ? ", at speed" : "", 100.0 * s.spindle_override);
+  out += fmt::format("coolant        {}\n", s.mist && s.flood ? "mist and flood" : s.mist ? "mist" : s.flood ? "flood" : "off");
+  out += fmt::format("outputs        0x{:02X} (M62-M65: bit n is P n)\n", s.outputs);
+  out += fmt::format("optional stop  {}\n", s.optional_stop ? "on (M1 stops)" : "off (M1 goes on)");
+  out += fmt::format("tool           {}\n", s.tool);
   if (!s.error.empty()) out += fmt::format("error          {}\n", s.error);
   return out;
 }

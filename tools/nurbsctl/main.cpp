@@ -169,9 +169,14 @@ int main(int argc, char** argv) {
       ->required();
   app.add_subcommand("start", "start the loaded program");
   app.add_subcommand("pause", "decelerate along the path and hold");
-  app.add_subcommand("resume", "continue a paused job");
+  app.add_subcommand("resume", "continue a paused job, or one standing at a program stop (M0, M1, M60, M6)");
   app.add_subcommand("abort", "stop the job along the path; it ends");
   app.add_subcommand("override", "feed override factor, 0 to 2")->add_option("X", factor)->required();
+  app.add_subcommand("spindle-override", "spindle speed override, 50 to 120 (%)")->add_option("PERCENT", factor)->required();
+  app.add_subcommand("optional-stop", "the optional-stop switch: on (M1 stops) or off")
+      ->add_option("on|off", factor)
+      ->required()
+      ->check(CLI::IsMember({"on", "off"}));
   app.add_subcommand("reset", "leave fault (or a finished job) for idle");
   app.add_subcommand("status", "show the machine's status")->add_flag("--watch", watch_flag, "follow it until Ctrl-C");
   app.add_subcommand("run", "load, start and follow a program until it ends")->add_option("FILE", file)->required();

@@ -10,7 +10,10 @@ namespace nurbsd::daemon {
 
 namespace {
 
-bool takes_argument(JobVerb verb) { return verb == JobVerb::load || verb == JobVerb::override_feed; }
+bool takes_argument(JobVerb verb) {
+  return verb == JobVerb::load || verb == JobVerb::override_feed || verb == JobVerb::optional_stop ||
+         verb == JobVerb::override_spindle;
+}
 
 }  // namespace
 
@@ -21,7 +24,7 @@ hal::Verdict JobDaemon::handle(const hal::CommandSample& command) {
   const std::optional<JobVerb> verb = parse_verb(command.verb);
   hal::Verdict verdict;
   if (!verb) {
-    verdict = {false, "unknown verb '" + command.verb + "' (expected load, start, pause, resume, abort, override, reset)"};
+    verdict = {false, "unknown verb '" + command.verb + "' (expected load, start, pause, resume, abort, override, reset, optional-stop, spindle-override)"};
   } else if (takes_argument(*verb) != !command.argument.empty()) {
     verdict = {false, command.verb + (takes_argument(*verb) ? " needs an argument" : " takes no argument")};
   } else if (std::string why = job_.refusal(*verb); !why.empty()) {
@@ -56,6 +59,20 @@ hal::Verdict JobDaemon::decide(JobVerb verb, const hal::CommandSample& command) 
       feed_override_ = factor.factor;
       return {true, fmt::format("feed override x{:.2f}, state {}", factor.factor, to_string(job_.state()))};
     }
+    case JobVerb::optional_stop: {
+      if (command.argument != "on" && command.argument != "off")
+        return {false, "optional-stop takes on or off, not '" + command.argument + "'"};
+      const ExecutorResult set = executor_.set_optional_stop(command.argument == "on");
+      if (!set.ok) return {false, set.message};
+      return {true, "optional stop " + command.argument + " (M1 " + (command.argument == "on" ? "stops" : "goes on") + ")"};
+    }
+    case JobVerb::override_spindle: {
+      const SpindleOverride factor = SpindleOverride::parse(command.argument);
+      if (!factor.error.empty()) return {false, factor.error};
+      const ExecutorResult set = executor_.set_spindle_override(factor.factor);
+      if (!set.ok) return {false, set.message};
+      return {true, fmt::format("spindle override {:.0f} %, state {}", 100 * factor.factor, to_string(job_.state()))};
+    }
     case JobVerb::start: return act(verb, executor_.start());
     case JobVerb::pause: return act(verb, executor_.pause());
     case JobVerb::resume: return act(verb, executor_.resume());
@@ -86,6 +103,8 @@ bool JobDaemon::poll() {
     job_.fault(snapshot_.fault);
   } else if (snapshot_.finished && job_.job_finished()) {
     spdlog::info("job '{}' done", program_);
+  } else if (snapshot_.stop_needs_resume && job_.program_stopped()) {
+    spdlog::info("job '{}' stands at {}: resume goes on", program_, snapshot_.stop);
   }
   return job_.state() != before;
 }
@@ -119,6 +138,17 @@ hal::StatusSample JobDaemon::status() const {
   s.overruns = snapshot_.overruns;
   s.max_cycle_us = snapshot_.max_cycle_us;
   s.error = job_.fault_error();
+  s.stop = snapshot_.stop;
+  s.spindle_commanded_rpm = snapshot_.spindle_commanded_rpm;
+  s.spindle_actual_rpm = snapshot_.spindle_actual_rpm;
+  s.spindle_direction = snapshot_.spindle_direction;
+  s.spindle_at_speed = snapshot_.spindle_at_speed;
+  s.spindle_override = snapshot_.spindle_override;
+  s.mist = snapshot_.mist;
+  s.flood = snapshot_.flood;
+  s.outputs = snapshot_.outputs;
+  s.optional_stop = snapshot_.optional_stop;
+  s.tool = snapshot_.tool;
   return s;
 }
 

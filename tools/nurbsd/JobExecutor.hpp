@@ -32,6 +32,19 @@ struct ExecutorSnapshot {
   double max_cycle_us = 0.0;         // longest cycle so far
   bool finished = false;             // the started job reached its end and stands still; false again after load
   std::string fault;                 // a drive, the bus or the planner failed; empty again after reset
+  // The machine codes: why the job stands at a stop ("M0 at line 12", "change to tool 2 (M6 at line 3)",
+  // "spindle coming up to ..."), and whether only a resume lets it go on.
+  std::string stop;
+  bool stop_needs_resume = false;
+  double spindle_commanded_rpm = 0.0;  // sent to the drive, the override applied (signed: M4 negative)
+  double spindle_actual_rpm = 0.0;     // the drive's velocity actual
+  std::string spindle_direction = "off";  // "cw" (M3), "ccw" (M4), "off"
+  bool spindle_at_speed = false;
+  double spindle_override = 1.0;
+  bool mist = false, flood = false;
+  std::uint32_t outputs = 0;           // M62-M65: bit n is P n
+  bool optional_stop = true;           // M1 stops
+  std::int32_t tool = 0;               // in the spindle
 };
 
 class JobExecutor {
@@ -50,6 +63,16 @@ class JobExecutor {
   virtual ExecutorResult abort() = 0;
   // Feed override factor, 0 to 2 (checked by the daemon); applies to the current and later jobs.
   virtual ExecutorResult set_feed_override(double factor) = 0;
+  // The optional-stop switch (M1) and the spindle speed override (0.5 to 1.2, checked by the daemon);
+  // both apply to the current and later jobs.
+  virtual ExecutorResult set_optional_stop(bool on) {
+    (void)on;
+    return ExecutorResult::failure("this executor has no optional-stop switch");
+  }
+  virtual ExecutorResult set_spindle_override(double factor) {
+    (void)factor;
+    return ExecutorResult::failure("this executor has no spindle");
+  }
   // Clears a fault (drives re-enabled, bus restarted); no job is loaded afterwards.
   virtual ExecutorResult reset() = 0;
   // Fills `snapshot` with the current progress and any fault.

@@ -25,6 +25,8 @@ JobPlanner::JobPlanner(const ProgramText& program, const machine::MachineFile& m
       text_(program.text),
       source_(text_, program.name, {&machine.interpreter, &machine.kinematics, machine.limits, options.start_joints},
               start_machine),
+      codes_(stops_, {options.optional_stop, false}),
+      spindle_override_(options.spindle_override),
       fitter_(source_, machine.fit),
       planner_(fitter_, machine::planner_options(machine)),
       interpolator_(machine.limits.cycle_s, start_machine),
@@ -32,6 +34,7 @@ JobPlanner::JobPlanner(const ProgramText& program, const machine::MachineFile& m
       options_(options),
       primed_(std::move(primed)) {
   machine::set_tool_orientation(source_, machine);
+  source_.keep_stops(stops_);
   if (options_.lead_cycles < 1 || options_.lead_cycles >= queue.capacity())
     throw std::invalid_argument("job planner: the lead must be shorter than the queue");
   if (options_.feed_override != 1.0) planner_.set_override(options_.feed_override, 0.0);
@@ -71,10 +74,24 @@ void JobPlanner::apply(const Request& r) {
   bool ok = false;
   switch (r.action) {
     case Action::hold: ok = planner_.hold(now); break;
-    case Action::resume: ok = planner_.resume(now); break;
-    case Action::abort: ok = planner_.abort(now); break;
+    // At a program stop the resume is the operator's; else a feed hold's.
+    case Action::resume: ok = codes_.resume(planner_, now) || planner_.resume(now); break;
+    case Action::abort:
+      codes_.stop_machine();
+      ok = planner_.abort(now);
+      break;
     case Action::set_override: ok = planner_.set_override(r.factor, now); break;
+    case Action::set_spindle_override:
+      spindle_override_ = r.factor;
+      ok = true;
+      break;
+    case Action::set_optional_stop:
+      codes_.set_optional_stop(r.factor != 0.0);
+      ok = true;
+      break;
   }
+  published_waits_ = ~0ull;  // the status says what the action changed before the command's answer
+  publish_codes();
   std::lock_guard lock(mutex_);
   answered_id_ = r.id;
   answer_ = ok ? "" : "the lookahead found no plan that keeps the limits from here (the old plan stands)";
@@ -90,8 +107,13 @@ bool JobPlanner::produce() {
       throw std::logic_error(fmt::format("the planner did not reach t = {:.4f} s", interpolator_.time()));
     planner_.release(interpolator_.segments_passed(), interpolator_.pieces_passed());
     interpolator_.forget(interpolator_.segments_passed(), interpolator_.pieces_passed());
+    codes_.advance(planner_, interpolator_.time());
+    check_spindle();
+    publish_codes();
     MotionSetpoint m;
     m.job = options_.job;
+    m.spindle_rpm = codes_.io().commanded_rpm() * spindle_override_;
+    m.outputs = machine::output_byte(codes_.io(), machine_.io);
     for (int k = 0; k < 3; ++k) m.machine[std::size_t(k)] = sp.machine[k], m.program[std::size_t(k)] = sp.program[k];
     if (sp.orientation) {
       const Eigen::Quaterniond& o = *sp.orientation;
@@ -119,6 +141,40 @@ bool JobPlanner::produce() {
   unsent_.reset();
   if (++produced_ == options_.lead_cycles || (pushed_last_ && produced_ < options_.lead_cycles)) primed_();
   return true;
+}
+
+void JobPlanner::check_spindle() {
+  const std::optional<machine::ProgramWait>& wait = codes_.waiting();
+  if (!wait || wait->kind != interp::StopWait::spindle_at_speed) return;
+  const double commanded = codes_.io().commanded_rpm() * spindle_override_;
+  // A program with a cut that waits for the spindle was refused at load on a machine without one.
+  if (!options_.spindle_actual_rpm || !machine_.spindle ||
+      machine::spindle_at_speed(commanded, options_.spindle_actual_rpm(), *machine_.spindle))
+    codes_.spindle_ready(planner_, interpolator_.time());
+}
+
+void JobPlanner::publish_codes() {
+  const machine::MachineIo& io = codes_.io();
+  const bool waiting = codes_.waiting().has_value();
+  if (codes_.waits() == published_waits_ && waiting == published_waiting_ && io == published_io_) return;
+  CodesStatus s;
+  if (const auto& wait = codes_.waiting()) {
+    s.stop = wait->reason;
+    s.needs_resume = wait->kind != interp::StopWait::spindle_at_speed;
+  }
+  s.io = io;
+  s.spindle_rpm = io.commanded_rpm() * spindle_override_;
+  s.optional_stop = codes_.optional_stop();
+  published_waits_ = codes_.waits();
+  published_waiting_ = waiting;
+  published_io_ = io;
+  std::lock_guard lock(mutex_);
+  codes_status_ = std::move(s);
+}
+
+JobPlanner::CodesStatus JobPlanner::codes_status() const {
+  std::lock_guard lock(mutex_);
+  return codes_status_;
 }
 
 void JobPlanner::run(std::stop_token stop) {

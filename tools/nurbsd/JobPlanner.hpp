@@ -19,6 +19,7 @@
 #include "planner/blending/LineRunFitter.hpp"
 #include "planner/trajectory/PathInterpolator.hpp"
 #include "planner/trajectory/PathPlanner.hpp"
+#include "tools/machine-file/MachineCodeRunner.hpp"
 #include "tools/machine-file/MachineFile.hpp"
 #include "tools/nurbsd/MotionSetpoint.hpp"
 #include "tools/nurbsd/ProgramPath.hpp"
@@ -27,13 +28,26 @@ namespace nurbsd::daemon {
 
 class JobPlanner {
  public:
-  enum class Action { hold, resume, abort, set_override };
+  enum class Action { hold, resume, abort, set_override, set_spindle_override, set_optional_stop };
   struct Options {
     std::uint32_t job = 1;
     std::size_t lead_cycles = 40;  // setpoints kept queued ahead of the loop
     double feed_override = 1.0;
     // Where a robot's joints stand (KRL programs start there); empty: from start_machine.
     std::optional<kinematics::JointVector> start_joints;
+    double spindle_override = 1.0;
+    bool optional_stop = true;
+    // The spindle drive's velocity actual, rpm (read on the planning thread); empty: no spindle drive.
+    std::function<double()> spindle_actual_rpm;
+  };
+
+  // The machine codes where the job's motion has got to, for the status.
+  struct CodesStatus {
+    std::string stop;          // why it stands, if it does
+    bool needs_resume = false; // only the operator's resume lets it go on
+    machine::MachineIo io;
+    double spindle_rpm = 0.0;  // commanded, the override applied
+    bool optional_stop = true;
   };
 
   // Keeps references to machine and queue; `primed` is called once the first lead is queued (or the
@@ -51,6 +65,7 @@ class JobPlanner {
   std::string failure() const;
   // Every setpoint of the job, the last included, is queued.
   bool complete() const;
+  CodesStatus codes_status() const;
 
  private:
   struct Request {
@@ -62,10 +77,20 @@ class JobPlanner {
   // One more setpoint into the queue (false: the queue is full).
   bool produce();
   void apply(const Request& r);
+  // The spindle's wait ends once the drive reports the commanded speed.
+  void check_spindle();
+  // codes_status() from the runner, when it changed.
+  void publish_codes();
 
   const machine::MachineFile& machine_;
   std::istringstream text_;
   interp::ProgramSource source_;
+  interp::ProgramStops stops_;     // the program's machine codes, until the motion reaches them
+  machine::MachineCodeRunner codes_;
+  double spindle_override_;
+  std::uint64_t published_waits_ = ~0ull;  // what codes_status() was made from
+  bool published_waiting_ = false;
+  machine::MachineIo published_io_;
   planner::LineRunFitter fitter_;  // runs of short lines as curves, between the program and the planner
   planner::PathPlanner planner_;
   planner::PathInterpolator interpolator_;
@@ -83,6 +108,7 @@ class JobPlanner {
   std::string answer_;
   std::string failure_;
   bool complete_ = false;
+  CodesStatus codes_status_;
   std::jthread thread_;
 };
 

@@ -8,7 +8,7 @@ namespace nurbsd::daemon {
 
 namespace {
 
-constexpr std::array<std::pair<JobVerb, std::string_view>, 7> verb_names{{
+constexpr std::array<std::pair<JobVerb, std::string_view>, 9> verb_names{{
     {JobVerb::load, "load"},
     {JobVerb::start, "start"},
     {JobVerb::pause, "pause"},
@@ -16,6 +16,8 @@ constexpr std::array<std::pair<JobVerb, std::string_view>, 7> verb_names{{
     {JobVerb::abort, "abort"},
     {JobVerb::override_feed, "override"},
     {JobVerb::reset, "reset"},
+    {JobVerb::optional_stop, "optional-stop"},
+    {JobVerb::override_spindle, "spindle-override"},
 }};
 
 struct Transition {
@@ -56,6 +58,8 @@ Transition transition(JobState s, JobVerb v) {
       if (ended) return refuse("the job has already ended");
       return refuse("no job is running");
     case JobVerb::override_feed:
+    case JobVerb::optional_stop:
+    case JobVerb::override_spindle:
       return to(s);
     case JobVerb::reset:
       if (active) return refuse("a job is active: abort it first");
@@ -118,6 +122,12 @@ void JobStateMachine::accept(JobVerb verb) {
 bool JobStateMachine::job_finished() {
   if (state_ != JobState::running && state_ != JobState::paused) return false;
   state_ = JobState::done;
+  return true;
+}
+
+bool JobStateMachine::program_stopped() {
+  if (state_ != JobState::running) return false;
+  state_ = JobState::paused;
   return true;
 }
 

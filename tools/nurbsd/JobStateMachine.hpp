@@ -3,6 +3,7 @@
 //
 //   idle -> loaded -> running <-> paused -> done | aborted       (load again from done/aborted)
 //   any state -> fault when the executor reports one; fault is left only by reset -> idle
+//   running -> paused also when the job stands at a program stop (M0, M1, M60, M6): resume goes on
 //
 // Every verb that does not fit the current state is refused with the reason.
 #include <optional>
@@ -12,7 +13,7 @@
 namespace nurbsd::daemon {
 
 enum class JobState { idle, loaded, running, paused, done, aborted, fault };
-enum class JobVerb { load, start, pause, resume, abort, override_feed, reset };
+enum class JobVerb { load, start, pause, resume, abort, override_feed, reset, optional_stop, override_spindle };
 
 std::string_view to_string(JobState state);
 std::string_view to_string(JobVerb verb);
@@ -31,6 +32,8 @@ class JobStateMachine {
   void accept(JobVerb verb);
   // The executor says the job ended by itself: running or paused -> done. False when no job was active.
   bool job_finished();
+  // The job stands at a program stop that waits for the operator: running -> paused. False otherwise.
+  bool program_stopped();
   // The executor, a drive or the bus failed: any state -> fault. A later fault keeps the first error.
   void fault(std::string error);
 

@@ -66,7 +66,8 @@ MotionJobExecutor::MotionJobExecutor(const std::filesystem::path& machine_file, 
   master_ = std::make_unique<hal::CanOpenMaster>(*bus_, bus_config_);
   master_->seed_heartbeats(heartbeats);
   const auto lead = std::max<std::size_t>(8, std::size_t(std::lround(options_.lead_s * bus_config_.cycle_hz)));
-  follower_ = std::make_unique<SetpointFollower>(machine_.kinematics, 4 * lead);
+  follower_ = std::make_unique<SetpointFollower>(machine_.kinematics, 4 * lead, &master_->auxiliary());
+  optional_stop_ = machine_.optional_stop;
   loop_ = std::make_unique<hal::RealtimeLoop>(*master_, *follower_, hal::RealtimeLoop::Options{.hz = bus_config_.cycle_hz});
   loop_->start();
   master_->request_enable();
@@ -112,6 +113,8 @@ bool MotionJobExecutor::moving() const {
 
 void MotionJobExecutor::drop_job() {
   follower_->cancel();
+  // Nothing commands the spindle and the outputs any more: off, as a job that ended leaves them.
+  if (job_) master_->request_auxiliary_stop();
   job_.reset();
 }
 
@@ -135,9 +138,14 @@ ExecutorResult MotionJobExecutor::start() {
   ++job_id_;
   follower_->begin(job_id_);
   SetpointFollower* follower = follower_.get();
-  job_ = std::make_unique<JobPlanner>(loaded_->program, machine_, machine_position(), follower_->queue(),
-                                      JobPlanner::Options{job_id_, lead, feed_override_, joint_position()},
+  JobPlanner::Options options{job_id_, lead, feed_override_, joint_position(), spindle_override_, optional_stop_, {}};
+  if (bus_config_.spindle) {
+    hal::CanOpenMaster* master = master_.get();
+    options.spindle_actual_rpm = [master] { return master->auxiliary_report().spindle_actual_rpm; };
+  }
+  job_ = std::make_unique<JobPlanner>(loaded_->program, machine_, machine_position(), follower_->queue(), options,
                                       [follower] { follower->primed(); });
+  ended_job_stopped_ = false;
   job_length_mm_ = loaded_->plan.length_mm;
   return ExecutorResult::success();
 }
@@ -161,6 +169,23 @@ ExecutorResult MotionJobExecutor::set_feed_override(double factor) {
     if (ExecutorResult r = act(JobPlanner::Action::set_override, factor); !r.ok) return r;
   }
   feed_override_ = factor;
+  return ExecutorResult::success();
+}
+
+ExecutorResult MotionJobExecutor::set_optional_stop(bool on) {
+  if (moving()) {
+    if (ExecutorResult r = act(JobPlanner::Action::set_optional_stop, on ? 1.0 : 0.0); !r.ok) return r;
+  }
+  optional_stop_ = on;
+  return ExecutorResult::success();
+}
+
+ExecutorResult MotionJobExecutor::set_spindle_override(double factor) {
+  if (!machine_.spindle) return ExecutorResult::failure("this machine has no spindle ([spindle] in its machine file)");
+  if (moving()) {
+    if (ExecutorResult r = act(JobPlanner::Action::set_spindle_override, factor); !r.ok) return r;
+  }
+  spindle_override_ = factor;
   return ExecutorResult::success();
 }
 
@@ -213,6 +238,38 @@ void MotionJobExecutor::poll(ExecutorSnapshot& snapshot) {
   snapshot.max_cycle_us = double(stats.compute.max_ns()) / 1e3;
   snapshot.finished = job_ && phase == SetpointFollower::Phase::ended;
   snapshot.fault = fault_;
+  // A program that ends without M5 and M9 leaves neither the spindle nor the coolant on.
+  if (snapshot.finished && !ended_job_stopped_) master_->request_auxiliary_stop(), ended_job_stopped_ = true;
+  poll_machine_codes(snapshot);
+}
+
+void MotionJobExecutor::poll_machine_codes(ExecutorSnapshot& snapshot) const {
+  if (job_) {
+    const JobPlanner::CodesStatus codes = job_->codes_status();
+    snapshot.stop = codes.stop;
+    snapshot.stop_needs_resume = codes.needs_resume;
+    snapshot.mist = codes.io.mist;
+    snapshot.flood = codes.io.flood;
+    snapshot.outputs = codes.io.outputs;
+    snapshot.tool = codes.io.tool;
+  } else {
+    snapshot.stop.clear();
+    snapshot.stop_needs_resume = false;
+  }
+  const hal::CanOpenMaster::AuxiliaryReport aux = master_->auxiliary_report();
+  snapshot.spindle_commanded_rpm = aux.spindle_commanded_rpm;
+  snapshot.spindle_actual_rpm = aux.spindle_actual_rpm;
+  snapshot.spindle_direction = aux.spindle_commanded_rpm > 0 ? "cw" : aux.spindle_commanded_rpm < 0 ? "ccw" : "off";
+  snapshot.spindle_at_speed = machine_.spindle && aux.spindle_commanded_rpm != 0.0 &&
+                              machine::spindle_at_speed(aux.spindle_commanded_rpm, aux.spindle_actual_rpm, *machine_.spindle);
+  // What the I/O node was last sent: coolant off after a fault or the job's end, whatever the program said.
+  if (machine_.io.node != 0) {
+    const auto bit = [&](const std::optional<int>& b) { return b && (aux.outputs >> *b) & 1; };
+    snapshot.mist = bit(machine_.io.mist);
+    snapshot.flood = bit(machine_.io.flood);
+  }
+  snapshot.spindle_override = spindle_override_;
+  snapshot.optional_stop = optional_stop_;
 }
 
 void MotionJobExecutor::shutdown() {

@@ -48,6 +48,8 @@ class MotionJobExecutor final : public JobExecutor {
   ExecutorResult resume() override;
   ExecutorResult abort() override;
   ExecutorResult set_feed_override(double factor) override;
+  ExecutorResult set_optional_stop(bool on) override;
+  ExecutorResult set_spindle_override(double factor) override;
   ExecutorResult reset() override;
   void poll(ExecutorSnapshot& snapshot) override;
   void shutdown() override;
@@ -72,6 +74,7 @@ class MotionJobExecutor final : public JobExecutor {
   bool moving() const;
   ExecutorResult act(JobPlanner::Action action, double factor = 1.0);
   bool wait_enabled(std::chrono::milliseconds timeout) const;
+  void poll_machine_codes(ExecutorSnapshot& snapshot) const;
 
   machine::MachineFile machine_;
   hal::BusConfig bus_config_;
@@ -87,6 +90,9 @@ class MotionJobExecutor final : public JobExecutor {
   std::uint32_t job_id_ = 0;
   double job_length_mm_ = 0.0;
   double feed_override_ = 1.0;
+  double spindle_override_ = 1.0;
+  bool optional_stop_ = true;      // from the machine file until switched
+  bool ended_job_stopped_ = false; // the spindle and outputs were switched off at the job's end
   Eigen::Vector3d offset_mm_ = Eigen::Vector3d::Zero();  // machine - program, for status at rest
   std::string fault_;
   bool shut_down_ = false;

@@ -21,6 +21,10 @@ struct MotionSetpoint {
   std::array<double, kinematics::kMaxJoints> joints{};
   std::int32_t joint_count = 0;
   std::int32_t line = 0;             // source line
+  // The machine codes in force at this setpoint: the spindle's speed (rpm, signed: M4 negative, the
+  // override applied) and the I/O node's output byte (coolant, M62-M65).
+  double spindle_rpm = 0.0;
+  std::uint8_t outputs = 0;
   bool last = false;                 // the job's end: at rest, nothing follows
 };
 

@@ -2,8 +2,9 @@
 
 namespace nurbsd::daemon {
 
-SetpointFollower::SetpointFollower(const kinematics::MachineKinematics& machine, std::size_t queue_capacity)
-    : kinematics_(*machine.kinematics), queue_(queue_capacity) {
+SetpointFollower::SetpointFollower(const kinematics::MachineKinematics& machine, std::size_t queue_capacity,
+                                   hal::AuxiliaryIo* auxiliary)
+    : kinematics_(*machine.kinematics), auxiliary_(auxiliary), queue_(queue_capacity) {
   q_ = kinematics::JointVector::Zero(kinematics_.joint_count());
   solved_ = q_;
   fixed_orientation_ = machine.tool_orientation.toRotationMatrix();
@@ -70,6 +71,10 @@ void SetpointFollower::update(const hal::CycleContext&, hal::JointIo& io) noexce
     return;
   }
   q_ = solved_;
+  if (auxiliary_) {
+    auxiliary_->spindle_rpm = sp.spindle_rpm;
+    auxiliary_->outputs = sp.outputs;
+  }
   for (int j = 0; j < n; ++j) io.target[std::size_t(j)] = kinematics::to_user_units(joints[std::size_t(j)], q_[j]);
   for (int k = 0; k < 3; ++k) program_[std::size_t(k)].store(sp.program[std::size_t(k)], std::memory_order_relaxed);
   s_.store(sp.s, std::memory_order_relaxed);

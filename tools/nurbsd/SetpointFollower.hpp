@@ -9,6 +9,7 @@
 #include <atomic>
 #include <cstdint>
 
+#include "hal/AuxiliaryIo.hpp"
 #include "hal/CycleInterface.hpp"
 #include "hal/SpscQueue.hpp"
 #include "kinematics/KinematicsFactory.hpp"
@@ -21,7 +22,9 @@ class SetpointFollower final : public hal::CycleCallback {
   enum class Phase { idle, waiting, following, ended, failed };
 
   // Keeps a reference to the machine's kinematics. queue_capacity: setpoints the planner may run ahead.
-  SetpointFollower(const kinematics::MachineKinematics& machine, std::size_t queue_capacity);
+  // auxiliary (kept, may be null): where each followed setpoint's spindle speed and outputs go.
+  SetpointFollower(const kinematics::MachineKinematics& machine, std::size_t queue_capacity,
+                   hal::AuxiliaryIo* auxiliary = nullptr);
 
   hal::SpscQueue<MotionSetpoint>& queue() { return queue_; }
 
@@ -53,6 +56,7 @@ class SetpointFollower final : public hal::CycleCallback {
   void publish(const hal::JointIo& io);
 
   const kinematics::Kinematics& kinematics_;
+  hal::AuxiliaryIo* auxiliary_;
   hal::SpscQueue<MotionSetpoint> queue_;
   kinematics::JointVector q_;        // last commanded joints (rad / mm), the seed of the next inverse
   kinematics::JointVector solved_;

@@ -19,7 +19,14 @@ SimulatedDrives::SimulatedDrives(const hal::BusConfig& config, std::span<const d
     s.initial_position = *counts;
     drives.push_back(s);
   }
-  simulator_ = std::make_unique<drive_sim::DriveSimulator>(*drives_end_, drives, nullptr);
+  if (config.spindle) {
+    drive_sim::DriveSettings spindle;
+    spindle.node_id = config.spindle->node;
+    drives.push_back(spindle);
+  }
+  std::vector<std::uint8_t> io_nodes;
+  if (config.io) io_nodes.push_back(config.io->node);
+  simulator_ = std::make_unique<drive_sim::DriveSimulator>(*drives_end_, drives, nullptr, io_nodes);
   simulator_->power_on(drive_sim::DriveSimulator::monotonic_ns());
   thread_ = std::jthread([this](std::stop_token stop) { simulator_->run(stop); });
 }

@@ -1,7 +1,7 @@
 #pragma once
 // `--bus sim`: one simulated CiA 402 drive (nurbsd_drive_sim) per [[drives]] node on an in-process
 // loopback segment, served by a thread of their own, standing at the given joint positions at
-// power-on. The master gets the segment's other end.
+// power-on; the [spindle] drive and the [io] node beside them. The master gets the segment's other end.
 #include <memory>
 #include <span>
 #include <thread>

@@ -10,7 +10,7 @@ target_link_libraries(test_daemon_frame PRIVATE nurbsd_scripted_executor nurbsct
 gtest_discover_tests(test_daemon_frame PROPERTIES LABELS unit)
 
 # The motion pipeline in-process: gantry-xyz, simulated drives on the loopback bus, the real-time loop.
-add_executable(motion_executor_tests MotionExecutorTest.cpp)
+add_executable(motion_executor_tests MotionExecutorTest.cpp MachineCodesJobTest.cpp)
 target_link_libraries(motion_executor_tests PRIVATE nurbsd_motion GTest::gtest_main)
 target_compile_definitions(motion_executor_tests PRIVATE NURBSD_GANTRY_TOML="${PROJECT_SOURCE_DIR}/machines/gantry-xyz.toml")
 gtest_discover_tests(motion_executor_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 30)
