@@ -36,6 +36,7 @@ std::vector<SdoWrite> spindle_configuration(const SpindleMapping& spindle, const
     if (write.index == 0x1A00 && write.value == map(0x6064, 0, 32)) write.value = map(0x606C, 0, 32);
     if (write.index == 0x6060) write.value = mode_profile_velocity;
     if (write.index == 0x6065) continue;  // no position to follow
+    if (write.index == 0x1800 && write.sub == 2) write.value = std::uint32_t(config.spindle_pdo_cycles());
     w.push_back(write);
   }
   const std::uint32_t ramp = velocity_units(spindle.accel_rpm_s, spindle.counts_per_rpm);

@@ -1,6 +1,8 @@
 #pragma once
 // The hal/ sections of a machine file: [cycle], [bus] and [[drives]] (joint names from [[joints]]), and
 // the nodes beside the axes: the spindle drive ([spindle]) and the digital I/O node ([io]).
+#include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -39,6 +41,10 @@ struct BusConfig {
   // Every node on the bus: the drives, then the spindle, then the I/O node.
   std::vector<std::uint8_t> nodes() const;
   std::int64_t cycle_ns() const { return std::int64_t(1e9 / cycle_hz + 0.5); }
+  // The spindle's PDOs go every this many cycles (about 20 ms: a speed needs no faster loop, and the
+  // axes keep the bus); the I/O node's outputs on change and every io_refresh_cycles.
+  int spindle_pdo_cycles() const { return std::max(1, std::min(240, int(std::ceil(cycle_hz * 0.020 - 1e-9)))); }
+  static constexpr int io_refresh_cycles = 100;
   // Heartbeat consumer time: 1.5 producer times, the usual margin for one late heartbeat.
   std::int64_t heartbeat_timeout_ns() const { return std::int64_t(heartbeat_ms) * 1'500'000; }
 };

@@ -22,8 +22,9 @@ int can_frame_bits(int data_bytes) {
 
 BusLoad compute_bus_load(const BusLoadInput& in) {
   BusLoad out;
-  out.bits_per_cycle = can_frame_bits(0) + 2.0 * in.drives * can_frame_bits(csp_pdo_bytes);
-  const double heartbeat_bits_per_second = in.drives * can_frame_bits(1) * (1000.0 / in.heartbeat_ms);
+  out.bits_per_cycle = can_frame_bits(0) + 2.0 * in.drives * can_frame_bits(csp_pdo_bytes) + in.auxiliary_bits_per_cycle;
+  const double heartbeat_bits_per_second =
+      (in.drives + in.auxiliary_nodes) * can_frame_bits(1) * (1000.0 / in.heartbeat_ms);
   out.bits_per_second = out.bits_per_cycle * in.cycle_hz + heartbeat_bits_per_second;
   out.load = out.bits_per_second / in.bitrate;
   out.verdict = out.load > bus_load_refuse ? BusLoad::Verdict::refuse

@@ -15,6 +15,9 @@ struct BusLoadInput {
   double cycle_hz = 1000;
   int drives = 1;
   std::uint16_t heartbeat_ms = 100;
+  // Nodes beside the drives (spindle, I/O) with a heartbeat each, and their PDO bits per cycle on average.
+  int auxiliary_nodes = 0;
+  double auxiliary_bits_per_cycle = 0.0;
 };
 
 struct BusLoad {

@@ -94,9 +94,9 @@ void CanOpenMaster::update_spindle(const CycleContext& context) {
   spindle_enabled_.store(aux_.spindle_enabled, std::memory_order_relaxed);
 }
 
-std::uint64_t CanOpenMaster::send_auxiliary() {
+std::uint64_t CanOpenMaster::send_auxiliary(const CycleContext& context) {
   std::uint64_t refused = 0;
-  if (spindle_ && spindle_->heard()) {
+  if (spindle_ && spindle_->heard() && context.cycle % config_.spindle_pdo_cycles() == 0) {
     const double rpm = drives_.faulted() || !spindle_->enabled() ? 0.0 : aux_.spindle_rpm;
     refused += bus_.send(encode_rpdo1(spindle_->node(), spindle_->command(rpm))) ? 0 : 1;
     spindle_commanded_.store(rpm, std::memory_order_relaxed);
@@ -151,7 +151,7 @@ void CanOpenMaster::write(const CycleContext& context) noexcept {
     if (!drives_.heard(d)) continue;
     refused += bus_.send(encode_rpdo1(drives_.node(d), drives_.command(d))) ? 0 : 1;
   }
-  refused += send_auxiliary();
+  refused += send_auxiliary(context);
   refused_in_a_row_ = refused ? refused_in_a_row_ + 1 : 0;
   if (refused_in_a_row_ >= refused_cycles_limit)
     raise({DriveFault::Kind::send_failed, 0, 0, 0, std::int64_t(refused), context.cycle});

@@ -73,14 +73,14 @@ class CanOpenMaster final : public CycleHardware {
   static constexpr int enable_bit = 1, quick_stop_bit = 2, disable_bit = 4, fault_reset_bit = 8,
                        auxiliary_stop_bit = 16;
   // The outputs go out again this often when they do not change (a node that rebooted gets them back).
-  static constexpr int outputs_refresh_cycles = 100;
+  static constexpr int outputs_refresh_cycles = BusConfig::io_refresh_cycles;
   void dispatch(const CanFrame& frame, const CycleContext& context);
   void apply_requests();
   void raise(const DriveFault& fault);
   // Hands the latched fault to other threads once.
   void publish_fault();
   void update_spindle(const CycleContext& context);
-  std::uint64_t send_auxiliary();
+  std::uint64_t send_auxiliary(const CycleContext& context);
 
   CanBus& bus_;
   BusConfig config_;

@@ -17,8 +17,16 @@ namespace nurbsd::hal {
 namespace {
 
 BusLoadInput load_input(const BusConfig& c) {
-  // The spindle and the I/O node count as drives: each sends and receives at most a drive's frames.
-  return {c.bitrate, c.cycle_hz, int(c.nodes().size()), c.heartbeat_ms};
+  BusLoadInput in{c.bitrate, c.cycle_hz, int(c.drives.size()), c.heartbeat_ms};
+  if (c.spindle) {
+    ++in.auxiliary_nodes;
+    in.auxiliary_bits_per_cycle += 2.0 * can_frame_bits(6) / c.spindle_pdo_cycles();
+  }
+  if (c.io) {
+    ++in.auxiliary_nodes;
+    in.auxiliary_bits_per_cycle += double(can_frame_bits(1)) / BusConfig::io_refresh_cycles;
+  }
+  return in;
 }
 
 // After NMT start every node's heartbeat must say Operational within one consumer time.

@@ -114,6 +114,7 @@ bool JobPlanner::produce() {
     m.job = options_.job;
     m.spindle_rpm = codes_.io().commanded_rpm() * spindle_override_;
     m.outputs = machine::output_byte(codes_.io(), machine_.io);
+    m.at_stop = codes_.waiting().has_value();
     for (int k = 0; k < 3; ++k) m.machine[std::size_t(k)] = sp.machine[k], m.program[std::size_t(k)] = sp.program[k];
     if (sp.orientation) {
       const Eigen::Quaterniond& o = *sp.orientation;

@@ -246,8 +246,10 @@ void MotionJobExecutor::poll(ExecutorSnapshot& snapshot) {
 void MotionJobExecutor::poll_machine_codes(ExecutorSnapshot& snapshot) const {
   if (job_) {
     const JobPlanner::CodesStatus codes = job_->codes_status();
-    snapshot.stop = codes.stop;
-    snapshot.stop_needs_resume = codes.needs_resume;
+    // The planning thread is a lead ahead: the job stands at the stop once the loop follows its setpoints.
+    const bool there = follower_->report().at_stop;
+    snapshot.stop = there ? codes.stop : std::string{};
+    snapshot.stop_needs_resume = there && codes.needs_resume;
     snapshot.mist = codes.io.mist;
     snapshot.flood = codes.io.flood;
     snapshot.outputs = codes.io.outputs;

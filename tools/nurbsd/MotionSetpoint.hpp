@@ -25,6 +25,7 @@ struct MotionSetpoint {
   // override applied) and the I/O node's output byte (coolant, M62-M65).
   double spindle_rpm = 0.0;
   std::uint8_t outputs = 0;
+  bool at_stop = false;  // made while the motion stands at a stop of the program (M0, M6, the spindle's wait)
   bool last = false;                 // the job's end: at rest, nothing follows
 };
 

@@ -80,6 +80,7 @@ void SetpointFollower::update(const hal::CycleContext&, hal::JointIo& io) noexce
   s_.store(sp.s, std::memory_order_relaxed);
   v_.store(sp.v, std::memory_order_relaxed);
   line_.store(sp.line, std::memory_order_relaxed);
+  at_stop_.store(sp.at_stop, std::memory_order_relaxed);
   phase_.store(sp.last ? Phase::ended : Phase::following, std::memory_order_release);
   publish(io);
 }
@@ -100,6 +101,7 @@ SetpointFollower::Report SetpointFollower::report() const {
   r.s = s_.load(std::memory_order_relaxed);
   r.v = v_.load(std::memory_order_relaxed);
   r.line = line_.load(std::memory_order_relaxed);
+  r.at_stop = at_stop_.load(std::memory_order_relaxed);
   r.enabled = enabled_.load(std::memory_order_relaxed);
   return r;
 }

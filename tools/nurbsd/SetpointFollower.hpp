@@ -49,6 +49,7 @@ class SetpointFollower final : public hal::CycleCallback {
     double s = 0.0, v = 0.0;
     std::int32_t line = 0;
     bool enabled = false;
+    bool at_stop = false;  // the setpoint followed is one of a program stop's (MotionSetpoint::at_stop)
   };
   Report report() const;
 
@@ -72,6 +73,7 @@ class SetpointFollower final : public hal::CycleCallback {
   std::array<std::atomic<double>, kinematics::kMaxJoints> joints_{};
   std::atomic<double> s_{0.0}, v_{0.0};
   std::atomic<std::int32_t> line_{0};
+  std::atomic<bool> at_stop_{false};
   std::atomic<bool> enabled_{false};
   // Written by the loop before phase_ becomes failed (release), read after (acquire).
   MotionSetpoint refused_;

@@ -114,8 +114,9 @@ TEST_F(MachineCodesJob, StopsAtM6AndM0SpinsUpBeforeTheCutAndSwitchesCoolant) {
   EXPECT_EQ(s.stop, "change to tool 2 (M6 at line 3)");
   expect_standing(300ms);
   EXPECT_EQ(target_velocity(), 0);
-  EXPECT_EQ(poll().tool, 2);
+  EXPECT_EQ(poll().tool, 0);  // in the spindle once the operator is done
   ASSERT_TRUE(executor_->resume().ok);
+  EXPECT_EQ(poll().tool, 2);
 
   // Up to the first cut: the spindle is commanded 12000 rpm, and the cut waits for the drive to get there.
   bool reached_before_cut = false;
