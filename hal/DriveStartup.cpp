@@ -65,7 +65,7 @@ BusLoad check_bus_load(const BusConfig& config) {
   return load;
 }
 
-std::vector<CanFrame> bring_up_drives(CanBus& bus, const BusConfig& config, const StartupOptions& options) {
+BroughtUp bring_up_drives(CanBus& bus, const BusConfig& config, const StartupOptions& options) {
   check_bus_load(config);
   const auto nodes = config.nodes();
   NmtMaster nmt(bus);
@@ -75,9 +75,12 @@ std::vector<CanFrame> bring_up_drives(CanBus& bus, const BusConfig& config, cons
 
   SdoClient sdo(bus, options.sdo_timeout);
   DriveConfigurator configurator(sdo, config);
-  for (const DriveMapping& drive : config.drives) {
-    configurator.configure(drive.node);
-    spdlog::info("node {}: configured for CSP at {:g} Hz", drive.node, config.cycle_hz);
+  BroughtUp up{{}, config};
+  for (auto& drive : up.config.drives) {
+    drive.max_velocity_counts_s = configurator.configure(drive.node).max_velocity_counts_s;
+    spdlog::info("node {}: configured for CSP at {:g} Hz; on losing nurbsd's heartbeat (node {}, {} ms): {}",
+                 drive.node, config.cycle_hz, config.master_node, config.master_heartbeat_timeout_ms,
+                 to_string(config.abort_connection));
   }
   if (config.spindle) {
     configure_spindle(sdo, *config.spindle, config);
@@ -89,7 +92,8 @@ std::vector<CanFrame> bring_up_drives(CanBus& bus, const BusConfig& config, cons
     spdlog::info("node {}: digital I/O configured", config.io->node);
   }
   nmt.start(0);
-  return wait_operational(bus, config);
+  up.heartbeats = wait_operational(bus, config);
+  return up;
 }
 
 }  // namespace nurbsd::hal

@@ -1,11 +1,14 @@
 add_executable(hal_tests
   BusLoadTest.cpp
+  CanControllerRestartTest.cpp
   CanErrorFrameTest.cpp
   CanOpenMasterTest.cpp
   Cia402StateTest.cpp
   DriveConfiguratorTest.cpp
   DriveMappingTest.cpp
+  FaultLatchTest.cpp
   HeartbeatEmcyTest.cpp
+  HeartbeatProducerTest.cpp
   NmtMasterTest.cpp
   RealtimeLoopTest.cpp
   SdoClientTest.cpp

@@ -1,4 +1,4 @@
-#include "MachineCodeRunner.hpp"
+#include "tools/machine-file/MachineCodeRunner.hpp"
 
 namespace nurbsd::machine {
 

@@ -11,7 +11,7 @@
 #include <optional>
 #include <string>
 
-#include "MachineIo.hpp"
+#include "tools/machine-file/MachineIo.hpp"
 #include "interp/ProgramStops.hpp"
 #include "planner/trajectory/PathPlanner.hpp"
 

@@ -1,4 +1,4 @@
-#include "MachineIo.hpp"
+#include "tools/machine-file/MachineIo.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,4 +1,4 @@
-#include "OfflineMachineCodes.hpp"
+#include "tools/machine-file/OfflineMachineCodes.hpp"
 
 namespace nurbsd::machine {
 

@@ -6,8 +6,8 @@
 
 #include <optional>
 
-#include "MachineCodeRunner.hpp"
-#include "MachineFile.hpp"
+#include "tools/machine-file/MachineCodeRunner.hpp"
+#include "tools/machine-file/MachineFile.hpp"
 
 namespace nurbsd::machine {
 

@@ -1,5 +1,7 @@
 #include "tools/nurbs-drive-sim/EdsWriter.hpp"
 
+#include <string>
+#include <string_view>
 #include <vector>
 
 #include <fmt/format.h>
@@ -34,9 +36,16 @@ const EdsDevice& drive_eds_device() {
   static const EdsDevice drive{
       "nurbsd-drive.eds", "nurbsd simulated CiA 402 servo drive (cyclic synchronous position, profile velocity)",
       "nurbsd drive simulator", 0x402,
+      "Profile velocity mode (0x6060 = 3, a spindle): 0x60FF target velocity, ramps 0x6083 and 0x6084.\n"
       "Positions in encoder counts, velocities in counts/s, accelerations in counts/s^2.\n"
-      "0x2000..0x2003 inject faults for tests: stop heartbeat, stop SDO, fault with an EMCY code,\n"
-      "and an extra following error in counts.\n"};
+      "Heartbeat consumer (CiA 301 0x1016, 4 producers): monitoring starts with a producer's first\n"
+      "heartbeat; a gap over its time is EMCY 0x8130, then 0x1029 sub 1 (NMT) and 0x6007 (drive).\n"
+      "0x6007 abort connection: 0 none, 1 fault (0x605E reaction), 2 disable voltage, 3 quick stop\n"
+      "(0x605A); also on NMT Stopped or reset communication while Operational, and on SYNC loss\n"
+      "(EMCY 0x8100) when SYNC monitoring is on (nurbs-drive-sim --sync-loss-cycles).\n"
+      "A drive braking with no SYNC coming brakes on its own clock.\n"
+      "0x2000..0x2007 inject faults for tests: stop heartbeat, stop SDO, fault with an EMCY code, extra\n"
+      "following error, quick stop by itself, stop TPDO, position jump (counts), ignore SYNC.\n\n"};
   return drive;
 }
 

@@ -1,6 +1,7 @@
 #include "tools/nurbs-drive-sim/SimulatedIoNode.hpp"
 
 #include <span>
+#include <string>
 
 #include "tools/nurbs-drive-sim/DriveDictionary.hpp"
 
@@ -48,7 +49,8 @@ SimulatedIoNode::SimulatedIoNode(std::uint8_t node_id, hal::CanBus& bus, DriveRe
 }
 
 void SimulatedIoNode::outputs_written() {
-  if (recorder_ && outputs() != recorded_) recorder_->record_value(node_id(), 0, now_ns_, "outputs", outputs());
+  if (recorder_ && outputs() != recorded_)
+    recorder_->record({node_id(), 0, now_ns_, 0, 0, 0}, "outputs", std::to_string(outputs()));
   recorded_ = outputs();
 }
 

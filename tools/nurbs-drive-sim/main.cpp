@@ -38,16 +38,15 @@ int main(int argc, char** argv) {
   std::string bus_spec;
   std::string nodes_text = "1";
   std::string record_path;
-  std::string eds_path, io_eds_path, record_io_path, io_nodes_text;
+  std::string eds_path, io_eds_path, io_nodes_text;
   double duration_s = 0;
   DriveSettings defaults;
-  std::vector<std::string> stop_heartbeat, stop_sdo, emcy_fault, following_error;
+  std::vector<std::string> stop_heartbeat, stop_sdo, emcy_fault, following_error, quick_stop, stop_tpdo, jump,
+      ignore_sync;
   app.add_option("--bus", bus_spec, "CAN bus: socketcan:INTERFACE");
   app.add_option("--nodes", nodes_text, "node-IDs to simulate, e.g. 1-6 or 1,3,5")->capture_default_str();
-  app.add_option("--record", record_path, "CSV file of every target position received");
+  app.add_option("--record", record_path, "CSV file of every target position received and the drives' events (a spindle's target_velocity, an I/O node's outputs)");
   app.add_option("--io-nodes", io_nodes_text, "node-IDs of CiA 401 digital I/O modules to simulate, e.g. 6");
-  app.add_option("--record-io", record_io_path,
-                 "CSV file of every change of a commanded value (a spindle's target velocity, an I/O node's outputs)");
   app.add_option("--write-eds", eds_path, "write the drive's EDS file and exit");
   app.add_option("--write-io-eds", io_eds_path, "write the I/O module's EDS file and exit");
   app.add_option("--duration", duration_s, "seconds to run, 0 = until SIGINT/SIGTERM")->check(CLI::NonNegativeNumber);
@@ -61,6 +60,16 @@ int main(int argc, char** argv) {
   app.add_option("--stop-sdo", stop_sdo, "NODE[@SYNC]: the node stops answering SDO");
   app.add_option("--fault", emcy_fault, "NODE:EMCY_CODE[@SYNC]: the node goes to fault with this EMCY code");
   app.add_option("--following-error", following_error, "NODE:COUNTS[@SYNC]: the node lags by COUNTS more");
+  app.add_option("--quick-stop", quick_stop,
+                 "NODE[@SYNC]: the node quick-stops by itself (its own input, STO): leaves Operation enabled, no fault");
+  app.add_option("--stop-tpdo", stop_tpdo, "NODE[@SYNC]: the node stops sending TPDOs, its heartbeat goes on");
+  app.add_option("--jump-position", jump, "NODE:COUNTS[@SYNC]: the node's position actual jumps by COUNTS");
+  app.add_option("--ignore-sync", ignore_sync,
+                 "NODE[@SYNC]: the node stops acting on SYNC (no motion step, no TPDO), its heartbeat goes on");
+  app.add_option("--sync-loss-cycles", defaults.sync_loss_cycles,
+                 "SYNC monitoring: a gap of more than this many 0x1006 periods is a SYNC loss (0x6007 reaction); "
+                 "0 = off")
+      ->check(CLI::NonNegativeNumber)->capture_default_str();
   CLI11_PARSE(app, argc, argv);
 
   try {
@@ -97,6 +106,10 @@ int main(int argc, char** argv) {
     add_faults(FaultKind::stop_sdo, stop_sdo);
     add_faults(FaultKind::emcy_fault, emcy_fault);
     add_faults(FaultKind::following_error, following_error);
+    add_faults(FaultKind::quick_stop, quick_stop);
+    add_faults(FaultKind::stop_tpdo, stop_tpdo);
+    add_faults(FaultKind::position_jump, jump);
+    add_faults(FaultKind::ignore_sync, ignore_sync);
 
     const std::vector<std::uint8_t> nodes = parse_node_set(nodes_text);
     const std::vector<std::uint8_t> io_nodes = io_nodes_text.empty() ? std::vector<std::uint8_t>{}
@@ -119,7 +132,7 @@ int main(int argc, char** argv) {
 
     const std::shared_ptr<nurbsd::hal::CanBus> bus = open_bus(bus_spec);
     std::optional<DriveRecorder> recorder;
-    if (!record_path.empty() || !record_io_path.empty()) recorder.emplace(record_path, record_io_path);
+    if (!record_path.empty()) recorder.emplace(record_path);
     DriveSimulator simulator(*bus, drives, recorder ? &*recorder : nullptr, io_nodes);
 
     std::signal(SIGINT, request_stop);

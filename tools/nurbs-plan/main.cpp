@@ -13,19 +13,14 @@
 #include <optional>
 
 #include "ChordErrorMeter.hpp"
-#include "MachineFile.hpp"
-#include "MachinePlannerOptions.hpp"
-#include "OfflineMachineCodes.hpp"
 #include "OperatorSchedule.hpp"
 #include "ProgressBar.hpp"
 #include "SetpointCsv.hpp"
-#include "interp/GcodeInterpreter.hpp"
 #include "interp/ProgramCheck.hpp"
-#include "interp/ProgramPathSource.hpp"
-#include "interp/ProgramSource.hpp"
-#include "planner/blending/LineRunFitter.hpp"
 #include "planner/trajectory/PathError.hpp"
-#include "planner/trajectory/Trajectory.hpp"
+#include "tools/machine-file/MachineFile.hpp"
+#include "tools/machine-file/OfflineMachineCodes.hpp"
+#include "tools/machine-file/ProgramTrajectory.hpp"
 
 namespace fs = std::filesystem;
 using namespace nurbsd;
@@ -78,9 +73,9 @@ void apply_overrides(const Arguments& a, machine::MachineFile& m) {
 }
 
 // The next setpoint; a path the machine cannot follow is reported at its program line.
-bool next_setpoint(planner::Trajectory& trajectory, const std::string& program, planner::PathSetpoint& sp) {
+bool next_setpoint(machine::ProgramTrajectory& motion, const std::string& program, planner::PathSetpoint& sp) {
   try {
-    return trajectory.next(sp);
+    return motion.next(sp);
   } catch (const planner::PathError& e) {
     throw interp::ProgramError(interp::SourceLocation{std::make_shared<const std::string>(program), e.line(), 1},
                                e.what());
@@ -90,16 +85,10 @@ bool next_setpoint(planner::Trajectory& trajectory, const std::string& program, 
 // Plans the whole program, writing rows to csv (if any). Throws interp::ProgramError.
 Summary plan(const Arguments& a, const machine::MachineFile& m, plan::OperatorSchedule& actions, std::ostream* csv) {
   std::ifstream in(a.program);
-  const Eigen::Vector3d start = interp::start_position(m.interpreter);
-  interp::ProgramSource source(in, a.program, {&m.interpreter, &m.kinematics, m.limits, {}}, start);
-  machine::set_tool_orientation(source, m);
-  interp::ProgramStops stops;
-  if (!a.motion_only) source.keep_stops(stops);
-  machine::OfflineMachineCodes codes(stops, m, false);
-  planner::LineRunFitter fitter(source, m.fit);
-  planner::PathPlannerOptions options = machine::planner_options(m);
-  if (a.no_joint_limits) options.kinematics = nullptr;
-  planner::Trajectory trajectory(fitter, options, start);
+  machine::ProgramTrajectory motion(in, a.program, m, machine::ProgramTrajectory::machine_start(m),
+                                    {.joint_limits = !a.no_joint_limits, .machine_codes = !a.motion_only});
+  planner::Trajectory& trajectory = motion.trajectory();
+  machine::OfflineMachineCodes codes(motion.stops(), m, false);
   std::vector<std::string> refused;
   std::optional<plan::SetpointCsv> rows;
   if (csv) rows.emplace(*csv, m.kinematics, a.spindle_columns), rows->write_header();
@@ -108,6 +97,7 @@ Summary plan(const Arguments& a, const machine::MachineFile& m, plan::OperatorSc
   Summary s;
   planner::PathSetpoint sp;
   const auto program_resume = [&] { return codes.runner().resume(trajectory.planner(), trajectory.time()); };
+  std::uint64_t told = 0;
   while (true) {
     actions.apply_due(trajectory, refused, program_resume);
     // Held with nothing left to let it go on: the machine stands there, and so ends the CSV. (A wait
@@ -122,14 +112,17 @@ Summary plan(const Arguments& a, const machine::MachineFile& m, plan::OperatorSc
       s.duration = trajectory.time();
       break;
     }
-    if (!next_setpoint(trajectory, a.program, sp)) break;
+    if (!next_setpoint(motion, a.program, sp)) break;
     ++s.cycles;
     codes.cycle(trajectory.planner(), sp.t);
-    if (codes.runner().waits() > s.stops.size()) {
-      const machine::ProgramWait& wait = *codes.runner().waiting();
-      std::cerr << fmt::format("nurbs-plan: note: stop at t = {:.3f} s: {}{}\n", wait.since_s, wait.reason,
-                               codes.waits_for_operator() ? " (--resume-at T goes on)" : "");
-      s.stops.push_back(wait);
+    // A new stop that still waits after this cycle is told once (one the spindle's model ends at once is not).
+    if (codes.runner().waits() != told) {
+      told = codes.runner().waits();
+      if (const auto& wait = codes.runner().waiting()) {
+        std::cerr << fmt::format("nurbs-plan: note: stop at t = {:.3f} s: {}{}\n", wait->since_s, wait->reason,
+                                 codes.waits_for_operator() ? " (--resume-at T goes on)" : "");
+        s.stops.push_back(*wait);
+      }
     }
     if (rows) {
       try {
@@ -148,10 +141,10 @@ Summary plan(const Arguments& a, const machine::MachineFile& m, plan::OperatorSc
   progress.finish();
   for (const std::string& r : refused) std::cerr << "nurbs-plan: warning: " << r << '\n';
   if (!actions.done()) std::cerr << "nurbs-plan: warning: the program ended before some operator actions were due\n";
-  s.blocks = source.blocks();
-  s.moves = source.moves();
-  s.lines_fitted = fitter.stats().lines_fitted;
-  s.fitted_curves = fitter.stats().curves;
+  s.blocks = motion.source().blocks();
+  s.moves = motion.source().moves();
+  s.lines_fitted = motion.fitter().stats().lines_fitted;
+  s.fitted_curves = motion.fitter().stats().curves;
   s.length = trajectory.planner().stats().path_length_mm;
   s.chord_error = meter.max_error();
   if (const auto& st = trajectory.planner().stats(); st.failed_replans > 0)

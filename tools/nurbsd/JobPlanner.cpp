@@ -2,10 +2,10 @@
 
 #include <chrono>
 #include <stdexcept>
+#include <thread>
 
 #include <fmt/format.h>
 
-#include "tools/machine-file/MachinePlannerOptions.hpp"
 
 namespace nurbsd::daemon {
 
@@ -23,21 +23,15 @@ JobPlanner::JobPlanner(const ProgramText& program, const machine::MachineFile& m
                        std::function<void()> primed)
     : machine_(machine),
       text_(program.text),
-      source_(text_, program.name, {&machine.interpreter, &machine.kinematics, machine.limits, options.start_joints},
-              start_machine),
-      codes_(stops_, {options.optional_stop, false}),
+      motion_(text_, program.name, machine, {start_machine, options.start_joints}),
+      codes_(motion_.stops(), {options.optional_stop, false}),
       spindle_override_(options.spindle_override),
-      fitter_(source_, machine.fit),
-      planner_(fitter_, machine::planner_options(machine)),
-      interpolator_(machine.limits.cycle_s, start_machine),
       queue_(queue),
       options_(options),
       primed_(std::move(primed)) {
-  machine::set_tool_orientation(source_, machine);
-  source_.keep_stops(stops_);
   if (options_.lead_cycles < 1 || options_.lead_cycles >= queue.capacity())
     throw std::invalid_argument("job planner: the lead must be shorter than the queue");
-  if (options_.feed_override != 1.0) planner_.set_override(options_.feed_override, 0.0);
+  if (options_.feed_override != 1.0) motion_.trajectory().set_override(options_.feed_override);
   thread_ = std::jthread([this](std::stop_token stop) { run(stop); });
 }
 
@@ -69,18 +63,18 @@ bool JobPlanner::complete() const {
 }
 
 void JobPlanner::apply(const Request& r) {
-  // The interpolator's time: everything up to it is queued and cannot change.
-  const double now = interpolator_.time();
+  // At the interpolator's time: everything up to it is queued and cannot change.
+  planner::Trajectory& trajectory = motion_.trajectory();
   bool ok = false;
   switch (r.action) {
-    case Action::hold: ok = planner_.hold(now); break;
+    case Action::hold: ok = trajectory.hold(); break;
     // At a program stop the resume is the operator's; else a feed hold's.
-    case Action::resume: ok = codes_.resume(planner_, now) || planner_.resume(now); break;
+    case Action::resume: ok = codes_.resume(trajectory.planner(), trajectory.time()) || trajectory.resume(); break;
     case Action::abort:
       codes_.stop_machine();
-      ok = planner_.abort(now);
+      ok = trajectory.abort();
       break;
-    case Action::set_override: ok = planner_.set_override(r.factor, now); break;
+    case Action::set_override: ok = trajectory.set_override(r.factor); break;
     case Action::set_spindle_override:
       spindle_override_ = r.factor;
       ok = true;
@@ -97,17 +91,36 @@ void JobPlanner::apply(const Request& r) {
   answer_ = ok ? "" : "the lookahead found no plan that keeps the limits from here (the old plan stands)";
 }
 
+std::int64_t JobPlanner::now_ns() const {
+  return std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now().time_since_epoch())
+      .count();
+}
+
+void JobPlanner::answer_watch() {
+  SetpointFollower* f = options_.follower;
+  if (!f) return;
+  f->planner_progress(now_ns());
+  if (f->abort_wanted()) {
+    codes_.stop_machine();
+    f->abort_answered(motion_.trajectory().abort());
+  }
+}
+
 bool JobPlanner::produce() {
+  answer_watch();
+  if (!unsent_ && options_.fault_hook.due(plan_time())) {
+    if (options_.fault_hook.kind == PlannerFaultHook::Kind::hang) {
+      while (!stop_.stop_requested()) std::this_thread::sleep_for(std::chrono::milliseconds(5));
+      return false;
+    }
+    if (options_.fault_hook.kind == PlannerFaultHook::Kind::throw_error)
+      throw std::runtime_error(fmt::format("injected planner failure at t = {:.3f} s (NURBSD_TEST_PLANNER_FAULT)",
+                                           plan_time()));
+  }
   if (!unsent_) {
-    planner_.keep_from(interpolator_.time());
-    planner_.plan_until(interpolator_.time() + interpolator_.cycle());
-    const bool complete = planner_.finished() || planner_.standing();
     planner::PathSetpoint sp;
-    if (!interpolator_.step(planner_.segments(), planner_.pieces(), complete, sp))
-      throw std::logic_error(fmt::format("the planner did not reach t = {:.4f} s", interpolator_.time()));
-    planner_.release(interpolator_.segments_passed(), interpolator_.pieces_passed());
-    interpolator_.forget(interpolator_.segments_passed(), interpolator_.pieces_passed());
-    codes_.advance(planner_, interpolator_.time());
+    if (!motion_.next(sp)) throw std::logic_error("the job's motion ended before its last setpoint was queued");
+    codes_.advance(motion_.trajectory().planner(), plan_time());
     check_spindle();
     publish_codes();
     MotionSetpoint m;
@@ -134,7 +147,9 @@ bool JobPlanner::produce() {
       const Eigen::Vector3d p = k.forward(q).translation();
       for (int c = 0; c < 3; ++c) m.machine[std::size_t(c)] = p[c], m.program[std::size_t(c)] = p[c] - (sp.machine[c] - sp.program[c]);
     }
-    m.last = sp.last && planner_.finished();
+    m.last = sp.last;  // an operator stop's rest is no end (Trajectory::next)
+    if (options_.fault_hook.kind == PlannerFaultHook::Kind::unreachable && options_.fault_hook.due(plan_time()))
+      m.machine = {1e9, 1e9, 1e9};  // far outside any machine: the inverse kinematics must refuse it
     unsent_ = m;
   }
   if (!queue_.push(*unsent_)) return false;
@@ -151,7 +166,7 @@ void JobPlanner::check_spindle() {
   // A program with a cut that waits for the spindle was refused at load on a machine without one.
   if (!options_.spindle_actual_rpm || !machine_.spindle ||
       machine::spindle_at_speed(commanded, options_.spindle_actual_rpm(), *machine_.spindle))
-    codes_.spindle_ready(planner_, interpolator_.time());
+    codes_.spindle_ready(motion_.trajectory().planner(), plan_time());
 }
 
 void JobPlanner::publish_codes() {
@@ -179,6 +194,7 @@ JobPlanner::CodesStatus JobPlanner::codes_status() const {
 }
 
 void JobPlanner::run(std::stop_token stop) {
+  stop_ = stop;
   try {
     while (!stop.stop_requested() && !pushed_last_) {
       std::optional<Request> request;
@@ -193,14 +209,19 @@ void JobPlanner::run(std::stop_token stop) {
       while (!pushed_last_ && queue_.size() < options_.lead_cycles && produce()) {
       }
       if (pushed_last_) break;
+      answer_watch();
       std::unique_lock lock(mutex_);
       changed_.wait_for(lock, idle_wait, [&] { return request_.has_value() || stop.stop_requested(); });
     }
     std::lock_guard lock(mutex_);
     complete_ = pushed_last_;
+    if (complete_ && options_.follower) options_.follower->planner_done();
   } catch (const std::exception& e) {
-    std::lock_guard lock(mutex_);
-    failure_ = e.what();
+    {
+      std::lock_guard lock(mutex_);
+      failure_ = e.what();
+    }
+    if (options_.follower) options_.follower->planner_failed();
   }
   changed_.notify_all();
 }

@@ -3,6 +3,7 @@
 //
 //   idle -> loaded -> running <-> paused -> done | aborted       (load again from done/aborted)
 //   any state -> fault when the executor reports one; fault is left only by reset -> idle
+//   enable / disable (the drives) in any state but running, paused and fault; the state stays
 //   running -> paused also when the job stands at a program stop (M0, M1, M60, M6): resume goes on
 //
 // Every verb that does not fit the current state is refused with the reason.
@@ -13,7 +14,8 @@
 namespace nurbsd::daemon {
 
 enum class JobState { idle, loaded, running, paused, done, aborted, fault };
-enum class JobVerb { load, start, pause, resume, abort, override_feed, reset, optional_stop, override_spindle };
+enum class JobVerb { load, start, pause, resume, abort, override_feed, reset, enable, disable, optional_stop,
+                     override_spindle };
 
 std::string_view to_string(JobState state);
 std::string_view to_string(JobVerb verb);
