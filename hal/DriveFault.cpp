@@ -27,6 +27,7 @@ const char* to_string(DriveFault::Kind kind) {
     case DriveFault::Kind::planner_deadline: return "planner missed its deadline";
     case DriveFault::Kind::planner_failed: return "planner failed";
     case DriveFault::Kind::kinematics_failed: return "inverse kinematics failed";
+    case DriveFault::Kind::emergency_stop: return "e-stop";
   }
   return "unknown";
 }
@@ -42,6 +43,7 @@ bool planner_can_stop(DriveFault::Kind kind) {
     case DriveFault::Kind::heartbeat_lost:
     case DriveFault::Kind::left_operational:
       return true;
+    case DriveFault::Kind::emergency_stop:  // the operator asked for every drive to stop at once
     default:
       return false;
   }

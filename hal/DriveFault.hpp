@@ -24,6 +24,7 @@ struct DriveFault {
     planner_deadline,     // the planning thread made no progress; value: ns since it last did
     planner_failed,       // the planner threw (the daemon has its message)
     kinematics_failed,    // the inverse kinematics refused a setpoint (the daemon has the pose)
+    emergency_stop,       // the operator's e-stop
   };
   Kind kind = Kind::none;
   std::uint8_t node = 0;

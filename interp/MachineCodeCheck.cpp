@@ -74,7 +74,7 @@ void MachineCodeCheck::check_event(const MachineEvent& event, const SourceLocati
     }
     case EventKind::tool_change: {
       const int tool = static_cast<int>(event.value);
-      if (tool != 0 && !tools_->contains(tool))
+      if (!tools_->find(tool))
         throw ProgramError(at, fmt::format("M6: tool {} is not in the machine file's tool table", tool));
       on_ = false;  // the change stops the spindle
       return;

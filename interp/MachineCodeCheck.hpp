@@ -3,17 +3,17 @@
 // order: the first code the machine cannot do is a ProgramError at its word, so a program that
 // would fail at its tool change or spindle start is refused at load, before anything moves.
 
-#include <map>
-
 #include "interp/MachineCodeSettings.hpp"
 #include "interp/MotionBlock.hpp"
+#include "interp/ToolTable.hpp"
 
 namespace nurbsd::interp {
 
 class MachineCodeCheck {
  public:
-  // Keeps references to both. tools: tool number -> length (the machine file's tool table).
-  MachineCodeCheck(const MachineCodeSettings& machine, const std::map<int, double>& tools)
+  // Keeps references to both. tools: the interpreter's tool table (the machine file's [[tools]] and
+  // what the program set with G10 L1 so far), as of the block checked.
+  MachineCodeCheck(const MachineCodeSettings& machine, const ToolTable& tools)
       : machine_(&machine), tools_(&tools) {}
 
   // Throws ProgramError at the block's word.
@@ -26,7 +26,7 @@ class MachineCodeCheck {
   void check_event(const MachineEvent& event, const SourceLocation& at);
 
   const MachineCodeSettings* machine_;
-  const std::map<int, double>* tools_;
+  const ToolTable* tools_;
   double rpm_ = 0.0;
   bool on_ = false;
 };

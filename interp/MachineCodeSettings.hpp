@@ -1,7 +1,7 @@
 #pragma once
 // What a machine offers the machine codes of a program, from its machine file ([spindle], [io]):
 // S, M3 and M4 need a spindle and a speed in its range, M7 and M8 a coolant output that is wired,
-// M62 to M65 an output, and M6 a tool of the tool table (InterpreterSettings::tool_lengths_mm).
+// M62 to M65 an output, and M6 a tool of the tool table (InterpreterSettings::tools).
 
 #include <optional>
 

@@ -9,7 +9,7 @@ ProgramCheck check_program(std::istream& program, const std::string& file_name,
                            const InterpreterSettings& settings) {
   GcodeInterpreter interpreter(program, file_name, settings);
   if (!settings.machine_codes) return check_blocks(interpreter);
-  MachineCodeCheck codes(*settings.machine_codes, settings.tool_lengths_mm);
+  MachineCodeCheck codes(*settings.machine_codes, interpreter.tools());
   return check_blocks(interpreter, [&codes](const MotionBlock& block) { codes.check(block); });
 }
 

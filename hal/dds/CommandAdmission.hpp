@@ -2,7 +2,7 @@
 // What a command must pass before the daemon looks at what it asks: it is fresh (written no
 // longer ago than its lifetime, so an action its operator gave up on is not applied late), it
 // is not a repeat of one already answered (same sender, same id, within a window), and its
-// sender is within its rate. abort and pause are never rate limited: they stop motion.
+// sender is within its rate. estop, abort and pause are never rate limited: they stop motion.
 // Every table here is bounded (senders, ids per sender), so no peer grows the daemon's memory.
 #include <chrono>
 #include <cstddef>

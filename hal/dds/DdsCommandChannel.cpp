@@ -21,7 +21,8 @@ bool worth_logging(std::uint64_t count) { return count == 1 || count % 1000 == 0
 
 bool is_stop(const void* sample) {
   const auto* command = static_cast<const nurbsd_v2_Command*>(sample);
-  return std::strcmp(command->verb, "abort") == 0 || std::strcmp(command->verb, "pause") == 0;
+  return std::strcmp(command->verb, "estop") == 0 || std::strcmp(command->verb, "abort") == 0 ||
+         std::strcmp(command->verb, "pause") == 0;
 }
 
 constexpr std::size_t batch = 16;
@@ -34,6 +35,7 @@ DdsCommandChannel::DdsCommandChannel(const DdsDomain& domain, std::string machin
       writer_(domain.make_reply_writer(machine_)),
       admission_(limits) {
   stops_ = dds_check(dds_create_querycondition(reader_.get(), DDS_ANY_STATE, is_stop), "creating the stop condition");
+  if (!domain.security().secure()) v1_notice_ = std::make_unique<RetiredContractNotice>(domain, machine_);
   waiting_.reserve(DdsDomain::command_reader_samples + batch);
 }
 
@@ -55,11 +57,13 @@ void DdsCommandChannel::take_into_waiting(dds_entity_t from, std::size_t max) {
 
 std::size_t DdsCommandChannel::serve(const Handler& handle, std::chrono::milliseconds budget) {
   const auto until = std::chrono::steady_clock::now() + budget;
-  std::size_t answered = 0;
+  std::size_t answered = v1_notice_ ? v1_notice_->serve() : 0;
   do {
     // What stops motion first, then a batch of the rest; again until none wait or time is up.
     waiting_.clear();
     take_into_waiting(stops_, DdsDomain::command_reader_samples);
+    // An e-stop overtakes the abort and pause that wait with it; the others keep their order.
+    std::stable_partition(waiting_.begin(), waiting_.end(), [](const Waiting& w) { return w.command.verb == "estop"; });
     take_into_waiting(0, batch);
     if (waiting_.empty()) break;
     for (const Waiting& w : waiting_) {

@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "planner/limits/AxisJerkLimit.hpp"
+#include "planner/limits/KinkSpeedLimit.hpp"
 
 namespace nurbsd::planner {
 
@@ -14,12 +15,27 @@ namespace {
 // jerk: the axis's acceleration steps by v^2 |d(k n)_i| within the cycle that straddles the join,
 // a third difference of its positions of at most v^2 |d(k n)_i| / T, next to |t_i| J from the
 // path's own jerk at that moment. Lines into arcs and arcs into NURBS have such a step.
-double curvature_step_limit(const ArcLengthTable& from, const ArcLengthTable& to, const MotionLimits& limits) {
+double curvature_step_limit(const ArcLengthDerivatives& in, const ArcLengthDerivatives& out, const MotionLimits& limits) {
+  return curvature_step_speed_limit(in, out, limits);
+}
+
+// Tangent and curvature where a curve starts (at_end false) or ends. A curve whose first or last
+// control points coincide (LinuxCNC's G5.2 examples) has C'(u) = 0 there: its direction is the limit
+// from inside, taken a hair in.
+ArcLengthDerivatives end_derivatives(const Curve& curve, bool at_end) {
+  const double u = at_end ? curve.u_end() : curve.u_begin();
+  CurveDerivatives d = curve.derivatives(u, 3);
+  if (!(d.d1.norm() > 1e-12 * (1.0 + d.point.norm()))) {
+    const double hair = 1e-7 * (curve.u_end() - curve.u_begin());
+    d = curve.derivatives(at_end ? u - hair : u + hair, 3);
+  }
+  return arc_length_derivatives(d);
+}
+
+}  // namespace
+
+double curvature_step_speed_limit(const ArcLengthDerivatives& in, const ArcLengthDerivatives& out, const MotionLimits& limits) {
   double v = std::numeric_limits<double>::infinity();
-  if (std::none_of(limits.axes.begin(), limits.axes.end(), [](const AxisLimit& a) { return std::isfinite(a.max_jerk); }))
-    return v;
-  const ArcLengthDerivatives in = arc_length_derivatives(from.curve().derivatives(from.curve().u_end(), 3));
-  const ArcLengthDerivatives out = arc_length_derivatives(to.curve().derivatives(to.curve().u_begin(), 3));
   for (std::size_t i = 0; i < 3; ++i) {
     const auto k = static_cast<Eigen::Index>(i);
     const double step = std::abs(out.curvature[k] - in.curvature[k]);
@@ -29,33 +45,44 @@ double curvature_step_limit(const ArcLengthTable& from, const ArcLengthTable& to
   return v;
 }
 
-}  // namespace
-
 double junction_speed_limit(const ArcLengthTable& from, const ArcLengthTable& to, const MotionLimits& limits) {
-  const double inf = std::numeric_limits<double>::infinity();
-  const Eigen::Vector3d t_in = from.curve().derivatives(from.curve().u_end(), 1).d1.normalized();
-  const Eigen::Vector3d t_out = to.curve().derivatives(to.curve().u_begin(), 1).d1.normalized();
+  const ArcLengthDerivatives in = end_derivatives(from.curve(), true);
+  const ArcLengthDerivatives out = end_derivatives(to.curve(), false);
+  const Eigen::Vector3d& t_in = in.tangent;
+  const Eigen::Vector3d& t_out = out.tangent;
   const Eigen::Vector3d turn = t_out - t_in;
   const double kink = turn.norm();  // 2 sin(theta/2)
-  const double bend = curvature_step_limit(from, to, limits);
-  if (kink < 1e-7) return bend < limits.max_accel_mm_s2 * limits.cycle_s ? 0.0 : bend;
+  const double bend = curvature_step_limit(in, out, limits);
   const double cycle = limits.cycle_s;
+  // Slower than one cycle of full path acceleration: not worth passing, and a clean stop.
+  const double stop_below = limits.max_accel_mm_s2 * cycle;
+  if (kink < 1e-7) return !(bend >= stop_below) ? 0.0 : bend;
   const double shorter = std::min(from.length(), to.length());
-  double v = std::min(bend, 2.0 * limits.tolerance_mm / (cycle * 0.5 * kink));
+  const KinkPath path{cycle, limits.max_accel_mm_s2, limits.max_jerk_mm_s3};
+  // The chord between the two setpoints around the corner cuts it by at most (v_hi T / 2) sin(theta/2),
+  // v_hi = v + A T the fastest the path moves in the cycle that straddles it.
+  double v = std::min(bend, 2.0 * limits.tolerance_mm / (cycle * 0.5 * kink) - path.accel * cycle);
   // Among segments shorter than one cycle's step at full feed several kinks fall in each cycle and
   // the setpoints average them (CAM output rounded to 1e-4 mm kinks at every point): the one-kink
-  // jerk bound does not describe that motion, the acceleration bounds below still do.
-  if (shorter >= limits.max_feed_mm_s * cycle) v = std::min(v, limits.max_jerk_mm_s3 * cycle * cycle / kink);
+  // jerk bounds do not describe that motion, the acceleration bounds below still do.
+  const bool one_kink = shorter >= limits.max_feed_mm_s * cycle;
+  if (one_kink) v = std::min(v, limits.max_jerk_mm_s3 * cycle * cycle / kink);
   for (std::size_t i = 0; i < 3; ++i) {
-    const double share = std::abs(turn[i]);
-    const double a = limits.axes[i].max_accel;
-    if (share < 1e-15 || !std::isfinite(a)) continue;
-    v = std::min({v, a * cycle / share, std::sqrt(a * shorter / share)});
+    const auto k = static_cast<Eigen::Index>(i);
+    const double share = std::abs(turn[k]);
+    const AxisLimit& axis = limits.axes[i];
+    if (share < 1e-15 || !std::isfinite(axis.max_accel)) continue;
+    // Each axis's velocity steps by v |dT_i| between two setpoints; what the path's own acceleration
+    // and the curvature on either side add to the same differences is budgeted (KinkSpeedLimit).
+    const CoordinateKink step{share, std::max(std::abs(t_in[k]), std::abs(t_out[k])),
+                              std::max(std::abs(in.curvature[k]), std::abs(out.curvature[k]))};
+    v = std::min({v, kink_speed_limit(step, axis.max_accel, one_kink ? axis.max_jerk : std::numeric_limits<double>::infinity(), path),
+                  std::sqrt(axis.max_accel * shorter / share)});
   }
   // Past one kink the path jerk bound above keeps every axis too (|dT_i| <= |dT|, J < J_i). Kinks
   // closer than one cycle's step act as a curve of curvature k = |dT| / l whose k n is about dT / l
   // and, like a circle's, (k n)' = -k^2 t.
-  if (shorter < limits.max_feed_mm_s * cycle) {
+  if (!one_kink) {
     for (std::size_t i = 0; i < 3; ++i) {
       const auto k = static_cast<Eigen::Index>(i);
       const double share = std::abs(turn[k]);
@@ -65,8 +92,8 @@ double junction_speed_limit(const ArcLengthTable& from, const ArcLengthTable& to
       v = std::min(v, axis_jerk_speed_limit(bent, limits.max_accel_mm_s2, limits.max_jerk_mm_s3, limits.axes[i].max_jerk));
     }
   }
-  // Slower than one cycle of full path acceleration: not worth passing, and a clean stop.
-  return v < limits.max_accel_mm_s2 * cycle ? 0.0 : v;
+  // Not a number (a direction that could not be found) is no licence to pass: a stop.
+  return !(v >= stop_below) ? 0.0 : v;
 }
 
 }  // namespace nurbsd::planner

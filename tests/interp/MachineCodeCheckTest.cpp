@@ -14,7 +14,7 @@ namespace {
 
 InterpreterSettings mill(bool required_for_feed = false) {
   InterpreterSettings s;
-  s.tool_lengths_mm = {{1, 50.0}, {2, 75.0}};
+  s.tools = {{1, Tool{{0.0, 0.0, 50.0}, 6.0}}, {2, Tool{{0.0, 0.0, 75.0}, 3.0}}};
   MachineCodeSettings codes;
   codes.spindle = SpindleRange{500.0, 24000.0, required_for_feed};
   codes.flood = true;
@@ -60,6 +60,17 @@ TEST(MachineCodeCheck, ToolChangeToAToolNotInTheTable) {
   EXPECT_EQ(error_line("T1 M6\nG0 X1\nT7\nM6\n", mill()),
             "mill.ngc:4:1: error: M6: tool 7 is not in the machine file's tool table");
   EXPECT_TRUE(check("M6 T0\nT7\nT1 M6\n", mill()).ok());  // tool 0 is no tool; selecting 7 alone changes nothing
+}
+
+// The table is the machine file's [[tools]] (InterpreterSettings::tools) as the program has it: a
+// tool the program enters with G10 L1 before its M6 is in it, as on LinuxCNC; one it enters after is not.
+TEST(MachineCodeCheck, ToolTableIsTheInterpretersOwn) {
+  EXPECT_TRUE(check("G10 L1 P7 Z40 R2\nT7 M6\nG43\n", mill()).ok());
+  EXPECT_EQ(error_line("T7 M6\nG10 L1 P7 Z40\n", mill()),
+            "mill.ngc:1:4: error: M6: tool 7 is not in the machine file's tool table");
+  // The machine file's tools keep their numbers and lengths: T2 is there, T3 is not.
+  EXPECT_TRUE(check("T2 M6\n", mill()).ok());
+  EXPECT_EQ(error_line("T3 M6\n", mill()), "mill.ngc:1:4: error: M6: tool 3 is not in the machine file's tool table");
 }
 
 TEST(MachineCodeCheck, SpindleCodesOnAMachineWithoutASpindle) {

@@ -5,6 +5,14 @@ namespace nurbsd::machine {
 namespace {
 // The interpolator's clock sums cycles: a stop planned to the nanosecond is reached on its cycle.
 constexpr double slack_s = 1e-9;
+
+bool commands_machine(const interp::ProgramStop& stop) {
+  using K = interp::EventKind;
+  if (stop.wait != interp::StopWait::none) return true;
+  for (const interp::MachineEvent& e : stop.events)
+    if (e.kind != K::program_end && e.kind != K::nurbs_method && e.kind != K::constant_rpm) return true;
+  return false;
+}
 }  // namespace
 
 void MachineCodeRunner::apply(const interp::MachineEvent& event) {
@@ -35,8 +43,10 @@ void MachineCodeRunner::advance(planner::PathPlanner& planner, double t) {
     const std::optional<planner::PlannedStop> reached = planner.take_stop(t + slack_s);
     if (!reached) return;
     std::optional<interp::ProgramStop> stop = reached->event ? stops_->take(reached->event) : std::nullopt;
-    if (stop)
+    if (stop) {
       for (const interp::MachineEvent& e : stop->events) apply(e);
+      if (commands_machine(*stop)) ++commanding_stops_;
+    }
     if (!reached->wait) continue;
     const interp::StopWait kind = stop ? stop->wait : interp::StopWait::operator_resume;
     const bool waits = kind == interp::StopWait::spindle_at_speed ||

@@ -52,6 +52,9 @@ class MachineCodeRunner {
   const std::optional<ProgramWait>& waiting() const { return waiting_; }
   // How many waits have begun so far (a new one is told once).
   std::uint64_t waits() const { return waits_; }
+  // How many stops reached so far command the machine (spindle, coolant, outputs, tools) or stop
+  // the program; an M2 alone does not.
+  std::uint64_t commanding_stops() const { return commanding_stops_; }
   bool optional_stop() const { return options_.optional_stop; }
   // An M1 already waiting is left alone: the switch decides when the motion reaches one.
   void set_optional_stop(bool on) { options_.optional_stop = on; }
@@ -67,6 +70,7 @@ class MachineCodeRunner {
   std::optional<ProgramWait> waiting_;
   std::optional<int> changing_to_;  // M6 reached, the operator not done yet
   std::uint64_t waits_ = 0;
+  std::uint64_t commanding_stops_ = 0;
 };
 
 }  // namespace nurbsd::machine

@@ -2,7 +2,7 @@
 // A machine file (machines/NAME.toml), parsed once (toml++) into the one typed description every
 // part of nurbsd receives: the machine's name (also its DDS key) and kind, the planner's limits
 // ([cycle], [path], and each axis's speed, acceleration and jerk from [[joints]]), the
-// interpreter's settings ([work_offsets], [tools], [path].start_mm), the kinematics ([kinematics],
+// interpreter's settings ([work_offsets], [[tools]], [homes], [path].start_mm), the kinematics ([kinematics],
 // [[joints]]), where the file has them, the bus and its drives ([bus], [[drives]]), and what the
 // machine codes drive ([spindle], [io], [program]).
 // Every error names the file, the line:column and key, and what was expected.
@@ -20,6 +20,7 @@
 #include "planner/limits/MotionLimits.hpp"
 #include "planner/orientation/OrientationMode.hpp"
 #include "tools/machine-file/MachineFileError.hpp"
+#include "tools/machine-file/SoftLimits.hpp"
 
 namespace nurbsd::machine {
 
@@ -39,6 +40,8 @@ struct MachineFile {
   bool optional_stop = true;               // [program].optional_stop: M1 stops unless switched off
   // [bus] and [[drives]] (the daemon needs them; offline planning does not): empty without them.
   std::optional<hal::BusConfig> bus;
+  // [[joints]] soft_min / soft_max, one per joint (the hard travel where not given).
+  SoftLimits soft_limits;
 };
 
 // Throws MachineFileError.

@@ -121,6 +121,12 @@ bool JobPlanner::produce() {
     planner::PathSetpoint sp;
     if (!motion_.next(sp)) throw std::logic_error("the job's motion ended before its last setpoint was queued");
     codes_.advance(motion_.trajectory().planner(), plan_time());
+    if (sp.line < options_.first_line) {
+      // Planned through, not sent: nothing stands at a stop there (run from a line refuses one
+      // that starts with the spindle running, so no cut after it misses its wait).
+      codes_.resume(motion_.trajectory().planner(), plan_time());
+      codes_.spindle_ready(motion_.trajectory().planner(), plan_time());
+    }
     check_spindle();
     publish_codes();
     MotionSetpoint m;
@@ -148,6 +154,8 @@ bool JobPlanner::produce() {
       for (int c = 0; c < 3; ++c) m.machine[std::size_t(c)] = p[c], m.program[std::size_t(c)] = p[c] - (sp.machine[c] - sp.program[c]);
     }
     m.last = sp.last;  // an operator stop's rest is no end (Trajectory::next)
+    if (m.line < options_.first_line && !m.last) return true;  // planned through, not sent
+    options_.first_line = 0;
     if (options_.fault_hook.kind == PlannerFaultHook::Kind::unreachable && options_.fault_hook.due(plan_time()))
       m.machine = {1e9, 1e9, 1e9};  // far outside any machine: the inverse kinematics must refuse it
     unsent_ = m;

@@ -2,8 +2,10 @@
 // The job life cycle of one machine, as pure logic (the daemon asks it, then does the work):
 //
 //   idle -> loaded -> running <-> paused -> done | aborted       (load again from done/aborted)
-//   any state -> fault when the executor reports one; fault is left only by reset -> idle
-//   enable / disable (the drives) in any state but running, paused and fault; the state stays
+//   at rest (idle, loaded, done, aborted) -> jogging | mdi -> back at rest (loaded if a program
+//   is loaded, else idle) when the motion ends or is aborted
+//   any state -> fault when the executor reports one or on estop; fault is left only by reset -> idle
+//   enable / disable (the drives) in any state but running, paused, jogging, mdi and fault; the state stays
 //   running -> paused also when the job stands at a program stop (M0, M1, M60, M6): resume goes on
 //
 // Every verb that does not fit the current state is refused with the reason.
@@ -13,9 +15,9 @@
 
 namespace nurbsd::daemon {
 
-enum class JobState { idle, loaded, running, paused, done, aborted, fault };
-enum class JobVerb { load, start, pause, resume, abort, override_feed, reset, enable, disable, optional_stop,
-                     override_spindle };
+enum class JobState { idle, loaded, running, paused, done, aborted, fault, jogging, mdi };
+enum class JobVerb { load, start, pause, resume, abort, override_feed, reset, enable, disable, estop, jog, mdi,
+                     optional_stop, override_spindle };
 
 std::string_view to_string(JobState state);
 std::string_view to_string(JobVerb verb);
@@ -32,7 +34,8 @@ class JobStateMachine {
   std::string refusal(JobVerb verb) const;
   // Takes the transition of `verb`, which must fit (throws std::logic_error otherwise).
   void accept(JobVerb verb);
-  // The executor says the job ended by itself: running or paused -> done. False when no job was active.
+  // The executor says the job ended by itself: running or paused -> done, jogging or mdi -> back at
+  // rest. False when no job was active.
   bool job_finished();
   // The job stands at a program stop that waits for the operator: running -> paused. False otherwise.
   bool program_stopped();
@@ -40,8 +43,11 @@ class JobStateMachine {
   void fault(std::string error);
 
  private:
+  // Where a jog or an MDI returns to: loaded while a program waits for start, else idle.
+  JobState rest() const;
   JobState state_ = JobState::idle;
   std::string fault_error_;
+  bool program_loaded_ = false;  // a program stays loaded through jogs and MDI
 };
 
 }  // namespace nurbsd::daemon
