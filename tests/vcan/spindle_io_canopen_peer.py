@@ -69,9 +69,9 @@ def main():
     args = ap.parse_args()
 
     work = tempfile.mkdtemp(prefix="spindle-io-", dir="/tmp")
-    record = os.path.join(work, "values.csv")
+    record = os.path.join(work, "record.csv")
     sim = subprocess.Popen([args.simulator, "--bus", f"socketcan:{args.channel}", "--nodes", "5", "--io-nodes", "6",
-                            "--record-io", record], stdout=sys.stdout, stderr=sys.stderr)
+                            "--record", record], stdout=sys.stdout, stderr=sys.stderr)
     network = canopen.Network()
     network.connect(interface="socketcan", channel=args.channel)
     syncs = Syncs(network)
@@ -129,7 +129,8 @@ def main():
         sim.wait(30)
     with open(record) as f:
         rows = list(csv.DictReader(f))
-    outputs = [int(r["value"]) for r in rows if r["object"] == "outputs" and r["node"] == "6"]
+    # nurbs-drive-sim --record: one row per event; an I/O node's output change is `outputs`, its value the detail.
+    outputs = [int(r["detail"]) for r in rows if r["event"] == "outputs" and r["node"] == "6"]
     check(outputs == [5, 2], f"the recorded output changes are {outputs}")
     print(f"{checks['passed']} passed, {checks['failed']} failed", flush=True)
     return 1 if checks["failed"] else 0

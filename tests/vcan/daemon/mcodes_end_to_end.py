@@ -26,8 +26,10 @@ COUNTS = 1000          # counts per mm of every axis drive
 FLOOD_BIT = 1 << 1     # [io].flood below
 ACCEL_RPM_S = 12000    # [spindle].accel_rpm_s below: 12000 rpm in 1 s
 EXTRA = """
-[tools]
-2 = { length_mm = 75.0 }
+[[tools]]
+number = 2
+length_mm = 75.0
+diameter_mm = 6.0
 
 [spindle]
 node = 5
@@ -66,7 +68,8 @@ def check(ok, what):
         failures.append(what)
 
 
-def read_csv(path):
+def read_record(path):
+    """nurbs-drive-sim --record: one row per event (node, time_ns, target_position, event, detail)."""
     with open(path) as f:
         return list(csv.DictReader(f))
 
@@ -104,15 +107,18 @@ def main():
     programs = work / "programs"
     programs.mkdir()
     (programs / "mcodes.ngc").write_text(PROGRAM)
-    targets, values = work / "targets.csv", work / "values.csv"
+    record = work / "record.csv"
     sim_log = open(work / "drive-sim.log", "w")
     daemon_log = open(work / "nurbsd.log", "w")
     sim = subprocess.Popen([args.drive_sim, "--bus", "socketcan:vcan0", "--nodes", "1-3,5", "--io-nodes", "6",
-                            "--record", str(targets), "--record-io", str(values)],
+                            "--record", str(record)],
                            stdout=sim_log, stderr=subprocess.STDOUT)
     time.sleep(0.5)
     daemon = subprocess.Popen([args.nurbsd, "--machine", str(machine), "--bus", "socketcan:vcan0", "--programs",
-                               str(programs), "--domain", str(args.domain)], stdout=daemon_log, stderr=subprocess.STDOUT)
+                               str(programs), "--domain", str(args.domain),
+                               # Inside the test VM on its loopback only; this test is about the machine codes
+                               # on CAN, not DDS Security (tests/integration/test_daemon_security.py is).
+                               "--insecure"], stdout=daemon_log, stderr=subprocess.STDOUT)
     marks = {}
     try:
         client = Client(args.domain, name="mcodes-python-client")
@@ -164,8 +170,8 @@ def main():
         daemon_log.close()
         sim_log.close()
 
-    axes = [r for r in read_csv(targets) if r["node"] in ("1", "2", "3")]
-    rows = read_csv(values)
+    rows = read_record(record)
+    axes = [r for r in rows if r["event"] == "target" and r["node"] in ("1", "2", "3")]
 
     def axis_targets(t0, t1):
         return {(r["node"], r["target_position"]) for r in axes if t0 <= int(r["time_ns"]) <= t1}
@@ -179,7 +185,7 @@ def main():
         n = distinct_per_node(marks[stop] + 300_000_000, marks[stop + "_resume"])
         check(n == 1, f"no axis target moves while paused at {stop.upper()} ({n} distinct targets on one axis)")
 
-    velocity = [(int(r["time_ns"]), int(r["value"])) for r in rows if r["node"] == "5" and r["object"] == "target_velocity"]
+    velocity = [(int(r["time_ns"]), int(r["detail"])) for r in rows if r["node"] == "5" and r["event"] == "target_velocity"]
     first_run = [v for v in velocity if v[0] < marks["end"]]
     at_12000 = [t for t, v in first_run if v == 12000]
     check(bool(at_12000), f"the spindle's target velocity reaches 12000 rpm ({[v for _, v in first_run]})")
@@ -194,7 +200,7 @@ def main():
     else:
         check(False, "the first cut is in the recorded targets")
     check(first_run and first_run[-1][1] == 0, "M5 sets the target velocity back to 0")
-    outputs = [int(r["value"]) for r in rows if r["node"] == "6" and r["object"] == "outputs"
+    outputs = [int(r["detail"]) for r in rows if r["node"] == "6" and r["event"] == "outputs"
                and int(r["time_ns"]) < marks["end"]]
     check(FLOOD_BIT in outputs and outputs[-1] == 0, f"the flood output is set, then cleared ({outputs})")
     after_abort = [v for t, v in velocity if t > marks["abort"]]
