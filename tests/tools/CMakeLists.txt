@@ -13,7 +13,8 @@ add_executable(drive_sim_tests
 )
 target_link_libraries(drive_sim_tests PRIVATE nurbsd_drive_sim GTest::gtest_main)
 target_compile_definitions(drive_sim_tests PRIVATE
-  NURBSD_DRIVE_EDS="${PROJECT_SOURCE_DIR}/machines/nurbsd-drive.eds")
+  NURBSD_DRIVE_EDS="${PROJECT_SOURCE_DIR}/machines/nurbsd-drive.eds"
+  NURBSD_IO_EDS="${PROJECT_SOURCE_DIR}/machines/nurbsd-io.eds")
 gtest_discover_tests(drive_sim_tests PROPERTIES LABELS unit)
 
 if(NURBSD_BENCHMARKS)

@@ -1,14 +1,18 @@
 // The shipped machines/nurbsd-drive.eds, read as a CiA 306 INI file, describes exactly the
 // simulator's object dictionary: same objects, sub-indices, names, types, access, mapping,
-// defaults and limits. Regenerate with `nurbs-drive-sim --write-eds machines/nurbsd-drive.eds`.
+// defaults and limits. Regenerate with `nurbs-drive-sim --write-eds machines/nurbsd-drive.eds
+// --write-io-eds machines/nurbsd-io.eds`; both shipped files are what the simulator writes now.
 #include <gtest/gtest.h>
 
 #include <fstream>
 #include <map>
 #include <set>
+#include <sstream>
 #include <string>
 
 #include "tests/tools/DriveOnBus.hpp"
+#include "tools/nurbs-drive-sim/EdsWriter.hpp"
+#include "tools/nurbs-drive-sim/SimulatedIoNode.hpp"
 
 namespace nurbsd::drive_sim::test {
 namespace {
@@ -148,6 +152,29 @@ TEST(EdsFile, MandatoryObjectsAreTheThreeOfCia301) {
   EXPECT_EQ(number(mandatory.at("1"), 0), 0x1000);
   EXPECT_EQ(number(mandatory.at("2"), 0), 0x1001);
   EXPECT_EQ(number(mandatory.at("3"), 0), 0x1018);
+}
+
+std::string file_text(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  EXPECT_TRUE(in) << "cannot read " << path;
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+// The drive's file is checked entry by entry above; the I/O node's (python canopen reads it in the
+// VM test) and the drive's are byte for byte what `--write-eds` / `--write-io-eds` write today.
+TEST(EdsFile, TheShippedFilesAreWhatTheSimulatorWritesNow) {
+  const auto segment = hal::LoopbackSegment::create();
+  const auto bus = segment->attach();
+  const SimulatedDrive drive(DriveSettings{}, *bus, nullptr);
+  std::ostringstream drive_eds;
+  write_eds(drive_eds, drive.dictionary());
+  EXPECT_EQ(drive_eds.str(), file_text(NURBSD_DRIVE_EDS)) << "regenerate machines/nurbsd-drive.eds";
+  const SimulatedIoNode io(1, *bus, nullptr);
+  std::ostringstream io_eds;
+  write_eds(io_eds, io.dictionary(), io_eds_device());
+  EXPECT_EQ(io_eds.str(), file_text(NURBSD_IO_EDS)) << "regenerate machines/nurbsd-io.eds";
 }
 
 }  // namespace

@@ -12,27 +12,13 @@
 #include <regex>
 #include <sstream>
 
+#include "MachineCodesProgram.hpp"
 #include "RunNurbsPlan.hpp"
 
 namespace nurbsd::test {
 namespace {
 
-const std::string job =
-    "(tool change, spindle, coolant, a program stop)\n"  // 1
-    "G21 G90 G17 G54 G64\n"                              // 2
-    "T2 M6\n"                                            // 3
-    "G43 H2\n"                                           // 4
-    "S12000 M3\n"                                        // 5
-    "G0 X10 Y10 Z-20\n"                                  // 6
-    "M8\n"                                               // 7
-    "F1200\n"                                            // 8
-    "G1 Z-30\n"                                          // 9: the first cut
-    "G1 X40\n"                                           // 10
-    "M0\n"                                               // 11
-    "G1 Y30\n"                                           // 12
-    "G1 X10\n"                                           // 13
-    "G0 Z-20\n"                                          // 14
-    "M5 M9 M30\n";                                       // 15
+const std::string job = machine_codes_program;
 
 struct Row {
   double t;
@@ -125,7 +111,7 @@ TEST(NurbsPlanMachineCodes, ResumesAtEachStopSpinsUpBeforeTheCutAndEnds) {
   const Row* cut = nullptr;
   for (const Row& r : rows) {
     if (!rapid && r.line == 6 && r.feed > 0) rapid = &r;
-    if (!cut && r.line == 9 && r.feed > 0) cut = &r;
+    if (!cut && r.line == machine_codes_first_cut_line && r.feed > 0) cut = &r;
   }
   ASSERT_TRUE(rapid && cut);
   EXPECT_LT(rapid->spindle_actual_rpm, 12000.0 * 0.98);
@@ -133,11 +119,15 @@ TEST(NurbsPlanMachineCodes, ResumesAtEachStopSpinsUpBeforeTheCutAndEnds) {
   EXPECT_GE(cut->spindle_actual_rpm, 12000.0 * 0.98);
   // 12000 rpm at 6000 rpm/s: 2 s from the resume, to within the 2 % tolerance.
   EXPECT_NEAR(cut->t, 0.5 + 2.0 * 0.98, 0.01);
-  for (const Row& r : rows)
-    if (r.line >= 9 && r.line <= 13 && r.feed > 0) ASSERT_GE(r.spindle_actual_rpm, 12000.0 * 0.98) << r.t;
+  for (const Row& r : rows) {
+    if (r.line >= machine_codes_first_cut_line && r.line <= 13 && r.feed > 0) {
+      ASSERT_GE(r.spindle_actual_rpm, 12000.0 * 0.98) << r.t;
+    }
+  }
   EXPECT_EQ(rows.back().spindle_rpm, 0.0);  // M5
-  for (const Row& r : rows)
+  for (const Row& r : rows) {
     if (r.t > 0.5) ASSERT_EQ(r.tool, 2) << r.t;
+  }
   EXPECT_NE(run.run.out.find("spindle coming up to 12000 rpm before the cut at line 9"), std::string::npos) << run.run.out;
   EXPECT_EQ(run.run.out.find("stands at"), std::string::npos) << run.run.out;
 }

@@ -86,6 +86,12 @@ void MachineCodeRunner::spindle_ready(planner::PathPlanner& planner, double now)
   if (waiting_ && waiting_->kind == interp::StopWait::spindle_at_speed) release(planner, now);
 }
 
+void MachineCodeRunner::abort() {
+  stop_machine();
+  waiting_.reset();
+  changing_to_.reset();
+}
+
 void MachineCodeRunner::stop_machine() {
   io_.spindle_direction = 0;
   io_.mist = io_.flood = false;

@@ -46,6 +46,8 @@ class MachineCodeRunner {
   void spindle_ready(planner::PathPlanner& planner, double now);
   // An abort, a fault or the job's end: spindle and coolant off (the outputs stay as they are).
   void stop_machine();
+  // An abort: stop_machine, and a stop the motion stands at waits no more (the abort ends the job there).
+  void abort();
 
   const MachineIo& io() const { return io_; }
   // The stop the motion stands at, if it waits; empty while it moves.

@@ -71,7 +71,7 @@ void JobPlanner::apply(const Request& r) {
     // At a program stop the resume is the operator's; else a feed hold's.
     case Action::resume: ok = codes_.resume(trajectory.planner(), trajectory.time()) || trajectory.resume(); break;
     case Action::abort:
-      codes_.stop_machine();
+      codes_.abort();
       ok = trajectory.abort();
       break;
     case Action::set_override: ok = trajectory.set_override(r.factor); break;
@@ -101,7 +101,7 @@ void JobPlanner::answer_watch() {
   if (!f) return;
   f->planner_progress(now_ns());
   if (f->abort_wanted()) {
-    codes_.stop_machine();
+    codes_.abort();
     f->abort_answered(motion_.trajectory().abort());
   }
 }

@@ -11,10 +11,17 @@ target_link_libraries(test_daemon_frame PRIVATE nurbsd_scripted_executor nurbsct
 gtest_discover_tests(test_daemon_frame PROPERTIES LABELS unit)
 
 # The motion pipeline in-process: gantry-xyz, simulated drives on the loopback bus, the real-time loop.
-add_executable(motion_executor_tests MotionExecutorTest.cpp MachineCodesJobTest.cpp)
+add_executable(motion_executor_tests MotionExecutorTest.cpp)
 target_link_libraries(motion_executor_tests PRIVATE nurbsd_simulated_drives GTest::gtest_main)
 target_compile_definitions(motion_executor_tests PRIVATE NURBSD_GANTRY_TOML="${PROJECT_SOURCE_DIR}/machines/gantry-xyz.toml")
 gtest_discover_tests(motion_executor_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 30)
+
+# The machine codes in a job on the gantry's simulated drives (spindle node 5, I/O node 6), with the
+# operator's verbs at a program stop. Waits on a real-time loop's timing: alone.
+add_executable(machine_codes_job_tests MachineCodesJobTest.cpp)
+target_link_libraries(machine_codes_job_tests PRIVATE nurbsd_simulated_drives GTest::gtest_main)
+target_compile_definitions(machine_codes_job_tests PRIVATE NURBSD_GANTRY_TOML="${PROJECT_SOURCE_DIR}/machines/gantry-xyz.toml")
+gtest_discover_tests(machine_codes_job_tests PROPERTIES LABELS unit RUN_SERIAL TRUE DISCOVERY_TIMEOUT 30)
 
 # The operator's verbs (e-stop, jogs, MDI, run from a line, soft limits) in-process on the gantry and the KR6.
 add_executable(operator_verbs_tests OperatorVerbsTest.cpp OperatorVerbsKr6Test.cpp)

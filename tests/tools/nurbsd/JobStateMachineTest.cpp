@@ -128,5 +128,42 @@ TEST(JobStateMachine, StateNamesAreTheContractStrings) {
   for (std::size_t i = 0; i < states.size(); ++i) EXPECT_EQ(to_string(states[i]), names[i]);
 }
 
+// A job standing at a program stop (M0, M1, M60, M6) is paused like a feed hold: resume goes on,
+// abort ends it, an e-stop latches as from any state, and the stop of a job not running changes nothing.
+TEST(JobStateMachine, AProgramStopPausesTheRunningJobOnly) {
+  for (S s : states) {
+    JobStateMachine m = machine_in(s);
+    EXPECT_EQ(m.program_stopped(), s == S::running) << to_string(s);
+    EXPECT_EQ(m.state(), s == S::running ? S::paused : s) << to_string(s);
+  }
+  JobStateMachine resumed = machine_in(S::running);
+  resumed.program_stopped();
+  resumed.accept(V::resume);
+  EXPECT_EQ(resumed.state(), S::running);
+  JobStateMachine aborted = machine_in(S::running);
+  aborted.program_stopped();
+  aborted.accept(V::abort);
+  EXPECT_EQ(aborted.state(), S::aborted);
+  JobStateMachine stopped = machine_in(S::running);
+  stopped.program_stopped();
+  EXPECT_EQ(stopped.refusal(V::estop), "");
+  stopped.accept(V::estop);
+  EXPECT_EQ(stopped.state(), S::fault);
+  EXPECT_EQ(stopped.fault_error(), "e-stop");
+  EXPECT_EQ(stopped.refusal(V::resume), "in fault (e-stop): reset first");
+}
+
+TEST(JobStateMachine, MachineCodeVerbsKeepTheState) {
+  EXPECT_EQ(parse_verb("optional-stop"), V::optional_stop);
+  EXPECT_EQ(parse_verb("spindle-override"), V::override_spindle);
+  for (S s : {S::idle, S::loaded, S::running, S::paused, S::done, S::aborted}) {
+    for (V v : {V::optional_stop, V::override_spindle}) {
+      JobStateMachine m = machine_in(s);
+      m.accept(v);
+      EXPECT_EQ(m.state(), s) << to_string(s) << " x " << to_string(v);
+    }
+  }
+}
+
 }  // namespace
 }  // namespace nurbsd::daemon

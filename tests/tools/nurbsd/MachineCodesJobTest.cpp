@@ -13,6 +13,8 @@
 #include <thread>
 
 #include "hal/SdoClient.hpp"
+#include "tests/tools/nurbsd/ExecutorOnSimulatedDrives.hpp"
+#include "tests/tools/MachineCodesProgram.hpp"
 
 namespace {
 
@@ -23,62 +25,33 @@ using nurbsd::daemon::ProgramText;
 
 constexpr std::uint8_t spindle_node = 5, io_node = 6;
 constexpr std::uint8_t flood_bit = 1 << 1;  // gantry-xyz.toml [io].flood = 1
-constexpr int first_cut_line = 9;
-
-// Line numbers matter: the stops and the first cut are asserted at theirs.
-const char* const job =
-    "(tool change, spindle, coolant, a program stop)\n"  // 1
-    "G21 G90 G17 G54 G64\n"                              // 2
-    "T2 M6\n"                                            // 3
-    "G43 H2\n"                                           // 4
-    "S12000 M3\n"                                        // 5
-    "G0 X10 Y10 Z-20\n"                                  // 6
-    "M8\n"                                               // 7
-    "F1200\n"                                            // 8
-    "G1 Z-30\n"                                          // 9: the first cut
-    "G1 X40\n"                                           // 10
-    "M0\n"                                               // 11
-    "G1 Y30\n"                                           // 12
-    "G1 X10\n"                                           // 13
-    "G0 Z-20\n"                                          // 14
-    "M5 M9 M30\n";                                       // 15
+constexpr int first_cut_line = nurbsd::test::machine_codes_first_cut_line;
+const char* const job = nurbsd::test::machine_codes_program;
 
 ProgramText program(std::string name, std::string text) { return {std::move(name), {}, std::move(text)}; }
 
 class MachineCodesJob : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    executor_ = new MotionJobExecutor(NURBSD_GANTRY_TOML, nurbsd::daemon::BusSpec::parse("sim"));
-    peer_bus_ = executor_->simulated_drives()->attach();
+    executor_ = nurbsd::daemon::test::executor_on_simulated_drives(NURBSD_GANTRY_TOML, drives_).release();
+    peer_bus_ = drives_->attach();
     peer_ = new nurbsd::hal::SdoClient(*peer_bus_, 1000ms);
   }
   static void TearDownTestSuite() {
     delete peer_;
     peer_bus_.reset();
     delete executor_;
+    drives_.reset();
   }
   void SetUp() override {
     ExecutorSnapshot s = poll();
     if (!s.fault.empty()) ASSERT_TRUE(executor_->reset().ok);
   }
 
-  static ExecutorSnapshot poll() {
-    ExecutorSnapshot s;
-    executor_->poll(s);
-    return s;
-  }
+  static ExecutorSnapshot poll() { return nurbsd::daemon::test::poll(*executor_); }
   template <typename F>
   static ExecutorSnapshot poll_until(F done, std::chrono::milliseconds timeout = 30s) {
-    const auto until = std::chrono::steady_clock::now() + timeout;
-    ExecutorSnapshot s;
-    do {
-      executor_->poll(s);
-      if (done(s)) return s;
-      std::this_thread::sleep_for(2ms);
-    } while (std::chrono::steady_clock::now() < until);
-    ADD_FAILURE() << "condition not met within " << timeout.count() << " ms (stop '" << s.stop << "', line "
-                  << s.line << ", fault '" << s.fault << "')";
-    return s;
+    return nurbsd::daemon::test::poll_until(*executor_, done, timeout);
   }
   // The job stands: the joints it commands do not change over `window`.
   static void expect_standing(std::chrono::milliseconds window) {
@@ -91,16 +64,29 @@ class MachineCodesJob : public ::testing::Test {
       std::this_thread::sleep_for(5ms);
     }
   }
+  // Standing at M0 with the spindle and coolant on, as the operator's verbs find it.
+  static void stand_at_m0() {
+    ASSERT_TRUE(executor_->load(program("mcodes.ngc", job)).ok);
+    ASSERT_TRUE(executor_->start().ok);
+    for (const char* stop : {"change to tool 2 (M6 at line 3)", "M0 at line 11"}) {
+      const ExecutorSnapshot s =
+          poll_until([&](const ExecutorSnapshot& x) { return (x.stop_needs_resume && x.stop == stop) || !x.fault.empty(); });
+      ASSERT_TRUE(s.fault.empty() && s.stop == stop) << s.fault << " / " << s.stop;
+      if (std::string(stop).starts_with("change")) ASSERT_TRUE(executor_->resume().ok);
+    }
+  }
   static std::int32_t target_velocity() { return peer_->upload_value<std::int32_t>(spindle_node, 0x60FF, 0); }
   static std::int32_t velocity_actual() { return peer_->upload_value<std::int32_t>(spindle_node, 0x606C, 0); }
   static std::uint8_t outputs() { return peer_->upload_value<std::uint8_t>(io_node, 0x6200, 1); }
 
   static MotionJobExecutor* executor_;
+  static std::shared_ptr<nurbsd::daemon::SimulatedDrives> drives_;
   static std::shared_ptr<nurbsd::hal::CanBus> peer_bus_;
   static nurbsd::hal::SdoClient* peer_;
 };
 
 MotionJobExecutor* MachineCodesJob::executor_ = nullptr;
+std::shared_ptr<nurbsd::daemon::SimulatedDrives> MachineCodesJob::drives_;
 std::shared_ptr<nurbsd::hal::CanBus> MachineCodesJob::peer_bus_;
 nurbsd::hal::SdoClient* MachineCodesJob::peer_ = nullptr;
 
@@ -170,6 +156,59 @@ TEST_F(MachineCodesJob, AbortStopsTheSpindle) {
   EXPECT_EQ(outputs() & flood_bit, 0);
   const auto s = poll_until([](const ExecutorSnapshot& x) { return x.spindle_actual_rpm == 0.0; }, 10s);
   EXPECT_EQ(s.spindle_commanded_rpm, 0.0);
+}
+
+// The e-stop at a program stop is the e-stop from anywhere: latched, the spindle commanded to 0 and
+// every output off in the next cycles, nothing goes on with resume, only reset clears it.
+TEST_F(MachineCodesJob, EStopWhileStandingAtM0LatchesAndStopsTheSpindle) {
+  stand_at_m0();
+  ASSERT_EQ(target_velocity(), 12000);
+  ASSERT_EQ(outputs() & flood_bit, flood_bit);
+  ASSERT_TRUE(executor_->emergency_stop().ok);
+  std::this_thread::sleep_for(100ms);
+  const ExecutorSnapshot s = poll();
+  EXPECT_EQ(s.fault, "e-stop");
+  EXPECT_EQ(target_velocity(), 0);
+  EXPECT_EQ(outputs(), 0);
+  EXPECT_FALSE(executor_->resume().ok);
+  ASSERT_TRUE(executor_->reset().ok);
+}
+
+// Abort at a program stop ends the job there: the spindle and coolant go off, nothing moves.
+TEST_F(MachineCodesJob, AbortWhileStandingAtM0EndsTheJob) {
+  stand_at_m0();
+  const ExecutorSnapshot before = poll();
+  ASSERT_TRUE(executor_->abort().ok);
+  std::this_thread::sleep_for(100ms);
+  EXPECT_EQ(target_velocity(), 0);
+  EXPECT_EQ(outputs() & flood_bit, 0);
+  const ExecutorSnapshot s = poll_until([](const ExecutorSnapshot& x) { return x.finished || !x.fault.empty(); }, 10s);
+  EXPECT_TRUE(s.fault.empty()) << s.fault;
+  EXPECT_EQ(s.joints, before.joints) << "the abort at a stop moved the machine";
+  EXPECT_TRUE(s.stop.empty()) << s.stop;
+}
+
+// MDI is a job of its own whose end switches the spindle off and which has no pause to resume a stop
+// from: machine codes are refused with the reason, before anything moves.
+TEST_F(MachineCodesJob, MdiRefusesMachineCodesWithTheReason) {
+  for (const char* lines : {"M3 S1000", "S1000", "M8", "T2 M6", "M0", "M64 P0"}) {
+    const auto r = executor_->mdi(lines);
+    EXPECT_FALSE(r.ok) << lines;
+    EXPECT_NE(r.message.find("are not run by MDI: put them in a program"), std::string::npos) << lines << ": " << r.message;
+  }
+  EXPECT_EQ(target_velocity(), 0);
+}
+
+// Run from a line does not run the lines before on the machine: after M3 it is refused, since the
+// spindle would not be turning for the cut.
+TEST_F(MachineCodesJob, RunFromALineAfterTheSpindleStartsIsRefused) {
+  ASSERT_TRUE(executor_->load(program("mcodes.ngc", job)).ok);
+  for (int line : {first_cut_line, 12}) {
+    const auto r = executor_->start_at(line, true);
+    EXPECT_FALSE(r.ok) << line;
+    EXPECT_NE(r.message.find("leave the spindle on, which a run from a line does not restore"), std::string::npos)
+        << line << ": " << r.message;
+  }
 }
 
 TEST_F(MachineCodesJob, BadProgramsAreRefusedAtLoad) {
