@@ -132,8 +132,10 @@ void print_summary(const StatusSample& end, const std::string& file, Clock::dura
              end.error.empty() ? "" : ", error: " + end.error);
 }
 
+// resume_stops: answer every program stop (M0, M1, M60, M6) with resume, saying so (an unattended
+// run on simulated drives: nobody stands at the machine to change a tool).
 Exit run(DdsMachineClient& client, const std::string& file, const std::string& start_argument,
-         std::chrono::milliseconds timeout) {
+         std::chrono::milliseconds timeout, bool resume_stops) {
   if (const Exit e = command(client, "load", file, timeout, true); e != ok) return e;
   if (const Exit e = command(client, "start", start_argument, timeout, start_argument.empty()); e != ok) return e;
   const bool tty = ::isatty(STDOUT_FILENO) != 0;
@@ -141,6 +143,7 @@ Exit run(DdsMachineClient& client, const std::string& file, const std::string& s
   nurbsd::ctl::JobWatch job;
   int printed_tenth = -1;
   bool abort_sent = false;
+  bool resume_sent = false;  // for the stop the job stands at; again once the job has moved on
   auto last_heard = Clock::now();
   for (;;) {
     if (interrupted.load() && !abort_sent) {
@@ -160,6 +163,12 @@ Exit run(DdsMachineClient& client, const std::string& file, const std::string& s
     const std::optional<StatusSample> ended = job.feed(taken);
     if (!job.started()) continue;
     const StatusSample* status = ended ? &*ended : &taken.back();
+    if (status->state != "paused") resume_sent = false;
+    if (resume_stops && !ended && !resume_sent && status->state == "paused" && !status->stop.empty()) {
+      fmt::print("{}nurbsctl: program stop: {}: resume (--resume-stops)\n", tty ? "\n" : "", status->stop);
+      resume_sent = true;
+      if (const Exit e = command(client, "resume", "", timeout, true); e != ok) return e;
+    }
     const int tenth = static_cast<int>(status->progress * 10.0);
     if (tty) {
       fmt::print("\r{}\033[K", nurbsd::ctl::progress_line(*status));
@@ -289,6 +298,10 @@ int main(int argc, char** argv) {
   auto* run_cmd = app.add_subcommand("run", "load, start and follow a program until it ends");
   run_cmd->add_option("FILE", file)->required();
   run_cmd->add_option("--line", start_line, "start at this line (as start --line)")->check(CLI::PositiveNumber);
+  bool resume_stops = false;
+  run_cmd->add_flag("--resume-stops", resume_stops,
+                    "resume at every program stop (M0, M1, M60, M6) at once, saying so: for unattended runs on "
+                    "simulated drives");
   app.add_subcommand("fleet", "list every machine this identity may see, with its state");
   CLI11_PARSE(app, argc, argv);
 
@@ -322,7 +335,7 @@ int main(int argc, char** argv) {
     }
     const std::string start_argument =
         start_line > 0 ? std::to_string(start_line) + (start_check ? " check" : "") : std::string{};
-    if (verb == "run") return run(client, file, start_argument, timeout);
+    if (verb == "run") return run(client, file, start_argument, timeout, resume_stops);
     if (verb == "start") return command(client, verb, start_argument, timeout);
     if (verb == "jog") {
       std::string argument = (jog_frame.empty() ? "" : jog_frame + " ") + jog_axis + " " + fmt::format("{}", jog_speed);
