@@ -13,6 +13,7 @@
 
 #include "tools/machine-file/MachineFile.hpp"
 #include "tools/nurbsd-web/DdsBridge.hpp"
+#include "tools/nurbsd-web/JogHold.hpp"
 #include "tools/nurbsd/ProgramPath.hpp"
 
 namespace nurbsd::web {
@@ -43,7 +44,6 @@ struct PendantOptions {
 class PendantApi {
  public:
   static constexpr std::size_t max_body_bytes = 4096;
-  static constexpr std::size_t max_argument_chars = 1024;
 
   // Throws when the assets, program directory or machine file cannot be read.
   PendantApi(PendantOptions options, DdsBridge& bridge);
@@ -63,11 +63,14 @@ class PendantApi {
   HttpResponse program(const std::map<std::string, std::string>& query) const;
   HttpResponse preview(const std::map<std::string, std::string>& query);
   HttpResponse command(const HttpRequest& request);
+  HttpResponse jog(const HttpRequest& request);
+  HttpResponse machine() const;
 
   PendantOptions options_;
   DdsBridge& bridge_;
   daemon::ProgramPath program_path_;
   machine::MachineFile machine_;
+  JogHold jog_hold_;
   std::map<std::string, std::pair<std::string, std::string>> assets_;  // path -> (type, content)
 };
 
