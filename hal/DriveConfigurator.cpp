@@ -110,6 +110,21 @@ void DriveConfigurator::check_identity(std::uint8_t node) {
   }
 }
 
+void download(SdoClient& sdo, std::uint8_t node, const std::vector<SdoWrite>& writes) {
+  for (const auto& w : writes) {
+    try {
+      switch (w.size) {
+        case 1: sdo.download_value<std::uint8_t>(node, w.index, w.sub, std::uint8_t(w.value)); break;
+        case 2: sdo.download_value<std::uint16_t>(node, w.index, w.sub, std::uint16_t(w.value)); break;
+        default: sdo.download_value<std::uint32_t>(node, w.index, w.sub, w.value); break;
+      }
+    } catch (const SdoError& e) {
+      if (!(w.optional && missing_object(e))) throw;
+      if (w.missing_means) spdlog::warn("node {}: no 0x{:04X}:{}: {}", node, w.index, w.sub, w.missing_means);
+    }
+  }
+}
+
 DriveFacts DriveConfigurator::configure(std::uint8_t node) {
   check_identity(node);
   DriveFacts facts;
@@ -119,18 +134,7 @@ DriveFacts DriveConfigurator::configure(std::uint8_t node) {
     if (!missing_object(e)) throw;
     spdlog::warn("node {}: no 0x607F (max profile velocity): its position actual is not checked for jumps", node);
   }
-  for (const auto& w : drive_configuration(node, config_)) {
-    try {
-      switch (w.size) {
-        case 1: sdo_.download_value<std::uint8_t>(node, w.index, w.sub, std::uint8_t(w.value)); break;
-        case 2: sdo_.download_value<std::uint16_t>(node, w.index, w.sub, std::uint16_t(w.value)); break;
-        default: sdo_.download_value<std::uint32_t>(node, w.index, w.sub, w.value); break;
-      }
-    } catch (const SdoError& e) {
-      if (!(w.optional && missing_object(e))) throw;
-      if (w.missing_means) spdlog::warn("node {}: no 0x{:04X}:{}: {}", node, w.index, w.sub, w.missing_means);
-    }
-  }
+  download(sdo_, node, drive_configuration(node, config_));
   return facts;
 }
 

@@ -6,6 +6,7 @@
 
 #include <stdexcept>
 
+#include "hal/AuxiliaryConfigurator.hpp"
 #include "hal/Deadline.hpp"
 #include "hal/DriveConfigurator.hpp"
 #include "hal/NmtMaster.hpp"
@@ -16,7 +17,16 @@ namespace nurbsd::hal {
 namespace {
 
 BusLoadInput load_input(const BusConfig& c) {
-  return {c.bitrate, c.cycle_hz, int(c.drives.size()), c.heartbeat_ms};
+  BusLoadInput in{c.bitrate, c.cycle_hz, int(c.drives.size()), c.heartbeat_ms};
+  if (c.spindle) {
+    ++in.auxiliary_nodes;
+    in.auxiliary_bits_per_cycle += 2.0 * can_frame_bits(6) / c.spindle_pdo_cycles();
+  }
+  if (c.io) {
+    ++in.auxiliary_nodes;
+    in.auxiliary_bits_per_cycle += double(can_frame_bits(1)) / BusConfig::io_refresh_cycles;
+  }
+  return in;
 }
 
 // After NMT start every node's heartbeat must say Operational within one consumer time.
@@ -71,6 +81,15 @@ BroughtUp bring_up_drives(CanBus& bus, const BusConfig& config, const StartupOpt
     spdlog::info("node {}: configured for CSP at {:g} Hz; on losing nurbsd's heartbeat (node {}, {} ms): {}",
                  drive.node, config.cycle_hz, config.master_node, config.master_heartbeat_timeout_ms,
                  to_string(config.abort_connection));
+  }
+  if (config.spindle) {
+    configure_spindle(sdo, *config.spindle, config);
+    spdlog::info("node {}: spindle configured for profile velocity, up to {:g} rpm", config.spindle->node,
+                 config.spindle->max_rpm);
+  }
+  if (config.io) {
+    configure_io_node(sdo, *config.io, config);
+    spdlog::info("node {}: digital I/O configured", config.io->node);
   }
   nmt.start(0);
   up.heartbeats = wait_operational(bus, config);

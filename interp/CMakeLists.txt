@@ -11,6 +11,7 @@ add_library(nurbsd_interp
   GcodeNurbsBlocks.cpp
   GcodeOffsets.cpp
   LineExpression.cpp
+  MachineCodeCheck.cpp
   LineLexer.cpp
   MotionBlock.cpp
   ParameterFile.cpp
@@ -22,6 +23,7 @@ add_library(nurbsd_interp
   ProgramError.cpp
   ProgramPathSource.cpp
   ProgramSource.cpp
+  ProgramStops.cpp
   UniformNurbsAssembler.cpp
 )
 target_include_directories(nurbsd_interp PUBLIC ${PROJECT_SOURCE_DIR})

@@ -22,10 +22,11 @@ enum class CodeGroup {
   path_control,   // G61 G61.1 G64
   retract_mode,  // G98 G99 (canned cycles)
   spindle_mode,   // G96 G97
-  stop,          // M0 M1 M2 M30
+  stop,          // M0 M1 M2 M30 M60
   tool_change,    // M6
   spindle,       // M3 M4 M5
   coolant,       // M7 M8 M9 (M7 and M8 may share a line)
+  output,        // M62 M63 M64 M65 (digital outputs)
   subprogram,    // M98 M99 (Fanuc)
   count
 };

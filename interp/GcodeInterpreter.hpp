@@ -74,6 +74,7 @@ class GcodeInterpreter {
   // Offsets and homes (GcodeOffsets.cpp).
   bool execute_non_modal(const CodeWord& code);
   void set_tool_length(const CodeWord& code);
+  void set_output(const CodeWord& code);
   void set_work_offset(const CodeWord& code);
   void set_with_g10(const CodeWord& code);
   void set_tool_with_g10(int l, const SourceLocation& at);

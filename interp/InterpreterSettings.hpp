@@ -1,12 +1,15 @@
 #pragma once
 // What the interpreter needs to know about the machine, filled from the machine file by the
 // tool that runs it: work offsets, the tool table, the stored home positions, the parameters a
-// previous job left, where the program starts, and the limits that stop a program that would not end.
+// previous job left, where the program starts, the limits that stop a program that would not end,
+// and the machine codes it offers.
 
 #include <Eigen/Core>
 #include <map>
+#include <optional>
 
 #include "interp/ControlFlow.hpp"
+#include "interp/MachineCodeSettings.hpp"
 #include "interp/ToolTable.hpp"
 
 namespace nurbsd::interp {
@@ -34,6 +37,9 @@ struct InterpreterSettings {
   bool nurbs_p_is_degree = false;
   // Block delete switch: lines starting with `/` are skipped when set.
   bool block_delete = true;
+  // The machine's spindle, coolant and outputs, against which the program's machine codes are checked
+  // (MachineCodeCheck); empty, as for the interpreter alone: they are read and not checked.
+  std::optional<MachineCodeSettings> machine_codes;
   ControlLimits limits;
   // The unit of the numbered parameters that hold lengths (offsets, homes, the tool in the
   // spindle): the machine's, mm. LinuxCNC's standalone interpreter keeps them in inches (25.4).

@@ -87,6 +87,17 @@ class Status(IdlStruct, typename="nurbsd::v2::Status"):
     error: types.bounded_str[1024]
     homed: types.bounded_str[256]
     not_homed: types.bounded_str[256]
+    stop: types.bounded_str[1024]
+    spindle_commanded_rpm: types.float64
+    spindle_actual_rpm: types.float64
+    spindle_direction: types.bounded_str[8]
+    spindle_at_speed: bool
+    spindle_override: types.float64
+    mist: bool
+    flood: bool
+    outputs: types.uint32
+    optional_stop: bool
+    tool: types.int32
 
 
 COMMAND_TOPIC, REPLY_TOPIC, STATUS_TOPIC = "nurbsd_v2_command", "nurbsd_v2_reply", "nurbsd_v2_status"

@@ -13,7 +13,8 @@ add_executable(drive_sim_tests
 )
 target_link_libraries(drive_sim_tests PRIVATE nurbsd_drive_sim GTest::gtest_main)
 target_compile_definitions(drive_sim_tests PRIVATE
-  NURBSD_DRIVE_EDS="${PROJECT_SOURCE_DIR}/machines/nurbsd-drive.eds")
+  NURBSD_DRIVE_EDS="${PROJECT_SOURCE_DIR}/machines/nurbsd-drive.eds"
+  NURBSD_IO_EDS="${PROJECT_SOURCE_DIR}/machines/nurbsd-io.eds")
 gtest_discover_tests(drive_sim_tests PROPERTIES LABELS unit)
 
 # The master's homing against the simulated drives, the real-time loop running: alone (RUN_SERIAL).
@@ -47,7 +48,8 @@ function(nurbs_plan_test target label)
   gtest_discover_tests(${target} PROPERTIES LABELS ${label})
 endfunction()
 
-nurbs_plan_test(nurbs_plan_tests unit NurbsPlanLimitsTest.cpp NurbsPlanActionsTest.cpp NurbsPlanOutputTest.cpp MachineFileTest.cpp)
+nurbs_plan_test(nurbs_plan_tests unit NurbsPlanLimitsTest.cpp NurbsPlanActionsTest.cpp NurbsPlanOutputTest.cpp MachineFileTest.cpp
+                NurbsPlanMachineCodesTest.cpp)
 # A robot's joints through the planner: the KR6's setpoints inside its joint limits, refusals before motion.
 nurbs_plan_test(nurbs_plan_joint_tests unit NurbsPlanJointLimitsTest.cpp)
 # KRL programs (.src) on the KR6 through nurbs-plan.

@@ -3,7 +3,8 @@
 // part of nurbsd receives: the machine's name (also its DDS key) and kind, the planner's limits
 // ([cycle], [path], and each axis's speed, acceleration and jerk from [[joints]]), the
 // interpreter's settings ([work_offsets], [[tools]], [homes], [path].start_mm), the kinematics ([kinematics],
-// [[joints]]) and, where the file has them, the bus and its drives ([bus], [[drives]]).
+// [[joints]]), where the file has them, the bus and its drives ([bus], [[drives]]), and what the
+// machine codes drive ([spindle], [io], [program]).
 // Every error names the file, the line:column and key, and what was expected.
 
 #include <filesystem>
@@ -11,6 +12,7 @@
 #include <string>
 #include <string_view>
 
+#include "tools/machine-file/MachineIo.hpp"
 #include "hal/BusConfig.hpp"
 #include "interp/InterpreterSettings.hpp"
 #include "kinematics/MachineKinematics.hpp"
@@ -34,6 +36,9 @@ struct MachineFile {
   kinematics::MachineKinematics kinematics;
   // A robot's tool orientation along G-code moves ([kinematics] orientation_mode).
   planner::OrientationMode orientation_mode = planner::OrientationMode::fixed_orient;
+  std::optional<SpindleSettings> spindle;  // [spindle]; empty: no spindle
+  IoSettings io;                           // [io]
+  bool optional_stop = true;               // [program].optional_stop: M1 stops unless switched off
   // [bus] and [[drives]] (the daemon needs them; offline planning does not): empty without them.
   std::optional<hal::BusConfig> bus;
   // [[joints]] soft_min / soft_max, one per joint (the hard travel where not given).

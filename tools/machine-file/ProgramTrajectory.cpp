@@ -51,6 +51,8 @@ ProgramTrajectory::ProgramTrajectory(std::istream& program, const std::string& n
       program_machine_{&interpreter_, &machine.kinematics, machine.limits, start.joints},
       source_(program, name, program_machine_, start.machine),
       fitter_(with_tool_orientation(source_, machine), machine.fit),
-      trajectory_(fitter_, planner_options(machine, name, start, options), start.machine) {}
+      trajectory_(fitter_, planner_options(machine, name, start, options), start.machine) {
+  if (options.machine_codes) source_.keep_stops(stops_);
+}
 
 }  // namespace nurbsd::machine

@@ -3,7 +3,9 @@
 // runs of short lines fitted as curves -> the lookahead planner -> the interpolator, with the
 // machine's limits, kinematics (a robot's joint limits bound its path) and tool orientation.
 // This is the one place the pipeline is assembled: nurbs-plan, the daemon's dry run (LOAD) and its
-// jobs each run one, so an offline plan, a dry run and a job cannot differ.
+// jobs each run one, so an offline plan, a dry run and a job cannot differ. A G-code program's machine
+// codes (spindle, coolant, tools, program stops) are stops of the path kept in stops(): whoever runs
+// one runs a MachineCodeRunner on them too (OfflineMachineCodes offline), or waits stand for ever.
 #include <istream>
 #include <optional>
 #include <string>
@@ -27,6 +29,8 @@ class ProgramTrajectory {
   struct Options {
     // false: a robot's Cartesian path only, as if its joints had no limits (nurbs-plan --no-joint-limits).
     bool joint_limits = true;
+    // false: the machine codes neither stop the path nor wait (nurbs-plan --motion-only).
+    bool machine_codes = true;
   };
 
   // Where a program starts when nothing else is known: [path].start_mm in the start work offset.
@@ -54,10 +58,13 @@ class ProgramTrajectory {
   const planner::Trajectory& trajectory() const { return trajectory_; }
   const interp::ProgramSource& source() const { return source_; }
   const planner::LineRunFitter& fitter() const { return fitter_; }
+  // The program's machine codes, until the motion reaches them (MachineCodeRunner takes them).
+  interp::ProgramStops& stops() { return stops_; }
 
  private:
   interp::InterpreterSettings interpreter_;  // the machine's, starting where the tool stands
   interp::ProgramMachine program_machine_;  // the source keeps a reference
+  interp::ProgramStops stops_;
   interp::ProgramSource source_;
   planner::LineRunFitter fitter_;
   planner::Trajectory trajectory_;

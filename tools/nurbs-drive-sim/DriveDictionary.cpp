@@ -77,6 +77,7 @@ void add_drive_objects(ObjectDictionary& od, const DriveSettings& settings) {
   var(od, o::home_offset, "Home offset", T::integer32, A::rw, 0);
   var(od, o::max_profile_velocity, "Max profile velocity", T::unsigned32, A::rw, settings.max_velocity)
       .low_limit = 1;
+  var(od, o::profile_acceleration, "Profile acceleration", T::unsigned32, A::rw, 5'000'000).low_limit = 1;
   var(od, o::profile_deceleration, "Profile deceleration", T::unsigned32, A::rw, 5'000'000).low_limit = 1;
   var(od, o::quick_stop_deceleration, "Quick stop deceleration", T::unsigned32, A::rw, 20'000'000).low_limit = 1;
   var(od, o::homing_method, "Homing method", T::integer8, A::rw, 0);
@@ -100,7 +101,9 @@ void add_drive_objects(ObjectDictionary& od, const DriveSettings& settings) {
   for (std::uint8_t sub = 1; sub <= 4; ++sub)
     od.add_entry(o::supported_homing_methods, sub, "Supported homing method", T::integer8, A::const_, methods[sub - 1]);
   var(od, o::following_error_actual_value, "Following error actual value", T::integer32, A::ro, 0, true);
-  var(od, o::supported_drive_modes, "Supported drive modes", T::unsigned32, A::ro, kSupportsCyclicSynchronousPosition | kSupportsHoming);
+  var(od, o::target_velocity, "Target velocity", T::integer32, A::rw, 0, true);
+  var(od, o::supported_drive_modes, "Supported drive modes", T::unsigned32, A::ro,
+      kSupportsCyclicSynchronousPosition | kSupportsProfileVelocity | kSupportsHoming);
 }
 
 }  // namespace nurbsd::drive_sim

@@ -1,7 +1,8 @@
 #pragma once
 // One simulated CiA 402 servo drive on a CAN bus: NMT slave with heartbeat producer and consumer,
 // SDO server, PDOs on SYNC, the drive state machine, cyclic synchronous position mode on a motor model
-// with following error monitoring, EMCY, SYNC monitoring, the reaction to losing the master (0x6007)
+// with following error monitoring, profile velocity mode (a spindle: the motor ramps to the target
+// velocity on the profile acceleration), EMCY, SYNC monitoring, the reaction to losing the master (0x6007)
 // and the injectable faults.
 //
 // Losing the master - its heartbeat overdue (0x1016), SYNC overdue (when monitored), NMT Stopped or a
@@ -120,6 +121,7 @@ class SimulatedDrive {
   double following_error_time_s_ = 0;
   bool following_error_exceeded_ = false;
   bool applying_rpdo_ = false;
+  std::int64_t recorded_velocity_ = 0;  // the last target velocity recorded (changes only are)
 };
 
 }  // namespace nurbsd::drive_sim

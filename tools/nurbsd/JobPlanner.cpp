@@ -24,6 +24,8 @@ JobPlanner::JobPlanner(const ProgramText& program, const machine::MachineFile& m
     : machine_(machine),
       text_(program.text),
       motion_(text_, program.name, machine, {start_machine, options.start_joints}),
+      codes_(motion_.stops(), {options.optional_stop, false}),
+      spindle_override_(options.spindle_override),
       queue_(queue),
       options_(options),
       primed_(std::move(primed)) {
@@ -66,10 +68,24 @@ void JobPlanner::apply(const Request& r) {
   bool ok = false;
   switch (r.action) {
     case Action::hold: ok = trajectory.hold(); break;
-    case Action::resume: ok = trajectory.resume(); break;
-    case Action::abort: ok = trajectory.abort(); break;
+    // At a program stop the resume is the operator's; else a feed hold's.
+    case Action::resume: ok = codes_.resume(trajectory.planner(), trajectory.time()) || trajectory.resume(); break;
+    case Action::abort:
+      codes_.abort();
+      ok = trajectory.abort();
+      break;
     case Action::set_override: ok = trajectory.set_override(r.factor); break;
+    case Action::set_spindle_override:
+      spindle_override_ = r.factor;
+      ok = true;
+      break;
+    case Action::set_optional_stop:
+      codes_.set_optional_stop(r.factor != 0.0);
+      ok = true;
+      break;
   }
+  published_waits_ = ~0ull;  // the status says what the action changed before the command's answer
+  publish_codes();
   std::lock_guard lock(mutex_);
   answered_id_ = r.id;
   answer_ = ok ? "" : "the lookahead found no plan that keeps the limits from here (the old plan stands)";
@@ -84,7 +100,10 @@ void JobPlanner::answer_watch() {
   SetpointFollower* f = options_.follower;
   if (!f) return;
   f->planner_progress(now_ns());
-  if (f->abort_wanted()) f->abort_answered(motion_.trajectory().abort());
+  if (f->abort_wanted()) {
+    codes_.abort();
+    f->abort_answered(motion_.trajectory().abort());
+  }
 }
 
 bool JobPlanner::produce() {
@@ -101,8 +120,20 @@ bool JobPlanner::produce() {
   if (!unsent_) {
     planner::PathSetpoint sp;
     if (!motion_.next(sp)) throw std::logic_error("the job's motion ended before its last setpoint was queued");
+    codes_.advance(motion_.trajectory().planner(), plan_time());
+    if (sp.line < options_.first_line) {
+      // Planned through, not sent: nothing stands at a stop there (run from a line refuses one
+      // that starts with the spindle running, so no cut after it misses its wait).
+      codes_.resume(motion_.trajectory().planner(), plan_time());
+      codes_.spindle_ready(motion_.trajectory().planner(), plan_time());
+    }
+    check_spindle();
+    publish_codes();
     MotionSetpoint m;
     m.job = options_.job;
+    m.spindle_rpm = codes_.io().commanded_rpm() * spindle_override_;
+    m.outputs = machine::output_byte(codes_.io(), machine_.io);
+    m.at_stop = codes_.waiting().has_value();
     for (int k = 0; k < 3; ++k) m.machine[std::size_t(k)] = sp.machine[k], m.program[std::size_t(k)] = sp.program[k];
     if (sp.orientation) {
       const Eigen::Quaterniond& o = *sp.orientation;
@@ -134,6 +165,40 @@ bool JobPlanner::produce() {
   unsent_.reset();
   if (++produced_ == options_.lead_cycles || (pushed_last_ && produced_ < options_.lead_cycles)) primed_();
   return true;
+}
+
+void JobPlanner::check_spindle() {
+  const std::optional<machine::ProgramWait>& wait = codes_.waiting();
+  if (!wait || wait->kind != interp::StopWait::spindle_at_speed) return;
+  const double commanded = codes_.io().commanded_rpm() * spindle_override_;
+  // A program with a cut that waits for the spindle was refused at load on a machine without one.
+  if (!options_.spindle_actual_rpm || !machine_.spindle ||
+      machine::spindle_at_speed(commanded, options_.spindle_actual_rpm(), *machine_.spindle))
+    codes_.spindle_ready(motion_.trajectory().planner(), plan_time());
+}
+
+void JobPlanner::publish_codes() {
+  const machine::MachineIo& io = codes_.io();
+  const bool waiting = codes_.waiting().has_value();
+  if (codes_.waits() == published_waits_ && waiting == published_waiting_ && io == published_io_) return;
+  CodesStatus s;
+  if (const auto& wait = codes_.waiting()) {
+    s.stop = wait->reason;
+    s.needs_resume = wait->kind != interp::StopWait::spindle_at_speed;
+  }
+  s.io = io;
+  s.spindle_rpm = io.commanded_rpm() * spindle_override_;
+  s.optional_stop = codes_.optional_stop();
+  published_waits_ = codes_.waits();
+  published_waiting_ = waiting;
+  published_io_ = io;
+  std::lock_guard lock(mutex_);
+  codes_status_ = std::move(s);
+}
+
+JobPlanner::CodesStatus JobPlanner::codes_status() const {
+  std::lock_guard lock(mutex_);
+  return codes_status_;
 }
 
 void JobPlanner::run(std::stop_token stop) {

@@ -16,6 +16,7 @@
 #include <thread>
 
 #include "hal/SpscQueue.hpp"
+#include "tools/machine-file/MachineCodeRunner.hpp"
 #include "tools/machine-file/MachineFile.hpp"
 #include "tools/machine-file/ProgramTrajectory.hpp"
 #include "tools/nurbsd/MotionSetpoint.hpp"
@@ -27,7 +28,7 @@ namespace nurbsd::daemon {
 
 class JobPlanner {
  public:
-  enum class Action { hold, resume, abort, set_override };
+  enum class Action { hold, resume, abort, set_override, set_spindle_override, set_optional_stop };
   struct Options {
     std::uint32_t job = 1;
     std::size_t lead_cycles = 40;  // setpoints kept queued ahead of the loop
@@ -42,6 +43,19 @@ class JobPlanner {
     // Run from a line: the setpoints before this line's first are planned, not sent (the machine
     // stands where that line starts, at rest, after an approach).
     std::int32_t first_line = 0;
+    double spindle_override = 1.0;
+    bool optional_stop = true;
+    // The spindle drive's velocity actual, rpm (read on the planning thread); empty: no spindle drive.
+    std::function<double()> spindle_actual_rpm;
+  };
+
+  // The machine codes where the job's motion has got to, for the status.
+  struct CodesStatus {
+    std::string stop;          // why it stands, if it does
+    bool needs_resume = false; // only the operator's resume lets it go on
+    machine::MachineIo io;
+    double spindle_rpm = 0.0;  // commanded, the override applied
+    bool optional_stop = true;
   };
 
   // Keeps references to machine and queue; `primed` is called once the first lead is queued (or the
@@ -59,6 +73,7 @@ class JobPlanner {
   std::string failure() const;
   // Every setpoint of the job, the last included, is queued.
   bool complete() const;
+  CodesStatus codes_status() const;
 
  private:
   struct Request {
@@ -78,6 +93,15 @@ class JobPlanner {
   const machine::MachineFile& machine_;
   std::istringstream text_;
   machine::ProgramTrajectory motion_;
+  machine::MachineCodeRunner codes_;  // the program's machine codes, as the motion reaches them
+  double spindle_override_;
+  std::uint64_t published_waits_ = ~0ull;  // what codes_status() was made from
+  bool published_waiting_ = false;
+  machine::MachineIo published_io_;
+  // The spindle's wait ends once the drive reports the commanded speed.
+  void check_spindle();
+  // codes_status() from the runner, when it changed.
+  void publish_codes();
   hal::SpscQueue<MotionSetpoint>& queue_;
   Options options_;
   std::function<void()> primed_;
@@ -93,6 +117,7 @@ class JobPlanner {
   std::string answer_;
   std::string failure_;
   bool complete_ = false;
+  CodesStatus codes_status_;
   std::jthread thread_;
 };
 

@@ -6,6 +6,7 @@
 //   is loaded, else idle) when the motion ends or is aborted
 //   any state -> fault when the executor reports one or on estop; fault is left only by reset -> idle
 //   enable / disable (the drives) in any state but running, paused, jogging, mdi and fault; the state stays
+//   running -> paused also when the job stands at a program stop (M0, M1, M60, M6): resume goes on
 //
 // Every verb that does not fit the current state is refused with the reason.
 #include <optional>
@@ -15,7 +16,8 @@
 namespace nurbsd::daemon {
 
 enum class JobState { idle, loaded, running, paused, done, aborted, fault, jogging, mdi, homing };
-enum class JobVerb { load, start, pause, resume, abort, override_feed, reset, enable, disable, estop, jog, mdi, home };
+enum class JobVerb { load, start, pause, resume, abort, override_feed, reset, enable, disable, estop, jog, mdi, home,
+                     optional_stop, override_spindle };
 
 std::string_view to_string(JobState state);
 std::string_view to_string(JobVerb verb);
@@ -35,6 +37,8 @@ class JobStateMachine {
   // The executor says the job ended by itself: running or paused -> done, jogging or mdi -> back at
   // rest. False when no job was active.
   bool job_finished();
+  // The job stands at a program stop that waits for the operator: running -> paused. False otherwise.
+  bool program_stopped();
   // The executor, a drive or the bus failed: any state -> fault. A later fault keeps the first error.
   void fault(std::string error);
 

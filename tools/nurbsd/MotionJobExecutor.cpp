@@ -86,7 +86,8 @@ MotionJobExecutor::MotionJobExecutor(std::shared_ptr<const machine::MachineFile>
   master_->seed_heartbeats(up.heartbeats);
   master_->set_joint_groups(coupled_joint_groups(*machine_.kinematics.kinematics));
   const auto lead = std::max<std::size_t>(8, std::size_t(std::lround(options_.lead_s * bus_config_.cycle_hz)));
-  follower_ = std::make_unique<SetpointFollower>(machine_.kinematics, 4 * lead);
+  follower_ = std::make_unique<SetpointFollower>(machine_.kinematics, 4 * lead, &master_->auxiliary());
+  optional_stop_ = machine_.optional_stop;
   follower_->report_faults_to(&master_->faults());
   // The planner runs `lead` cycles ahead: a planning thread silent for as long has let the queue run dry.
   follower_->set_planner_deadline(std::int64_t(double(lead) / bus_config_.cycle_hz * 1e9), 0);
@@ -169,6 +170,8 @@ bool MotionJobExecutor::moving() const {
 
 void MotionJobExecutor::drop_job() {
   follower_->cancel();
+  // Nothing commands the spindle and the outputs any more: off, as a job that ended leaves them.
+  if (job_) master_->request_auxiliary_stop();
   job_.reset();
   jog_.reset();
   after_approach_.reset();
@@ -208,6 +211,14 @@ ExecutorResult MotionJobExecutor::start_at(int line, bool check) {
   // Where the full run stands when the line starts, and how fast it goes there.
   const DryRun full = dry_run(loaded_->program, machine_, origin, {}, line);
   if (!full.ok() || !full.probe_point) return ExecutorResult::failure(full.ok() ? "the program ends before that line" : full.error);
+  // The lines before are not run on the machine: a spindle, coolant or output they leave on would
+  // not be on, and a cut would start without its spindle.
+  const machine::MachineIo& io = full.probe_io;
+  if (io.spindle_direction != 0 || io.mist || io.flood || io.outputs != 0)
+    return ExecutorResult::failure(fmt::format(
+        "line {}: the lines before it leave the {} on, which a run from a line does not restore: start at a line before "
+        "they switch it on, or run the program from its start", line,
+        io.spindle_direction != 0 ? "spindle" : io.outputs != 0 ? "digital outputs (M62-M65)" : "coolant"));
   // At rest there: the last sample before the line is within a cycle of the stop (jerk-limited:
   // below j T^2 / 2 mm/s, within j T^3 / 6 mm of the point).
   const double T = machine_.limits.cycle_s, j = machine_.limits.max_jerk_mm_s3;
@@ -245,11 +256,17 @@ ExecutorResult MotionJobExecutor::run_job(const ProgramText& program, const DryR
   follower_->begin(job_id_);
   SetpointFollower* follower = follower_.get();
   const bool from_start = !start.has_value();
-  job_ = std::make_unique<JobPlanner>(
-      running_, machine_, start.value_or(machine_position()), follower_->queue(),
-      JobPlanner::Options{job_id_, lead, feed_override_, from_start ? std::optional(joint_position()) : std::nullopt,
-                          follower, fault_hook_, first_line},
-      [follower] { follower->primed(); });
+  JobPlanner::Options options{job_id_, lead, feed_override_, from_start ? std::optional(joint_position()) : std::nullopt,
+                              follower, fault_hook_, first_line};
+  options.spindle_override = spindle_override_;
+  options.optional_stop = optional_stop_;
+  if (bus_config_.spindle) {
+    hal::CanOpenMaster* master = master_.get();
+    options.spindle_actual_rpm = [master] { return master->auxiliary_report().spindle_actual_rpm; };
+  }
+  job_ = std::make_unique<JobPlanner>(running_, machine_, start.value_or(machine_position()), follower_->queue(), options,
+                                      [follower] { follower->primed(); });
+  ended_job_stopped_ = false;
   job_length_mm_ = plan.length_mm;
   return ExecutorResult::success();
 }
@@ -331,6 +348,11 @@ ExecutorResult MotionJobExecutor::mdi(const std::string& lines) {
   if (!m.error.empty()) return ExecutorResult::failure(m.error);
   const DryRun plan = dry_run(m.program, machine_, machine_position(), joint_position());
   if (!plan.ok()) return ExecutorResult::failure(mdi_.locate(plan.error));
+  // An MDI command is a job of its own whose end switches the spindle and outputs off, and it has
+  // no paused state to resume from a stop: these codes belong in a program.
+  if (plan.commands_machine)
+    return ExecutorResult::failure("mdi: spindle, coolant, output, tool change and program stop codes (S M3 M4 M5 M6 "
+                                   "M7 M8 M9 M62-M65 M0 M1 M60) are not run by MDI: put them in a program");
   if (ExecutorResult r = run_job(m.program, plan); !r.ok) return r;
   mdi_.accept(lines);
   return ExecutorResult::success();
@@ -377,6 +399,23 @@ ExecutorResult MotionJobExecutor::set_feed_override(double factor) {
     if (ExecutorResult r = act(JobPlanner::Action::set_override, factor); !r.ok) return r;
   }
   feed_override_ = factor;
+  return ExecutorResult::success();
+}
+
+ExecutorResult MotionJobExecutor::set_optional_stop(bool on) {
+  if (moving()) {
+    if (ExecutorResult r = act(JobPlanner::Action::set_optional_stop, on ? 1.0 : 0.0); !r.ok) return r;
+  }
+  optional_stop_ = on;
+  return ExecutorResult::success();
+}
+
+ExecutorResult MotionJobExecutor::set_spindle_override(double factor) {
+  if (!machine_.spindle) return ExecutorResult::failure("this machine has no spindle ([spindle] in its machine file)");
+  if (moving()) {
+    if (ExecutorResult r = act(JobPlanner::Action::set_spindle_override, factor); !r.ok) return r;
+  }
+  spindle_override_ = factor;
   return ExecutorResult::success();
 }
 
@@ -480,6 +519,40 @@ void MotionJobExecutor::poll(ExecutorSnapshot& snapshot) {
   snapshot.homed = homing_->homed_names();
   snapshot.not_homed = homing_->not_homed_names();
   snapshot.fault = fault_;
+  // A program that ends without M5 and M9 leaves neither the spindle nor the coolant on.
+  if (snapshot.finished && !ended_job_stopped_) master_->request_auxiliary_stop(), ended_job_stopped_ = true;
+  poll_machine_codes(snapshot);
+}
+
+void MotionJobExecutor::poll_machine_codes(ExecutorSnapshot& snapshot) const {
+  if (job_) {
+    const JobPlanner::CodesStatus codes = job_->codes_status();
+    // The planning thread is a lead ahead: the job stands at the stop once the loop follows its setpoints.
+    const bool there = follower_->report().at_stop;
+    snapshot.stop = there ? codes.stop : std::string{};
+    snapshot.stop_needs_resume = there && codes.needs_resume;
+    snapshot.mist = codes.io.mist;
+    snapshot.flood = codes.io.flood;
+    snapshot.outputs = codes.io.outputs;
+    snapshot.tool = codes.io.tool;
+  } else {
+    snapshot.stop.clear();
+    snapshot.stop_needs_resume = false;
+  }
+  const hal::CanOpenMaster::AuxiliaryReport aux = master_->auxiliary_report();
+  snapshot.spindle_commanded_rpm = aux.spindle_commanded_rpm;
+  snapshot.spindle_actual_rpm = aux.spindle_actual_rpm;
+  snapshot.spindle_direction = aux.spindle_commanded_rpm > 0 ? "cw" : aux.spindle_commanded_rpm < 0 ? "ccw" : "off";
+  snapshot.spindle_at_speed = machine_.spindle && aux.spindle_commanded_rpm != 0.0 &&
+                              machine::spindle_at_speed(aux.spindle_commanded_rpm, aux.spindle_actual_rpm, *machine_.spindle);
+  // What the I/O node was last sent: coolant off after a fault or the job's end, whatever the program said.
+  if (machine_.io.node != 0) {
+    const auto bit = [&](const std::optional<int>& b) { return b && (aux.outputs >> *b) & 1; };
+    snapshot.mist = bit(machine_.io.mist);
+    snapshot.flood = bit(machine_.io.flood);
+  }
+  snapshot.spindle_override = spindle_override_;
+  snapshot.optional_stop = optional_stop_;
 }
 
 void MotionJobExecutor::shutdown() {

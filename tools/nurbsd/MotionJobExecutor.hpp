@@ -63,6 +63,8 @@ class MotionJobExecutor final : public JobExecutor {
   ExecutorResult resume() override;
   ExecutorResult abort() override;
   ExecutorResult set_feed_override(double factor) override;
+  ExecutorResult set_optional_stop(bool on) override;
+  ExecutorResult set_spindle_override(double factor) override;
   ExecutorResult reset() override;
   ExecutorResult enable() override;
   ExecutorResult disable() override;
@@ -109,6 +111,7 @@ class MotionJobExecutor final : public JobExecutor {
   bool wait_enabled(std::chrono::milliseconds timeout) const;
   // The latched fault as the status shows it, with what only the daemon knows (planner message, pose).
   std::string describe_fault(const hal::DriveFault& fault) const;
+  void poll_machine_codes(ExecutorSnapshot& snapshot) const;
 
   std::shared_ptr<const machine::MachineFile> machine_file_;
   const machine::MachineFile& machine_;
@@ -134,6 +137,9 @@ class MotionJobExecutor final : public JobExecutor {
   std::uint32_t job_id_ = 0;
   double job_length_mm_ = 0.0;
   double feed_override_ = 1.0;
+  double spindle_override_ = 1.0;
+  bool optional_stop_ = true;      // from the machine file until switched
+  bool ended_job_stopped_ = false; // the spindle and outputs were switched off at the job's end
   Eigen::Vector3d offset_mm_ = Eigen::Vector3d::Zero();  // machine - program, for status at rest
   std::string fault_;
   hal::DriveFault::Kind fault_kind_ = hal::DriveFault::Kind::none;

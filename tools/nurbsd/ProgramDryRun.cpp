@@ -7,6 +7,7 @@
 #include "planner/joints/SetpointJoints.hpp"
 #include "planner/trajectory/PathError.hpp"
 #include "tools/machine-file/ProgramTrajectory.hpp"
+#include "tools/machine-file/OfflineMachineCodes.hpp"
 
 namespace nurbsd::daemon {
 
@@ -28,6 +29,8 @@ DryRun dry_run(const ProgramText& program, const machine::MachineFile& machine, 
   std::size_t blocks = 0, moves = 0;
   try {
     machine::ProgramTrajectory motion(text, program.name, machine, {start_machine, start_joints});  // as the job runs it
+    // The job's stops as the job has them; nobody presses resume here, and the spindle is its model.
+    machine::OfflineMachineCodes codes(motion.stops(), machine, true);
     planner::PathSetpoint sp;
     bool seeded = false;
     Eigen::Vector3d last_point = start_machine;
@@ -37,7 +40,9 @@ DryRun dry_run(const ProgramText& program, const machine::MachineFile& machine, 
       if (probe_line > 0 && !result.probe_point && sp.line >= probe_line) {
         result.probe_point = last_point;
         result.probe_speed_mm_s = last_speed;
+        result.probe_io = codes.runner().io();  // as the lines before left it
       }
+      codes.cycle(motion.trajectory().planner(), sp.t);
       last_point = sp.machine;
       last_speed = sp.path.v;
       // The first point is solved from the zero seed; then each from the last, as the loop does.
@@ -54,6 +59,7 @@ DryRun dry_run(const ProgramText& program, const machine::MachineFile& machine, 
       if (sp.last) result.duration_s = sp.t;
     }
     result.length_mm = motion.trajectory().planner().stats().path_length_mm;
+    result.commands_machine = codes.runner().commanding_stops() > 0;
     blocks = motion.source().blocks();
     moves = motion.source().moves();
   } catch (const planner::PathError& e) {

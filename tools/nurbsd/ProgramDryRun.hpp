@@ -10,6 +10,7 @@
 #include <Eigen/Core>
 
 #include "tools/machine-file/MachineFile.hpp"
+#include "tools/machine-file/MachineIo.hpp"
 #include "tools/nurbsd/ProgramPath.hpp"
 
 namespace nurbsd::daemon {
@@ -24,6 +25,10 @@ struct DryRun {
   // With a probe line: the last setpoint before that line's first (machine coordinates) and its speed.
   std::optional<Eigen::Vector3d> probe_point;
   double probe_speed_mm_s = 0.0;
+  // With a probe line: what the machine codes before it command there (spindle, coolant, tool).
+  machine::MachineIo probe_io;
+  // The program commands the spindle, coolant, outputs or a tool, or stops for the operator.
+  bool commands_machine = false;
 
   bool ok() const { return error.empty(); }
 };

@@ -4,8 +4,9 @@
 
 namespace nurbsd::daemon {
 
-SetpointFollower::SetpointFollower(const kinematics::MachineKinematics& machine, std::size_t queue_capacity)
-    : kinematics_(*machine.kinematics), queue_(queue_capacity) {
+SetpointFollower::SetpointFollower(const kinematics::MachineKinematics& machine, std::size_t queue_capacity,
+                                   hal::AuxiliaryIo* auxiliary)
+    : kinematics_(*machine.kinematics), auxiliary_(auxiliary), queue_(queue_capacity) {
   q_ = kinematics::JointVector::Zero(kinematics_.joint_count());
   solved_ = q_;
   fixed_orientation_ = machine.tool_orientation.toRotationMatrix();
@@ -109,11 +110,16 @@ void SetpointFollower::update(const hal::CycleContext& context, hal::JointIo& io
     return;
   }
   q_ = solved_;
+  if (auxiliary_) {
+    auxiliary_->spindle_rpm = sp.spindle_rpm;
+    auxiliary_->outputs = sp.outputs;
+  }
   for (int j = 0; j < n; ++j) io.target[std::size_t(j)] = kinematics::to_user_units(joints[std::size_t(j)], q_[j]);
   for (int k = 0; k < 3; ++k) program_[std::size_t(k)].store(sp.program[std::size_t(k)], std::memory_order_relaxed);
   s_.store(sp.s, std::memory_order_relaxed);
   v_.store(sp.v, std::memory_order_relaxed);
   line_.store(sp.line, std::memory_order_relaxed);
+  at_stop_.store(sp.at_stop, std::memory_order_relaxed);
   phase_.store(sp.last ? Phase::ended : Phase::following, std::memory_order_release);
   if (sp.last && on_path) io.path_stopped = true;
   publish(io);
@@ -135,6 +141,7 @@ SetpointFollower::Report SetpointFollower::report() const {
   r.s = s_.load(std::memory_order_relaxed);
   r.v = v_.load(std::memory_order_relaxed);
   r.line = line_.load(std::memory_order_relaxed);
+  r.at_stop = at_stop_.load(std::memory_order_relaxed);
   r.enabled = enabled_.load(std::memory_order_relaxed);
   return r;
 }

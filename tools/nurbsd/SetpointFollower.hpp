@@ -13,6 +13,7 @@
 #include <cstdint>
 #include <climits>
 
+#include "hal/AuxiliaryIo.hpp"
 #include "hal/CycleInterface.hpp"
 #include "hal/FaultLatch.hpp"
 #include "hal/SpscQueue.hpp"
@@ -26,7 +27,9 @@ class SetpointFollower final : public hal::CycleCallback {
   enum class Phase { idle, waiting, following, ended, failed };
 
   // Keeps a reference to the machine's kinematics. queue_capacity: setpoints the planner may run ahead.
-  SetpointFollower(const kinematics::MachineKinematics& machine, std::size_t queue_capacity);
+  // auxiliary (kept, may be null): where each followed setpoint's spindle speed and outputs go.
+  SetpointFollower(const kinematics::MachineKinematics& machine, std::size_t queue_capacity,
+                   hal::AuxiliaryIo* auxiliary = nullptr);
 
   hal::SpscQueue<MotionSetpoint>& queue() { return queue_; }
 
@@ -70,6 +73,7 @@ class SetpointFollower final : public hal::CycleCallback {
     double s = 0.0, v = 0.0;
     std::int32_t line = 0;
     bool enabled = false;
+    bool at_stop = false;  // the setpoint followed is one of a program stop's (MotionSetpoint::at_stop)
   };
   Report report() const;
 
@@ -79,6 +83,7 @@ class SetpointFollower final : public hal::CycleCallback {
   static constexpr int abort_none = 0, abort_asked = 1, abort_planned = 2, abort_refused = 3;
 
   const kinematics::Kinematics& kinematics_;
+  hal::AuxiliaryIo* auxiliary_;
   hal::SpscQueue<MotionSetpoint> queue_;
   kinematics::JointVector q_;        // last commanded joints (rad / mm), the seed of the next inverse
   kinematics::JointVector solved_;
@@ -100,6 +105,7 @@ class SetpointFollower final : public hal::CycleCallback {
   std::array<std::atomic<double>, kinematics::kMaxJoints> joints_{};
   std::atomic<double> s_{0.0}, v_{0.0};
   std::atomic<std::int32_t> line_{0};
+  std::atomic<bool> at_stop_{false};
   std::atomic<bool> enabled_{false};
   // Written by the loop before phase_ becomes failed (release), read after (acquire).
   MotionSetpoint refused_;
