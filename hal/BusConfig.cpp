@@ -90,7 +90,9 @@ std::vector<std::uint8_t> BusConfig::nodes() const {
 BusConfig read_bus_config(const toml::table& machine, std::string_view source_name) {
   const Reader r(source_name);
   BusConfig c;
-  c.cycle_hz = r.number(r.table(machine, "cycle"), "hz", "[cycle].hz", 0, 20000);
+  const auto& cycle = r.table(machine, "cycle");
+  c.cycle_hz = r.number(cycle, "hz", "[cycle].hz", 0, 20000);
+  c.planner_lead_ms = double(r.integer_or(cycle, "planner_lead_ms", "[cycle].planner_lead_ms", 5, 10000, 40));
 
   const auto& bus = r.table(machine, "bus");
   c.bitrate = std::uint32_t(r.integer(bus, "bitrate", "[bus].bitrate", 10'000, 1'000'000));

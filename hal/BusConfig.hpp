@@ -33,6 +33,9 @@ const char* to_string(AbortConnection reaction);
 
 struct BusConfig {
   double cycle_hz = 1000;
+  // How far the planning thread runs ahead of the loop ([cycle].planner_lead_ms); a planning thread
+  // silent for as long has let the queue run dry, and faults the job.
+  double planner_lead_ms = 40;
   std::uint32_t bitrate = 1'000'000;
   std::uint16_t heartbeat_ms = 100;             // producer time written to each drive's 0x1017
   std::uint32_t following_error_window = 1000;  // counts, written to 0x6065 and watched by the master

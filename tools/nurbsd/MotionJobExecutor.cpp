@@ -85,7 +85,7 @@ MotionJobExecutor::MotionJobExecutor(std::shared_ptr<const machine::MachineFile>
   master_ = std::make_unique<hal::CanOpenMaster>(*bus_, up.config);
   master_->seed_heartbeats(up.heartbeats);
   master_->set_joint_groups(coupled_joint_groups(*machine_.kinematics.kinematics));
-  const auto lead = std::max<std::size_t>(8, std::size_t(std::lround(options_.lead_s * bus_config_.cycle_hz)));
+  const auto lead = std::max<std::size_t>(8, std::size_t(std::lround(bus_config_.planner_lead_ms / 1000.0 * bus_config_.cycle_hz)));
   follower_ = std::make_unique<SetpointFollower>(machine_.kinematics, 4 * lead, &master_->auxiliary());
   optional_stop_ = machine_.optional_stop;
   follower_->report_faults_to(&master_->faults());

@@ -45,7 +45,6 @@ class MotionJobExecutor final : public JobExecutor {
     // which takes seconds on an emulated CPU).
     std::chrono::milliseconds first_position_timeout{30000};
     std::chrono::milliseconds stop_timeout{10000};   // shutdown waits this long for motion to end
-    double lead_s = 0.04;                             // how far the planner runs ahead of the loop
   };
 
   // Opens the bus, brings up the machine's drives (enabled only with [bus] enable_at_start), starts the loop. Throws
