@@ -45,6 +45,19 @@ if "<Tag>nurbsd-test-" not in os.environ.get("CYCLONEDDS_URI", ""):
                                     + f",<Discovery><Tag>nurbsd-test-{os.getpid()}</Tag></Discovery>").lstrip(",")
 
 
+
+# Cyclone DDS on lo only (lo has no multicast, so discovery goes unicast to localhost), as the VM tests
+# run it; ctest sets the same for the tests on the host.
+LOOPBACK_URI = ('<CycloneDDS><Domain id="any"><General><Interfaces><NetworkInterface name="lo"/></Interfaces>'
+                "<AllowMulticast>false</AllowMulticast></General><Discovery><ParticipantIndex>auto</ParticipantIndex>"
+                '<Peers><Peer address="127.0.0.1"/></Peers></Discovery></Domain></CycloneDDS>')
+
+
+def use_loopback():
+    """DDS on lo for this process and the daemons it starts: call it before any participant exists."""
+    os.environ["CYCLONEDDS_URI"] = LOOPBACK_URI
+
+
 @dataclass
 @annotate.final
 class Command(IdlStruct, typename="nurbsd::v2::Command"):

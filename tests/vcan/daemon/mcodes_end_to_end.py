@@ -94,12 +94,9 @@ def main():
     ap.add_argument("--domain", type=int, default=91)
     args = ap.parse_args()
 
-    os.environ["CYCLONEDDS_URI"] = (
-        '<CycloneDDS><Domain id="any"><General><Interfaces><NetworkInterface name="lo"/></Interfaces>'
-        "<AllowMulticast>false</AllowMulticast></General><Discovery><ParticipantIndex>auto</ParticipantIndex>"
-        '<Peers><Peer address="127.0.0.1"/></Peers></Discovery></Domain></CycloneDDS>')
     sys.path.insert(0, args.client_dir)
-    from nurbsd_dds import Client
+    from nurbsd_dds import Client, use_loopback
+    use_loopback()
 
     work = Path(tempfile.mkdtemp(prefix="nurbsd-mcodes-", dir="/tmp"))
     machine = work / "mill-vm.toml"
