@@ -223,7 +223,8 @@ TEST(NurbsPlanJointLimits, TangentToolTurnsOnTheSpotAtAnExactStopCornerAndRefuse
   ASSERT_EQ(out.status, 0) << out.out;
   const JointTrace tr = read_joints(csv, 6);
   EXPECT_NEAR(tr.tool.front().angularDistance(tr.tool.back()), M_PI / 2, 1e-6);
-  const auto limits = machine::load_machine_file(tangent).kinematics.kinematics->joints();
+  const machine::MachineFile machine = machine::load_machine_file(tangent);  // joints() is a view into it
+  const auto limits = machine.kinematics.kinematics->joints();
   const JointPeaks peaks = measure(tr, limits);
   for (std::size_t j = 0; j < limits.size(); ++j) {
     EXPECT_LE(peaks.fd_speed[j], 1.0 + 1e-6) << limits[j].name;
