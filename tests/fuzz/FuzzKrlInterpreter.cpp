@@ -17,7 +17,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   Eigen::Isometry3d tool = Eigen::Isometry3d::Identity();
   try {
     while (auto block = interpreter.next_block()) {
-      for (const krl::RobotSegment& s : krl::robot_segments(*block, tool)) tool.translation() = s.curve->point(s.curve->u_end());
+      for (const krl::RobotSegment& s : krl::robot_segments(*block, tool))
+        if (s.curve) tool.translation() = s.curve->point(s.curve->u_end());  // no curve: a turn on the spot
     }
   } catch (const ProgramError&) {
   }
