@@ -9,6 +9,7 @@
 #include <regex>
 #include <thread>
 
+#include "tests/tools/nurbsd/ExecutorOnSimulatedDrives.hpp"
 #include "tools/nurbsd/MotionJobExecutor.hpp"
 #include "tools/nurbsd-sim/SimulatedDrives.hpp"
 
@@ -43,15 +44,7 @@ struct FailSafe : ::testing::Test {
   }
   template <typename F>
   ExecutorSnapshot poll_until(F done, std::chrono::milliseconds timeout = 10s) {
-    const auto until = std::chrono::steady_clock::now() + timeout;
-    ExecutorSnapshot s;
-    do {
-      executor->poll(s);
-      if (done(s)) return s;
-      std::this_thread::sleep_for(2ms);
-    } while (std::chrono::steady_clock::now() < until);
-    ADD_FAILURE() << "condition not met within " << timeout.count() << " ms";
-    return s;
+    return nurbsd::daemon::test::poll_until(*executor, done, timeout);
   }
   static std::int64_t fault_cycle(const std::string& fault) {
     std::smatch m;

@@ -1,5 +1,6 @@
 // MotionJobExecutor in-process: the gantry machine file, simulated drives on the loopback bus, the
 // real-time loop and the planning thread, as `nurbsd-sim --bus sim` runs them.
+#include "tests/tools/nurbsd/ExecutorOnSimulatedDrives.hpp"
 #include "tools/nurbsd/MotionJobExecutor.hpp"
 
 #include <gtest/gtest.h>
@@ -48,23 +49,10 @@ class MotionExecutor : public ::testing::Test {
     if (!s.fault.empty()) ASSERT_TRUE(executor_->reset().ok);
   }
 
-  static ExecutorSnapshot poll() {
-    ExecutorSnapshot s;
-    executor_->poll(s);
-    return s;
-  }
-  // Polls until `done` holds or timeout; the last snapshot.
+  static ExecutorSnapshot poll() { return nurbsd::daemon::test::poll(*executor_); }
   template <typename F>
   static ExecutorSnapshot poll_until(F done, std::chrono::milliseconds timeout = 20s) {
-    const auto until = std::chrono::steady_clock::now() + timeout;
-    ExecutorSnapshot s;
-    do {
-      executor_->poll(s);
-      if (done(s)) return s;
-      std::this_thread::sleep_for(5ms);
-    } while (std::chrono::steady_clock::now() < until);
-    ADD_FAILURE() << "condition not met within " << timeout.count() << " ms";
-    return s;
+    return nurbsd::daemon::test::poll_until(*executor_, done, timeout);
   }
   static void expect_joints(const ExecutorSnapshot& s, std::array<double, 4> expected, double tol) {
     ASSERT_EQ(s.joints.size(), 4u);

@@ -16,6 +16,7 @@
 #include "hal/Cia402State.hpp"
 #include "hal/CspPdo.hpp"
 #include "hal/LittleEndian.hpp"
+#include "tests/tools/nurbsd/ExecutorOnSimulatedDrives.hpp"
 #include "tests/tools/nurbsd/SimulatedExecutor.hpp"
 
 namespace {
@@ -86,22 +87,10 @@ class OperatorVerbs : public ::testing::Test {
     if (!s.fault.empty()) ASSERT_TRUE(executor_->reset().ok);
     poll_until([](const ExecutorSnapshot& x) { return x.feed_mm_s == 0.0; });
   }
-  static ExecutorSnapshot poll() {
-    ExecutorSnapshot s;
-    executor_->poll(s);
-    return s;
-  }
+  static ExecutorSnapshot poll() { return nurbsd::daemon::test::poll(*executor_); }
   template <typename F>
   static ExecutorSnapshot poll_until(F done, std::chrono::milliseconds timeout = 20s) {
-    const auto until = std::chrono::steady_clock::now() + timeout;
-    ExecutorSnapshot s;
-    do {
-      executor_->poll(s);
-      if (done(s)) return s;
-      std::this_thread::sleep_for(5ms);
-    } while (std::chrono::steady_clock::now() < until);
-    ADD_FAILURE() << "condition not met within " << timeout.count() << " ms";
-    return s;
+    return nurbsd::daemon::test::poll_until(*executor_, done, timeout);
   }
   static ExecutorSnapshot wait_end() {
     return poll_until([](const ExecutorSnapshot& x) { return x.finished || !x.fault.empty(); });
