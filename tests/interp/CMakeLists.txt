@@ -13,7 +13,12 @@ add_executable(interp_tests
   MachineCodeCheckTest.cpp
 )
 target_link_libraries(interp_tests PRIVATE nurbsd_interp GTest::gtest_main)
-gtest_discover_tests(interp_tests PROPERTIES LABELS unit)
+nurbsd_unit_tests(interp_tests)
+
+# A long loop in bounded memory: a bound that holds only without ASan, so on the Release build too.
+add_executable(interp_memory_tests LongLoopMemoryTest.cpp)
+target_link_libraries(interp_memory_tests PRIVATE nurbsd_interp GTest::gtest_main)
+nurbsd_unit_tests(interp_memory_tests RELEASE_TOO)
 
 # Real programs written elsewhere; read in place, never copied into the project.
 set(NURBSD_CORPUS "${PROJECT_SOURCE_DIR}/../shared/corpus" CACHE PATH "Folder of real G-code programs for the corpus tests")
@@ -45,4 +50,4 @@ target_sources(interp_tests PRIVATE KrlInterpreterTest.cpp KrlNurbsMatchesGcodeT
 add_executable(interp_robot_tests KrlOnKr6Test.cpp KrlTrajectoryTest.cpp)
 target_link_libraries(interp_robot_tests PRIVATE nurbsd_interp nurbsd_kinematics nurbsd_machine_file GTest::gtest_main)
 target_compile_definitions(interp_robot_tests PRIVATE NURBSD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-gtest_discover_tests(interp_robot_tests PROPERTIES LABELS unit)
+nurbsd_unit_tests(interp_robot_tests)

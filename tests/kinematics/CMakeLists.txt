@@ -9,7 +9,7 @@ add_executable(test_kinematics
 )
 target_link_libraries(test_kinematics PRIVATE nurbsd_kinematics nurbsd_machine_file GTest::gtest_main)
 target_compile_definitions(test_kinematics PRIVATE NURBSD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-gtest_discover_tests(test_kinematics PROPERTIES LABELS unit)
+nurbsd_unit_tests(test_kinematics)
 
 # Peer: Orocos KDL with kdl_parser, reading the same URDF files.
 if(NURBSD_PEER_TESTS)

@@ -17,7 +17,7 @@ add_executable(planner_tests
   AxisJerkLimitTest.cpp
 )
 target_link_libraries(planner_tests PRIVATE nurbsd_planner GTest::gtest_main)
-gtest_discover_tests(planner_tests PROPERTIES LABELS unit)
+nurbsd_unit_tests(planner_tests)
 
 if(NURBSD_PEER_TESTS)
   # OpenCASCADE's Geom_BSplineCurve is the independent NURBS evaluator.
@@ -39,7 +39,7 @@ endif()
 add_executable(corner_blend_tests TrimmedCurveTest.cpp QuinticBezierTest.cpp SampledMaximumTest.cpp CornerBlendTest.cpp
   PathBlendTest.cpp)
 target_link_libraries(corner_blend_tests PRIVATE nurbsd_planner GTest::gtest_main)
-gtest_discover_tests(corner_blend_tests PROPERTIES LABELS unit)
+nurbsd_unit_tests(corner_blend_tests)
 
 # Tool-frame interpolation modes and the interpolating spline (KRL).
 target_sources(planner_tests PRIVATE
@@ -51,7 +51,7 @@ target_sources(planner_tests PRIVATE
 add_executable(planner_robot_tests PoseInterpolatorKr6Test.cpp JointSpeedLimitTest.cpp)
 target_link_libraries(planner_robot_tests PRIVATE nurbsd_planner nurbsd_kinematics nurbsd_machine_file GTest::gtest_main)
 target_compile_definitions(planner_robot_tests PRIVATE NURBSD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-gtest_discover_tests(planner_robot_tests PROPERTIES LABELS unit)
+nurbsd_unit_tests(planner_robot_tests)
 
 # Dense CAM output: runs of short lines fitted with one cubic within a tolerance (issue #4).
 target_sources(planner_tests PRIVATE
@@ -62,4 +62,4 @@ target_sources(planner_tests PRIVATE
 # Joint moves (KRL PTP), the orientation speed limit in PathPlanner and $CIRC_TYPE #PATH (branch krl).
 add_executable(joint_move_tests JointMoveTest.cpp)
 target_link_libraries(joint_move_tests PRIVATE nurbsd_planner GTest::gtest_main)
-gtest_discover_tests(joint_move_tests PROPERTIES LABELS unit)
+nurbsd_unit_tests(joint_move_tests)

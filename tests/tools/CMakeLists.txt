@@ -15,12 +15,12 @@ target_link_libraries(drive_sim_tests PRIVATE nurbsd_drive_sim GTest::gtest_main
 target_compile_definitions(drive_sim_tests PRIVATE
   NURBSD_DRIVE_EDS="${PROJECT_SOURCE_DIR}/machines/nurbsd-drive.eds"
   NURBSD_IO_EDS="${PROJECT_SOURCE_DIR}/machines/nurbsd-io.eds")
-gtest_discover_tests(drive_sim_tests PROPERTIES LABELS unit)
+nurbsd_unit_tests(drive_sim_tests)
 
 # The master's homing against the simulated drives, the real-time loop running: alone (RUN_SERIAL).
 add_executable(homing_tests HomingTest.cpp)
 target_link_libraries(homing_tests PRIVATE nurbsd_drive_sim GTest::gtest_main)
-gtest_discover_tests(homing_tests PROPERTIES LABELS unit RUN_SERIAL TRUE)
+nurbsd_unit_tests(homing_tests PROPERTIES RUN_SERIAL TRUE)
 
 if(NURBSD_BENCHMARKS)
   # Cost of one CSP cycle of simulated drives (SYNC + one RPDO in, one TPDO out per drive).
@@ -45,7 +45,11 @@ function(nurbs_plan_test target label)
     NURBSD_CORPUS_DIR="${NURBSD_CORPUS}"
     NURBSD_VENV_PYTHON="${NURBSD_VENV}/bin/python"
     NURBSD_GEOMDL_SCRIPT="${CMAKE_CURRENT_SOURCE_DIR}/geomdl_corpus_peer.py")
-  gtest_discover_tests(${target} PROPERTIES LABELS ${label})
+  if(label STREQUAL unit)
+    nurbsd_unit_tests(${target})
+  else()
+    gtest_discover_tests(${target} PROPERTIES LABELS ${label})
+  endif()
 endfunction()
 
 nurbs_plan_test(nurbs_plan_tests unit NurbsPlanLimitsTest.cpp NurbsPlanActionsTest.cpp NurbsPlanOutputTest.cpp MachineFileTest.cpp
@@ -64,7 +68,7 @@ nurbs_plan_test(nurbs_plan_cycle_limits_tests unit NurbsPlanCycleLimitsTest.cpp)
 add_executable(machine_kinematics_tests MachineKinematicsTest.cpp)
 target_link_libraries(machine_kinematics_tests PRIVATE nurbsd_machine_file GTest::gtest_main)
 target_compile_definitions(machine_kinematics_tests PRIVATE NURBSD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-gtest_discover_tests(machine_kinematics_tests PROPERTIES LABELS unit)
+nurbsd_unit_tests(machine_kinematics_tests)
 
 add_subdirectory(nurbsd)
 add_subdirectory(nurbsd-web)
@@ -75,7 +79,7 @@ add_executable(plan_limits_property_tests PlanLimitsPropertyTest.cpp)
 target_link_libraries(plan_limits_property_tests PRIVATE nurbsd_setpoint_meter nurbsd_machine_file nurbsd_interp
   nurbsd_planner GTest::gtest_main fmt::fmt)
 target_compile_definitions(plan_limits_property_tests PRIVATE NURBSD_MACHINES_DIR="${PROJECT_SOURCE_DIR}/machines")
-gtest_discover_tests(plan_limits_property_tests PROPERTIES LABELS unit)
+nurbsd_unit_tests(plan_limits_property_tests)
 
 if(NURBSD_PEER_TESTS)
   # TOPP-RA (toppra, in the venv) as the time-optimal peer of robot plans (issue #14): nurbsd's duration over

@@ -4,4 +4,4 @@ target_link_libraries(test_dds_channel PRIVATE nurbsd_dds GTest::gtest_main)
 # The generated C types, to send samples the wrapper would refuse to send.
 target_include_directories(test_dds_channel PRIVATE $<TARGET_PROPERTY:nurbsd_dds_types,INTERFACE_INCLUDE_DIRECTORIES>)
 add_dependencies(test_dds_channel nurbsd_dds_types_generate)
-gtest_discover_tests(test_dds_channel PROPERTIES LABELS unit ENVIRONMENT "CYCLONEDDS_URI=${NURBSD_DDS_LOOPBACK}")
+nurbsd_unit_tests(test_dds_channel PROPERTIES ENVIRONMENT "CYCLONEDDS_URI=${NURBSD_DDS_LOOPBACK}")
