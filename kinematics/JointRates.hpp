@@ -19,4 +19,8 @@ struct JointRatesResult {
 JointRatesResult joint_rates(const Kinematics& kinematics, const JointVector& q, const Twist& twist,
                              JointVector& rates, double min_singular = 1e-9);
 
+// The joint that moves most in the null space of those rows at q: the one whose rate grows without
+// bound where they lose rank (names the joint at a singularity).
+int most_singular_joint(const Kinematics& kinematics, const JointVector& q);
+
 }  // namespace nurbsd::kinematics

@@ -1,6 +1,5 @@
 #include "planner/joints/JointSpeedLimit.hpp"
 
-#include <Eigen/SVD>
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -24,18 +23,6 @@ struct JointSpeedLimit::Move {
 namespace {
 
 std::string at_point(const Eigen::Vector3d& p) { return fmt::format("({:.3f}, {:.3f}, {:.3f}) mm", p.x(), p.y(), p.z()); }
-
-// The joint that moves most in the Jacobian's null space: the one whose rate is unbounded.
-int singular_joint(const kinematics::Kinematics& k, const kinematics::JointVector& q) {
-  kinematics::Jacobian j;
-  k.jacobian(q, j);
-  const Eigen::MatrixXd used = j.topRows(k.cartesian_dof());
-  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(used, Eigen::ComputeFullV);
-  const Eigen::VectorXd null = svd.matrixV().col(svd.matrixV().cols() - 1);
-  int worst = 0;
-  null.cwiseAbs().maxCoeff(&worst);
-  return worst;
-}
 
 }  // namespace
 
@@ -85,7 +72,7 @@ void JointSpeedLimit::solve(const Move& move, double u, const kinematics::JointV
     per_mm.tail<3>() = turn.axis() * (turn.angle() / (sb - sa));
   }
   if (const kinematics::JointRatesResult r = kinematics::joint_rates(k, q, per_mm, dq); !r.ok) {
-    const int j = singular_joint(k, q);
+    const int j = kinematics::most_singular_joint(k, q);
     throw PathError(move.line, j,
                     fmt::format("the path meets a singularity at {}: joint '{}' would need an unbounded speed (the "
                                 "Jacobian's smallest singular value is {:.3g})",
