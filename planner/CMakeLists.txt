@@ -25,6 +25,7 @@ add_library(nurbsd_planner
   limits/OrientationSpeedLimit.cpp
   limits/PathSpeedLimit.cpp
   # Velocity profiles and the jerk-limited lookahead over the known path.
+  lookahead/AnchorWindow.cpp
   lookahead/LookaheadPlanner.cpp
   lookahead/SCurveProfile.cpp
   lookahead/TrapezoidalProfile.cpp

@@ -5,39 +5,17 @@
 #include <limits>
 #include <stdexcept>
 
-#include <fmt/format.h>
+#include "planner/lookahead/PieceSpeeds.hpp"
 
 namespace nurbsd::planner {
 
+using lookahead_detail::exceeds;
+using lookahead_detail::peak_range;
+
 namespace {
 
-constexpr double tol = 1e-9;  // relative slack for rounding in speed comparisons
+constexpr double tol = lookahead_detail::speed_tol;
 constexpr double passed_mm = 1e-9;  // a boundary this close ahead of a plan's origin counts as behind it
-
-// Highest speed at one end of a stretch of length d whose other end is at lo, both at zero
-// acceleration; shaved so that the ramp recomputed from the two speeds still fits in d.
-double reach(double lo, double d, double a, double j) {
-  const double hi = SCurveProfile::max_ramp_speed(lo, d, a, j);
-  return lo + (hi - lo) * (1.0 - 1e-7);
-}
-
-bool exceeds(double v, double cap) { return v > cap * (1.0 + tol) + 1e-12; }
-
-// Path lengths (from the piece start) where the piece is at its peak speed: the cruise, or the
-// single point between ramp up and ramp down. The peak is always at a phase boundary.
-std::pair<double, double> peak_range(const SCurveProfile& p) {
-  const double peak = p.peak_speed();
-  double first = -1.0, last = 0.0;
-  auto visit = [&](const PathState& x) {
-    if (x.v >= peak * (1.0 - 1e-15)) {
-      if (first < 0.0) first = x.s;
-      last = x.s;
-    }
-  };
-  for (int i = 0; i < p.phase_count(); ++i) visit(p.phase(i).start);
-  visit(p.end_state());
-  return {std::max(first, 0.0), last};
-}
 
 }  // namespace
 
@@ -285,149 +263,45 @@ LookaheadPlanner::WindowResult LookaheadPlanner::plan_window(const Origin& o, Sp
     result.ok = o.v == 0.0;
     return result;
   }
-  // Local boundaries 0..n: pos_[0] the origin, pos_[i] the end of local section i (1..n), up
-  // to the horizon (see the header).
-  const double horizon =
-      o.s + 2.0 * SCurveProfile::ramp_length(limits_.v_max, 0.0, limits_.a_max, limits_.j_max);
-  const std::size_t k_last = std::min(path_.section_at(horizon), path_.size() - 1);
-  const std::size_t n = k_last + 1 - k0;
-  pos_.assign(n + 1, 0.0);
-  cap_.assign(n + 2, std::numeric_limits<double>::infinity());
-  boundary_cap_.assign(n + 1, 0.0);
-  pos_[0] = o.s;
-  for (std::size_t i = 1; i <= n; ++i) {
-    pos_[i] = path_[k0 + i - 1].s_end;
-    cap_[i] = PathSpeedLimit::cap(path_[k0 + i - 1], override_);
-  }
-  boundary_cap_[0] = o.v;
-  for (std::size_t i = 1; i < n; ++i)
-    boundary_cap_[i] = std::min({cap_[i], cap_[i + 1], path_[k0 + i - 1].junction});
-  boundary_cap_[n] = 0.0;  // stop at the horizon
-
+  const double horizon = o.s + 2.0 * SCurveProfile::ramp_length(limits_.v_max, 0.0, a_max, j_max);
+  window_.set_boundaries(path_, k0, o.s, o.v, horizon, override_);
   // Faster than the first section allows (the override just came down): not plannable from
   // here without the transition.
-  if (exceeds(o.v, cap_[1])) {
-    result.max_start_speed = cap_[1];
+  if (exceeds(o.v, window_.first_cap())) {
+    result.max_start_speed = window_.first_cap();
     return result;
   }
   // Start from the anchors of the last plan that lie ahead (they still touch their limits:
   // more path only makes the plan faster), so that a re-plan rarely needs to refine.
-  anchors_.assign(1, 0);
-  if (warm_start_)
-    for (double s_anchor : anchor_s_)
-      if (auto it = std::lower_bound(pos_.begin() + 1, pos_.end() - 1, s_anchor); it != pos_.end() - 1 && *it == s_anchor)
-        anchors_.push_back(static_cast<std::size_t>(it - pos_.begin()));
-  anchors_.push_back(n);
-  checked_end_.assign(n + 1, n + 1);
-  checked_v0_.resize(n + 1);
-  checked_v1_.resize(n + 1);
-  for (std::size_t iteration = 0; iteration <= n; ++iteration) {
-    const std::size_t m = anchors_.size();
-    // Backward pass from the stop, forward pass from the origin, over the anchors.
-    back_.assign(m, 0.0);
-    for (std::size_t q = m - 1; q-- > 0;) {
-      const double d = pos_[anchors_[q + 1]] - pos_[anchors_[q]];
-      // Unshaved at the origin: its speed is given, and a re-plan often starts exactly where
-      // the last plan's ramp into the next anchor begins.
-      back_[q] = q == 0 ? SCurveProfile::max_ramp_speed(back_[1], d, a_max, j_max)
-                        : std::min(boundary_cap_[anchors_[q]], reach(back_[q + 1], d, a_max, j_max));
-    }
+  window_.seed_anchors(warm_start_ ? &anchor_s_ : nullptr);
+  for (std::size_t iteration = 0; iteration <= window_.section_count(); ++iteration) {
+    const double max_start_speed = window_.backward_pass(a_max, j_max);
     // Strictly: the origin's speed is the old plan's, and the first piece must ramp from it to
-    // the next anchor in what is left of the path. Above back_[0] by even a rounding, that ramp
-    // does not fit, and for a stop no end speed near the asked one does either (a ramp down
-    // from v0 is longest toward v0 / 3, not at 0). Such an origin is where the old plan was
+    // the next anchor in what is left of the path. Above the backward pass by even a rounding,
+    // that ramp does not fit, and for a stop no end speed near the asked one does either (a ramp
+    // down from v0 is longest toward v0 / 3, not at 0). Such an origin is where the old plan was
     // already slowing at the limit; the caller keeps more of the old plan instead.
-    if (o.v > back_[0]) {
-      result.max_start_speed = back_[0];
+    if (o.v > max_start_speed) {
+      result.max_start_speed = max_start_speed;
       return result;
     }
-    fwd_.assign(m, o.v);
-    for (std::size_t q = 1; q < m; ++q) {
-      const double d = pos_[anchors_[q]] - pos_[anchors_[q - 1]];
-      fwd_[q] = std::min(back_[q], reach(fwd_[q - 1], d, a_max, j_max));
-    }
-    // One piece per pair of anchors, checked against every limit it spans.
+    window_.forward_pass(o.v, a_max, j_max);
     const std::size_t first_piece = out.size();
     double t = o.t;
-    added_.clear();
-    for (std::size_t q = 0; q + 1 < m; ++q) {
-      const std::size_t ia = anchors_[q], ib = anchors_[q + 1];
-      double v_top = std::max(fwd_[q], fwd_[q + 1]), lowest = std::numeric_limits<double>::infinity();
-      for (std::size_t i = ia + 1; i <= ib; ++i) {
-        v_top = std::max(v_top, cap_[i]);
-        lowest = std::min(lowest, cap_[i]);
-        if (i < ib) lowest = std::min(lowest, boundary_cap_[i]);
-      }
-      const double length = pos_[ib] - pos_[ia];
-      SCurveProfile piece;
-      ProfileResult r = SCurveProfile::calculate({length, fwd_[q], fwd_[q + 1], {v_top, a_max, j_max}}, piece);
-      if (r.status == ProfileStatus::end_speed_unreachable && std::abs(r.reachable_end_speed - fwd_[q + 1]) <= tol * v_top) {
-        // Rounding at the edge of what the passes allowed: end at the speed that fits.
-        fwd_[q + 1] = r.reachable_end_speed;
-        r = SCurveProfile::calculate({length, fwd_[q], fwd_[q + 1], {v_top, a_max, j_max}}, piece);
-      }
-      if (!r.ok()) throw std::logic_error("lookahead: no profile for a piece the passes allowed: " + r.message);
-      if (std::abs(piece.length() - length) > 1e-9 * length + 1e-12)
-        throw std::logic_error(fmt::format("lookahead: piece length {} for a span of {} (v0={} v1={} top={})",
-                                           piece.length(), length, fwd_[q], fwd_[q + 1], v_top));
-      if (fwd_[q] == 0.0) t = departure_time(t);
-      out.push_back({t, pos_[ia], piece});
-      t += piece.duration();
-      if (!exceeds(piece.peak_speed(), lowest)) continue;
-      // Checked in an earlier round with the same ends and speeds.
-      if (checked_end_[ia] == ib && checked_v0_[ia] == fwd_[q] && checked_v1_[ia] == fwd_[q + 1]) continue;
-      // Find the limit the piece breaks worst: at a boundary, or inside a section at its peak.
-      const auto [peak_a, peak_b] = peak_range(piece);
-      double worst = 1.0 + tol;
-      std::size_t worst_i = 0;
-      bool worst_is_section = false;
-      double v_prev = fwd_[q];
-      for (std::size_t i = ia + 1; i <= ib; ++i) {
-        // Only limits below the peak can be broken; the speed is needed only next to them.
-        const bool needed = cap_[i] < piece.peak_speed() || (i < ib && boundary_cap_[i] < piece.peak_speed()) ||
-                            (i < ib && cap_[i + 1] < piece.peak_speed());
-        if (!needed) {
-          v_prev = -1.0;  // unknown, and not needed by the next section either
-          continue;
-        }
-        const double v_here = i == ib ? fwd_[q + 1] : piece.speed_at_length(pos_[i] - pos_[ia]);
-        if (i < ib && exceeds(v_here, boundary_cap_[i])) {
-          const double ratio = v_here / std::max(boundary_cap_[i], 1e-12);
-          if (ratio > worst) worst = ratio, worst_i = i, worst_is_section = false;
-        }
-        const double a = pos_[i - 1] - pos_[ia], b = pos_[i] - pos_[ia];
-        if (v_prev < 0.0) v_prev = piece.speed_at_length(a);
-        const double v_in = peak_a <= b && peak_b >= a ? piece.peak_speed() : std::max(v_prev, v_here);
-        if (exceeds(v_in, cap_[i]) && v_in / cap_[i] > worst) worst = v_in / cap_[i], worst_i = i, worst_is_section = true;
-        v_prev = v_here;
-      }
-      if (worst_i == 0) {
-        checked_end_[ia] = ib, checked_v0_[ia] = fwd_[q], checked_v1_[ia] = fwd_[q + 1];
-        continue;
-      }
-      if (worst_is_section) {
-        // Cruise through that section: anchor both its ends.
-        if (worst_i - 1 > ia) added_.push_back(worst_i - 1);
-        if (worst_i < ib) added_.push_back(worst_i);
-      } else {
-        // Touch the broken limit, and the whole run of equal limits it belongs to.
-        std::size_t lo = worst_i, hi = worst_i;
-        while (lo - 1 > ia && boundary_cap_[lo - 1] == boundary_cap_[worst_i]) --lo;
-        while (hi + 1 < ib && boundary_cap_[hi + 1] == boundary_cap_[worst_i]) ++hi;
-        added_.push_back(lo);
-        if (hi != lo) added_.push_back(hi);
-      }
+    window_.begin_refinement();
+    for (std::size_t q = 0; q < window_.piece_count(); ++q) {
+      const AnchorWindow::Piece piece = window_.piece(q, a_max, j_max);
+      if (window_.piece_start_speed(q) == 0.0) t = departure_time(t);
+      out.push_back({t, window_.piece_start(q), piece.profile});
+      t += piece.profile.duration();
+      window_.anchor_worst_limit(q, piece);
     }
-    if (added_.empty()) {
-      anchor_s_.clear();
-      for (std::size_t q = 1; q + 1 < anchors_.size(); ++q) anchor_s_.push_back(pos_[anchors_[q]]);
+    if (!window_.refine()) {
+      window_.inner_anchors(anchor_s_);
       result.ok = true;
       return result;
     }
     out.resize(first_piece);
-    anchors_.insert(anchors_.end(), added_.begin(), added_.end());
-    std::sort(anchors_.begin(), anchors_.end());
-    anchors_.erase(std::unique(anchors_.begin(), anchors_.end()), anchors_.end());
   }
   throw std::logic_error("lookahead: anchor refinement did not settle");
 }

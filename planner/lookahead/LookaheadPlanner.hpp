@@ -28,6 +28,7 @@
 #include <vector>
 
 #include "planner/limits/PathSpeedLimit.hpp"
+#include "planner/lookahead/AnchorWindow.hpp"
 #include "planner/lookahead/SpeedPlan.hpp"
 
 namespace nurbsd::planner {
@@ -115,10 +116,7 @@ class LookaheadPlanner {
   double previous_override_ = 1.0;  // the factor before the last change
   bool holding_ = false;
 
-  // Workspace of plan_window, kept to avoid reallocating on every re-plan.
-  std::vector<double> pos_, cap_, boundary_cap_, back_, fwd_;
-  std::vector<std::size_t> anchors_, added_, checked_end_;
-  std::vector<double> checked_v0_, checked_v1_;
+  AnchorWindow window_;  // plan_window's workspace
   // Anchors of the last plan (path lengths), the start of the next when warm_start_ is set:
   // only for plain re-plans, since a changed override moves every limit.
   std::vector<double> anchor_s_;
