@@ -35,7 +35,10 @@ CircularArc::CircularArc(const Eigen::Vector3d& start, const Eigen::Vector3d& en
 
   constexpr double two_pi = 2.0 * std::numbers::pi;
   const double angle = std::atan2(to_end.dot(e2_), to_end.dot(e1_));  // (-pi, pi], counter-clockwise
-  const bool closes = (to_end - to_start).norm() <= std::max(radius_tolerance, 1e-12 * radius_);
+  // Only an end on the start is a full turn (LinuxCNC's posemath: within 1e-6): the radius tolerance
+  // is a bound on a spiral and much wider, and an arc of a few degrees ended within it.
+  constexpr double closing_mm = 1e-6;
+  const bool closes = (to_end - to_start).norm() <= closing_mm;
   double sweep = 0.0;
   if (closes) {
     sweep = two_pi;

@@ -12,7 +12,8 @@ namespace nurbsd::planner {
 class CircularArc final : public Curve {
  public:
   // centre may lie anywhere on the arc's axis (it is projected into the start point's plane).
-  // full_turns: whole turns added to the sweep (G-code P minus 1). start == end (in the plane) is a full turn.
+  // full_turns: whole turns added to the sweep (G-code P minus 1). start == end (in the plane, within
+  // 1e-6 mm) is a full turn.
   // Throws std::invalid_argument for a zero normal, a start on the axis, non-finite values, negative
   // full_turns or start/end radii differing by more than radius_tolerance (mm).
   CircularArc(const Eigen::Vector3d& start, const Eigen::Vector3d& end, const Eigen::Vector3d& centre,

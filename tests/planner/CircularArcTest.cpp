@@ -40,6 +40,20 @@ TEST(CircularArc, StartEqualToEndIsAFullTurnAndTurnsAdd) {
   EXPECT_NEAR(ArcLengthTable(three).length(), 5 * (3 * pi / 2 + 4 * pi), 1e-8);
 }
 
+// The radius tolerance bounds a spiral (G-code accepts 100x LinuxCNC's 0.028 mm), not the closing of a
+// circle: a quarter turn of radius 1.78 mm whose end lies 2.5 mm from its start is a quarter turn (the
+// limits property test, seed 20262098, ran it as a full circle and jumped 2.5 mm to the next move).
+TEST(CircularArc, AnEndNearTheStartWithinTheSpiralToleranceIsNoFullTurn) {
+  const Eigen::Vector3d start(75.4522, 37.4648, 0), centre = start - Eigen::Vector3d(1.7343, 0.4116, 0);
+  const Eigen::Vector3d end(74.1154, 35.3156, 0);
+  const CircularArc arc(start, end, centre, {0, 0, 1}, ArcDirection::clockwise, 0, 2.83);
+  const double expected = std::atan2((end - centre).y(), (end - centre).x()) - std::atan2((start - centre).y(), (start - centre).x());
+  EXPECT_NEAR(arc.sweep(), expected, 1e-12);
+  EXPECT_LT((arc.point(1.0) - end).norm(), 1e-4);  // the end's radius differs by 2e-5 mm
+  const CircularArc closed(start, start + Eigen::Vector3d(5e-7, 0, 0), centre, {0, 0, 1}, ArcDirection::clockwise, 0, 2.83);
+  EXPECT_NEAR(closed.sweep(), -2 * pi, 1e-6);
+}
+
 TEST(CircularArc, AnyPlaneMatchesARotationAboutTheNormal) {
   const Eigen::Vector3d n = Eigen::Vector3d(1, 2, -1).normalized();
   const Eigen::Vector3d c(3, -4, 7);
