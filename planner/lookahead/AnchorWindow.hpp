@@ -33,7 +33,12 @@ class AnchorWindow {
 
   std::size_t piece_count() const { return anchors_.size() - 1; }
   double piece_start(std::size_t q) const { return pos_[anchors_[q]]; }
-  double piece_start_speed(std::size_t q) const { return fwd_[q]; }
+  // At rest where piece q starts, up to the rounding that a stop can be left with: a piece that must
+  // end at 0 but only fits its length a hair above it (9e-15 mm/s at a corner at 40 Hz) ends there.
+  bool starts_at_rest(std::size_t q) const {
+    constexpr double rounding_mm_s = 1e-10;
+    return fwd_[q] <= rounding_mm_s;
+  }
   struct Piece {
     SCurveProfile profile;
     double lowest_cap = 0.0;  // the lowest limit it spans: only a peak above it can break one

@@ -291,7 +291,7 @@ LookaheadPlanner::WindowResult LookaheadPlanner::plan_window(const Origin& o, Sp
     window_.begin_refinement();
     for (std::size_t q = 0; q < window_.piece_count(); ++q) {
       const AnchorWindow::Piece piece = window_.piece(q, a_max, j_max);
-      if (window_.piece_start_speed(q) == 0.0) t = departure_time(t);
+      if (window_.starts_at_rest(q)) t = departure_time(t);
       out.push_back({t, window_.piece_start(q), piece.profile});
       t += piece.profile.duration();
       window_.anchor_worst_limit(q, piece);
