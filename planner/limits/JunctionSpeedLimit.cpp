@@ -4,7 +4,6 @@
 #include <cmath>
 #include <limits>
 
-#include "planner/limits/AxisJerkLimit.hpp"
 #include "planner/limits/KinkSpeedLimit.hpp"
 
 namespace nurbsd::planner {
@@ -62,9 +61,10 @@ double junction_speed_limit(const ArcLengthTable& from, const ArcLengthTable& to
   // The chord between the two setpoints around the corner cuts it by at most (v_hi T / 2) sin(theta/2),
   // v_hi = v + A T the fastest the path moves in the cycle that straddles it.
   double v = std::min(bend, 2.0 * limits.tolerance_mm / (cycle * 0.5 * kink) - path.accel * cycle);
-  // Among segments shorter than one cycle's step at full feed several kinks fall in each cycle and
-  // the setpoints average them (CAM output rounded to 1e-4 mm kinks at every point): the one-kink
-  // jerk bounds do not describe that motion, the acceleration bounds below still do.
+  // Among segments shorter than one cycle's step at full feed several kinks may fall in the cycles of
+  // one difference, and they do not average out (a short line from rest, two between long moves, CAM
+  // chords without fitting): each axis's kink keeps to its share of the jerk (KinkSpeedLimit,
+  // `spacing`); the path jerk bound, which takes one kink alone, is left to the axes there.
   const bool one_kink = shorter >= limits.max_feed_mm_s * cycle;
   if (one_kink) v = std::min(v, limits.max_jerk_mm_s3 * cycle * cycle / kink);
   for (std::size_t i = 0; i < 3; ++i) {
@@ -75,22 +75,8 @@ double junction_speed_limit(const ArcLengthTable& from, const ArcLengthTable& to
     // Each axis's velocity steps by v |dT_i| between two setpoints; what the path's own acceleration
     // and the curvature on either side add to the same differences is budgeted (KinkSpeedLimit).
     const CoordinateKink step{share, std::max(std::abs(t_in[k]), std::abs(t_out[k])),
-                              std::max(std::abs(in.curvature[k]), std::abs(out.curvature[k]))};
-    v = std::min({v, kink_speed_limit(step, axis.max_accel, one_kink ? axis.max_jerk : std::numeric_limits<double>::infinity(), path),
-                  std::sqrt(axis.max_accel * shorter / share)});
-  }
-  // Past one kink the path jerk bound above keeps every axis too (|dT_i| <= |dT|, J < J_i). Kinks
-  // closer than one cycle's step act as a curve of curvature k = |dT| / l whose k n is about dT / l
-  // and, like a circle's, (k n)' = -k^2 t.
-  if (!one_kink) {
-    for (std::size_t i = 0; i < 3; ++i) {
-      const auto k = static_cast<Eigen::Index>(i);
-      const double share = std::abs(turn[k]);
-      if (share < 1e-15 || !std::isfinite(limits.axes[i].max_jerk)) continue;
-      const double tangent = std::max(std::abs(t_in[k]), std::abs(t_out[k])), curvature = kink / shorter;
-      const AxisJerkShare bent{tangent, share / shorter, curvature * curvature * tangent};
-      v = std::min(v, axis_jerk_speed_limit(bent, limits.max_accel_mm_s2, limits.max_jerk_mm_s3, limits.axes[i].max_jerk));
-    }
+                              std::max(std::abs(in.curvature[k]), std::abs(out.curvature[k])), shorter};
+    v = std::min({v, kink_speed_limit(step, axis.max_accel, axis.max_jerk, path), std::sqrt(axis.max_accel * shorter / share)});
   }
   // Not a number (a direction that could not be found) is no licence to pass: a stop.
   return !(v >= stop_below) ? 0.0 : v;

@@ -7,9 +7,9 @@
 // setpoints' second differences, and the jerk within J_i by their third (KinkSpeedLimit: the step
 // v_hi |dT_i| / T next to what the path's acceleration and the curvature on either side add, v_hi =
 // v + A T; and sqrt(A_i l / |dT_i|) when many short segments turn within one cycle, l the shorter
-// segment), the kink's jerk within the path jerk (J T^2 / |dT|; both jerk bounds for segments longer
-// than one cycle's step at full feed), each axis's jerk among shorter segments (AxisJerkLimit, the
-// kinks taken as a curve), and the chord cutting the corner within the tolerance (v_hi <= 2 d /
+// segment; the axis's jerk share where the next kink may lie within the three cycles of one third
+// difference, l < 3 v_hi T), the kink's jerk within the path jerk (J T^2 / |dT|, for segments longer
+// than one cycle's step at full feed), and the chord cutting the corner within the tolerance (v_hi <= 2 d /
 // (T sin(theta/2))). A corner that would have to be passed slower than one cycle of full path
 // acceleration (A T) is a stop: for the default machine that is every corner beyond ~2 deg, at
 // 33.3 Hz every corner beyond a fraction of a degree. The lookahead makes it a true stop (a

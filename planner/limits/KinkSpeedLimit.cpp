@@ -23,8 +23,14 @@ double kink_speed_limit(const CoordinateKink& k, double max_accel, double max_je
   const double t = path.cycle_s;
   double w = inf;  // v_hi
   if (std::isfinite(max_accel)) w = std::min(w, quadratic_bound(k.curvature, k.step / t, max_accel - k.rate * path.accel));
-  if (std::isfinite(max_jerk))
-    w = std::min(w, quadratic_bound(0.0, k.step / (t * t) + 3.0 * k.curvature * path.accel, max_jerk - k.rate * path.jerk));
+  if (std::isfinite(max_jerk)) {
+    const double smooth = 3.0 * k.curvature * path.accel, rest = max_jerk - k.rate * path.jerk;
+    double alone = quadratic_bound(0.0, k.step / (t * t) + smooth, rest);
+    // Above `edge` another kink may share the span of a third difference: this one keeps its share.
+    const double edge = k.spacing / (3.0 * t);
+    if (alone > edge) alone = std::max(edge, quadratic_bound(6.0 * k.step / (t * k.spacing), smooth, rest));
+    w = std::min(w, alone);
+  }
   return std::max(0.0, w - path.accel * t);
 }
 

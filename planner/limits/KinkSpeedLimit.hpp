@@ -10,6 +10,14 @@
 // the smooth motion adds to the same difference. The derivative of the curvature (q''') is left out:
 // it adds v^3 q''' T^0 to the third difference, second order next to the step's term at the speeds
 // a kink allows.
+//
+// One third difference spans three cycles of travel, 3 v_hi T. Each kink inside that span adds up to
+// step v_hi / T^2 to it, with the sign of where it falls: kinks do not average out (a chain of 0.1 mm
+// CAM chords around a 20 mm circle, sampled at 1 kHz near 150 mm/s, broke the axes' jerk 22-fold).
+// So where the next kink may lie closer than that span (`spacing`, the shorter of the two pieces of
+// path that meet here), each kink keeps to a share spacing / (6 v_hi T) of the jerk budget: the kinks
+// of any one span then share at most all of it (the shorter pieces beside the kinks of a span add up
+// to at most twice its length), and a kink with no other within its span keeps all of it.
 
 #include <limits>
 
@@ -25,6 +33,7 @@ struct CoordinateKink {
   double step = 0.0;       // |dq/ds| jump, per mm
   double rate = 0.0;       // max |dq/ds| on both sides, per mm
   double curvature = 0.0;  // max |d2q/ds2| on both sides, per mm^2
+  double spacing = std::numeric_limits<double>::infinity();  // mm to the nearest other kink, at least
 };
 
 // Largest path speed (mm/s, >= 0; +inf for no step) at which the kink keeps the coordinate within

@@ -7,7 +7,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <vector>
 
 #include "planner/limits/AxisJerkLimit.hpp"
 #include "planner/geometry/CircularArc.hpp"
@@ -201,22 +204,71 @@ TEST(AxisJerkLimit, RationalCircleKeepsEveryAxisWithinItsJerk) {
   EXPECT_GT(c.worst_ratio, 0.9);
 }
 
-TEST(AxisJerkLimit, ShortSegmentsTurningLikeACircleAreLimitedLikeIt) {
-  // 0.01 mm chords of a circle of radius 10 in XY: each kink turns by l / r.
+// Third differences / T^3 of each axis along a chain of chords (from its start, direction angles per chord in
+// the XY plane), sampled at constant speed v with every phase over two chords around its middle.
+Vector3d sampled_chain_jerk(const std::vector<double>& angles, double chord, double v, double cycle) {
+  std::vector<Vector3d> pts{Vector3d::Zero()};
+  for (double a : angles) pts.push_back(pts.back() + chord * Vector3d(std::cos(a), std::sin(a), 0));
+  auto at = [&](double s) {
+    const std::size_t k = std::min(static_cast<std::size_t>(s / chord), pts.size() - 2);
+    return Vector3d(pts[k] + (pts[k + 1] - pts[k]) * (s / chord - double(k)));
+  };
+  const double h = v * cycle, middle = chord * double(angles.size()) / 2;
+  Vector3d worst = Vector3d::Zero();
+  for (int q = 0; q < 400; ++q) {
+    const double s = middle - 1.5 * h - chord + q * 2 * chord / 400;
+    const Vector3d d3 = at(s + 3 * h) - 3 * at(s + 2 * h) + 3 * at(s + h) - at(s);
+    worst = worst.cwiseMax(d3.cwiseAbs() / (cycle * cycle * cycle));
+  }
+  return worst;
+}
+
+TEST(AxisJerkLimit, KinksCloserThanOneDifferenceKeepTheAxisJerkBySampling) {
+  // 0.01 mm chords of a circle of radius 10 in XY, and a zigzag of them (every other chord turned by 1 mrad):
+  // several kinks in the three cycles of one third difference. At the junction limit, at the fastest the
+  // path moves around it (v + A T), every sampling phase keeps each axis within what the path's own jerk
+  // leaves of it (J_i - |t_i| J).
   const MotionLimits l = jerk_bound_machine();
   const double r = 10, step = 0.01, dphi = step / r, phi = 0.3;
   auto at = [&](double p) { return Vector3d(r * std::cos(p), r * std::sin(p), 0); };
   const Line a(at(phi - dphi), at(phi)), b(at(phi), at(phi + dphi));
   const double v = junction_speed_limit(ArcLengthTable(a), ArcLengthTable(b), l);
-  // The circle's own pointwise limit there, from its closed form (chord and centripetal are far).
-  double circle = 1e300;
-  for (double p : {phi - dphi / 2, phi + dphi / 2}) {
-    const CircleFrame e = circle_at(Vector3d::UnitX(), Vector3d::UnitY(), r, p);
-    for (int i = 0; i < 2; ++i)
-      circle = std::min(circle, pointwise_limit(std::abs(e.t[i]), std::abs(e.kn[i]), std::abs(e.knp[i]),
-                                                l.max_accel_mm_s2, l.max_jerk_mm_s3, l.axes[std::size_t(i)].max_jerk));
+  ASSERT_GT(v, 0.0);
+  std::vector<double> circle, zigzag;
+  for (int k = 0; k < 401; ++k) {
+    circle.push_back(phi + M_PI / 2 + (k - 200) * dphi);  // the junction at the middle
+    zigzag.push_back(phi + M_PI / 2 + (k % 2 ? 1e-3 : 0.0));
   }
-  EXPECT_NEAR(v, circle, 0.02 * circle);
+  const double v_hi = v + l.max_accel_mm_s2 * l.cycle_s;
+  for (const auto* chain : {&circle, &zigzag}) {
+    const Vector3d jerk = sampled_chain_jerk(*chain, step, v_hi, l.cycle_s);
+    for (int i = 0; i < 2; ++i) {
+      const double tangent = std::abs(i == 0 ? std::sin(phi) : std::cos(phi));
+      EXPECT_LE(jerk[i], l.axes[std::size_t(i)].max_jerk - tangent * l.max_jerk_mm_s3)
+          << (chain == &circle ? "circle" : "zigzag") << " axis " << i << " at " << v << " mm/s";
+    }
+  }
+  // 0.1 mm chords of a 20 mm circle: one to three kinks per difference near 100 mm/s. Within the budget at
+  // the junction limit; at the circle's own pointwise limit (what the kinks, taken as a curve, once got)
+  // the sampled jerk breaks the axis limit itself.
+  const double r2 = 20, step2 = 0.1, dphi2 = step2 / r2;
+  auto at2 = [&](double p) { return Vector3d(r2 * std::cos(p), r2 * std::sin(p), 0); };
+  const Line in2(at2(phi - dphi2), at2(phi)), out2(at2(phi), at2(phi + dphi2));
+  const double v2 = junction_speed_limit(ArcLengthTable(in2), ArcLengthTable(out2), l);
+  std::vector<double> coarse;
+  for (int k = 0; k < 401; ++k) coarse.push_back(phi + M_PI / 2 + (k - 200) * dphi2);
+  const Vector3d kept = sampled_chain_jerk(coarse, step2, v2 + l.max_accel_mm_s2 * l.cycle_s, l.cycle_s);
+  EXPECT_LE(kept[0], l.axes[0].max_jerk - std::sin(phi) * l.max_jerk_mm_s3) << "at " << v2 << " mm/s";
+  EXPECT_LE(kept[1], l.axes[1].max_jerk - std::cos(phi) * l.max_jerk_mm_s3) << "at " << v2 << " mm/s";
+  double as_curve = 1e300;
+  const CircleFrame e = circle_at(Vector3d::UnitX(), Vector3d::UnitY(), r2, phi);
+  for (int i = 0; i < 2; ++i)
+    as_curve = std::min(as_curve, pointwise_limit(std::abs(e.t[i]), std::abs(e.kn[i]), std::abs(e.knp[i]), l.max_accel_mm_s2,
+                                                  l.max_jerk_mm_s3, l.axes[std::size_t(i)].max_jerk));
+  const Vector3d broken = sampled_chain_jerk(coarse, step2, as_curve, l.cycle_s);
+  std::printf("[ 0.1 mm chords, r 20 ] junction %.3f mm/s; as a curve %.3f mm/s, sampled Y jerk %.0f mm/s^3\n", v2, as_curve,
+              broken[1]);
+  EXPECT_GT(broken[1], l.axes[1].max_jerk);
   // Long segments: the path's one-kink jerk bound J T^2 / |dT| covers the axes.
   const Line c(Vector3d::Zero(), Vector3d(10, 0, 0)), d(Vector3d(10, 0, 0), Vector3d(20, 0.01, 0));
   const double kink = (Vector3d(10, 0.01, 0).normalized() - Vector3d::UnitX()).norm();

@@ -71,13 +71,16 @@ class ExactPathBuilder {
     for (int i = 0; i < 3; ++i)
       if (std::abs(turn[i]) > 1e-15)
         v = std::min({v, axis(i).max_accel * T / std::abs(turn[i]), std::sqrt(axis(i).max_accel * shorter / std::abs(turn[i]))});
-    // Kinks closer than one cycle's step: a circle of curvature |dT| / l, as the planner takes them.
-    if (shorter < lim_.max_feed_mm_s * T)
-      for (int i = 0; i < 3; ++i) {
-        if (std::abs(turn[i]) < 1e-15) continue;
-        v = axis_jerk_cap(v, i, turn.norm() / shorter, std::max(std::abs(t_in[i]), std::abs(t_out[i])),
-                          std::abs(turn[i]) / turn.norm());
-      }
+    // Each axis's velocity steps by v_hi |dT_i| (v_hi = v + A T); where the next kink may fall within
+    // the three cycles of one third difference (l < 3 v_hi T) it keeps a share l / (6 v_hi T) of what the
+    // path's jerk leaves of J_i: the kinks of any span then add up to at most all of it.
+    for (int i = 0; i < 3; ++i) {
+      const double step = std::abs(turn[i]), rest = axis(i).max_jerk - std::max(std::abs(t_in[i]), std::abs(t_out[i])) * lim_.max_jerk_mm_s3;
+      if (step < 1e-15 || !std::isfinite(rest)) continue;
+      double w = rest * T * T / step;
+      if (w > shorter / (3 * T)) w = std::max(shorter / (3 * T), std::sqrt(rest * T * shorter / (6 * step)));
+      v = std::min(v, w - lim_.max_accel_mm_s2 * T);
+    }
     return v < lim_.max_accel_mm_s2 * T ? 0.0 : v;
   }
 

@@ -147,15 +147,17 @@ void expect_square_blends_within_P(const Outcome& o, const Machine& m) {
 }
 
 TestProgram polyline_circle(const planner::MotionLimits& lim) {
-  // Radius 50 mm through the start point, in chords of 0.01 mm, at full feed.
+  // 10 mm of a circle of radius 50 mm through the start point, in chords of 0.01 mm, at full feed. Two
+  // or more kinks fall within one third difference above 3.3 mm/s at 1 kHz, and each keeps only its
+  // share of the axes' jerk (KinkSpeedLimit): about 2 mm/s, so the whole circle would take minutes.
   const double r = 50;
-  const int n = static_cast<int>(std::ceil(2 * M_PI * r / 0.01));
+  const int n = 1000;
   std::ostringstream program;
   program.precision(10);
   program << "G21 G90 G17 G64 G54\nG1 F15000\n";
   std::vector<Vector3d> v;
   for (int i = 0; i <= n; ++i) {
-    const double phi = 2 * M_PI * i / n;
+    const double phi = 0.01 * i / r;
     v.emplace_back(r * std::sin(phi), r - r * std::cos(phi), 0);
     if (i > 0) program << "X" << std::fixed << v.back().x() << " Y" << v.back().y() << "\n";
   }
