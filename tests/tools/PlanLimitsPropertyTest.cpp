@@ -13,6 +13,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
@@ -324,8 +325,13 @@ Result run(const Case& c) {
     plan::SetpointLimitMeter meter(m.kinematics, m.limits);
     planner::PathSetpoint sp;
     std::size_t next_action = 0;
-    // Far more than any of these programs needs at 33 Hz (a few seconds): a plan that never ends fails.
-    const std::size_t max_cycles = static_cast<std::size_t>(120.0 * c.cycle_hz);
+    // Far more than any of these programs needs at 33 Hz (a few seconds at full feed, and as many
+    // times longer as the slowest override makes it: 147 s for 292 mm on the KR6 at 1 %, seed
+    // 20261354): a plan that never ends fails.
+    double slowest = 1.0;
+    for (const Action& a : c.actions)
+      if (a.kind == Action::Kind::set_override && a.factor > 0.0) slowest = std::min(slowest, a.factor);
+    const std::size_t max_cycles = static_cast<std::size_t>(120.0 / slowest * c.cycle_hz);
     while (true) {
       for (; next_action < c.actions.size() && c.actions[next_action].t <= trajectory.time(); ++next_action) {
         const Action& a = c.actions[next_action];
@@ -398,7 +404,10 @@ TEST(PlanLimitsProperty, EverySetpointKeepsEveryLimit) {
     for (const auto& [kind, reading] : r.readings)
       if (reading.ratio > worst[kind].first) worst[kind] = {reading.ratio, seed};
     if (r.outcome != Outcome::failed) continue;
-    if (++failures > 5) continue;  // the first few, cut down, are enough to debug
+    if (++failures > 5) {  // the first few, cut down, are enough to debug; the rest by seed
+      std::printf("[ limits property ] also failed: %s: %s\n", c.describe().c_str(), r.what.c_str());
+      continue;
+    }
     const Case small = minimise(c);
     const Result again = run(small);
     ADD_FAILURE() << c.describe() << "\n  " << r.what << "\n  minimal (" << small.describe() << "): " << again.what
