@@ -60,6 +60,8 @@ nurbs_plan_test(nurbs_plan_corpus_tests corpus NurbsPlanCorpusTest.cpp)
 nurbs_plan_test(nurbs_plan_camfit_tests unit NurbsPlanCamFitTest.cpp)
 # The setpoints at every cycle rate: the four places of issue #13 where they broke a limit the plan kept.
 nurbs_plan_test(nurbs_plan_cycle_limits_tests unit NurbsPlanCycleLimitsTest.cpp)
+# The limits property's failures (tools/plan-limits-soak), cut down, at the cycle rates they failed at.
+nurbs_plan_test(nurbs_plan_soak_cases_tests unit NurbsPlanSoakCasesTest.cpp)
 # A machine file's kinematics read into the typed models of kinematics/, and its errors.
 add_executable(machine_kinematics_tests MachineKinematicsTest.cpp)
 target_link_libraries(machine_kinematics_tests PRIVATE nurbsd_machine_file GTest::gtest_main)
