@@ -5,8 +5,10 @@ add_library(nurbsd_interp
   CommentCommand.cpp
   ControlFlow.cpp
   CurveBuilder.cpp
+  CutterCompensation.cpp
   DecodedBlock.cpp
   GcodeCannedCycles.cpp
+  GcodeCutterComp.cpp
   GcodeInterpreter.cpp
   GcodeNurbsBlocks.cpp
   GcodeOffsets.cpp

@@ -44,7 +44,7 @@ CodeLookup lookup_g(int key) {
     case 920: case 921: case 922: case 923: return {G::non_modal, {}};
     case 170: case 180: case 190: return {G::plane, {}};
     case 200: case 210: return {G::units, {}};
-    case 400: return {G::cutter_comp, {}};
+    case 400: case 410: case 411: case 420: case 421: return {G::cutter_comp, {}};
     case 430: case 431: case 490: return {G::tool_length, {}};
     case 540: case 550: case 560: case 570: case 580: case 590: case 591: case 592: case 593:
       return {G::work_offset, {}};
@@ -61,9 +61,6 @@ CodeLookup lookup_g(int key) {
     case 330: case 331: case 760: return {{}, fmt::format("{} (threading) is not supported", g_name(key))};
     case 382: case 383: case 384: case 385:
       return {{}, fmt::format("{} (probing) is not supported", g_name(key))};
-    case 410: case 411: case 420: case 421:
-      return {{}, fmt::format("{} (cutter radius compensation) is not supported: the CAM must write "
-                              "the compensated path; G40 is accepted", g_name(key))};
     case 432:
       return {{}, "G43.2 (additional tool length offset) is not supported: use G43 H or G43.1"};
     case 740: case 840:

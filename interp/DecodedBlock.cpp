@@ -14,7 +14,6 @@ std::string letter_refusal(char letter) {
   switch (letter) {
     case 'A': case 'B': case 'C': case 'U': case 'V': case 'W':
       return fmt::format("axis {} is not supported: this interpreter drives X Y Z", letter);
-    case 'D': return "D (cutter radius) is not supported: cutter compensation is refused";
     default: return fmt::format("{} is not a word of RS274/NGC", letter);
   }
 }
@@ -70,7 +69,7 @@ void DecodedBlock::decode(const LexedLine& line, const SourceLocation& where) {
       slot = code;
       continue;
     }
-    static constexpr std::string_view accepted = "FHIJKLPQRSTXYZ";
+    static constexpr std::string_view accepted = "DFHIJKLPQRSTXYZ";
     if (accepted.find(w.letter) == std::string_view::npos)
       throw ProgramError(at(w), letter_refusal(w.letter));
     const Word*& slot = words_[index(w.letter)];

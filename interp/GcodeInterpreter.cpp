@@ -100,6 +100,7 @@ bool GcodeInterpreter::read_line() {
 }
 
 void GcodeInterpreter::check_end_of_program() {
+  finish_comp();
   if (nurbs_.active())
     throw ProgramError(nurbs_.started_at(),
                        fmt::format("the program ends inside this G6.2 curve: it needs {} knot-only "
@@ -183,7 +184,11 @@ int GcodeInterpreter::integer_word(const Word& w, int min, int max, const char* 
 }
 
 void GcodeInterpreter::emit(MotionPayload payload, const SourceLocation& at) {
-  pending_.push_back(MotionBlock{std::move(payload), at, modal_.snapshot()});
+  MotionBlock block{std::move(payload), at, modal_.snapshot()};
+  if (comp_.holding())
+    comp_.hold(std::move(block));  // behind the compensated move it follows
+  else
+    pending_.push_back(std::move(block));
 }
 
 void GcodeInterpreter::emit_event(EventKind kind, double value, const Word& word) {
@@ -290,13 +295,18 @@ void GcodeInterpreter::execute_ordinary() {
     if (p->value < 0) throw ProgramError(block_.at(*p), fmt::format("dwell time {} is negative", p->text));
     emit(Dwell{p->value}, block_.at(*non_modal.word));
   }
-  if (const CodeWord& c = block_.code(G::plane))
-    modal_.plane = c.key == 170 ? Plane::xy : c.key == 180 ? Plane::zx : Plane::yz;
+  if (const CodeWord& c = block_.code(G::plane)) {
+    const Plane plane = c.key == 170 ? Plane::xy : c.key == 180 ? Plane::zx : Plane::yz;
+    if (comp_side_ && plane != modal_.plane)
+      refuse_under_comp(*c.word, "Cannot change planes with cutter radius compensation on");
+    modal_.plane = plane;
+  }
   if (const CodeWord& c = block_.code(G::units)) {
     modal_.inches = c.key == 200;
     offsets_changed();  // #5420.. are in program units
   }
-  // G40: cutter compensation is never active, so there is nothing to cancel.
+  if (const CodeWord& c = block_.code(G::cutter_comp)) set_cutter_comp(c);
+  check_codes_under_comp();
   const CodeWord& tool_length = block_.code(G::tool_length);
   if (tool_length) set_tool_length(tool_length);
   if (const CodeWord& c = block_.code(G::work_offset)) set_work_offset(c);
@@ -337,6 +347,7 @@ void GcodeInterpreter::execute_ordinary() {
     EventKind kind = c.key == 0 || c.key == 60 ? EventKind::pause
                      : c.key == 1             ? EventKind::optional_pause
                                               : EventKind::program_end;
+    if (kind == EventKind::program_end) finish_comp();  // M2/M30 end compensation (G40)
     emit_event(kind, c.key, *c.word);
     if (kind == EventKind::program_end) finished_ = true;
   }
@@ -346,6 +357,9 @@ void GcodeInterpreter::execute_ordinary() {
 void GcodeInterpreter::set_output(const CodeWord& code) {
   static constexpr const char* names[] = {"M62", "M63", "M64", "M65"};
   const char* name = names[code.key - 62];
+  if (comp_side_)
+    refuse_under_comp(*code.word, code.key <= 63 ? "Cannot set motion digital output with cutter radius compensation on"
+                                                 : "Cannot set auxiliary digital output with cutter radius compensation on");
   const Word* p = block_.take('P', name);
   if (!p) throw ProgramError(block_.at(*code.word), fmt::format("{} needs P, the output number", name));
   const int output = integer_word(*p, 0, 31, "output number");
@@ -418,7 +432,7 @@ void GcodeInterpreter::execute_motion(const CodeWord& code, bool machine_coordin
         execute_machine_move(rapid, at);
         return;
       }
-      move_to(target_from(position_, rapid ? "G0" : "G1"), rapid, at);
+      compensated_line(target_from(position_, rapid ? "G0" : "G1"), rapid, at);
       return;
     }
     case MotionMode::arc_clockwise:
@@ -486,6 +500,7 @@ void GcodeInterpreter::execute_arc(bool clockwise, const SourceLocation& at, con
   Eigen::Vector3d centre = start;
   centre[axes.first] = centre2.x();
   centre[axes.second] = centre2.y();
+  if (compensated_arc(centre, end, clockwise ? -turns : turns, at)) return;
   // The arc as the machine runs it: offsets and the XY rotation applied to its points and axis.
   const Eigen::Vector3d shift = modal_.work_offset_mm + modal_.tool_offset_mm;
   const Eigen::Vector3d machine_end = coords_.to_machine(end);

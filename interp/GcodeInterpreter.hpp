@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "interp/ControlFlow.hpp"
+#include "interp/CutterCompensation.hpp"
 #include "interp/DecodedBlock.hpp"
 #include "interp/InterpreterSettings.hpp"
 #include "interp/LexedLine.hpp"
@@ -83,6 +84,16 @@ class GcodeInterpreter {
   void store_home(const CodeWord& code);
   void set_axis_offset(const CodeWord& code);
 
+  // Cutter radius compensation (GcodeCutterComp.cpp).
+  void set_cutter_comp(const CodeWord& code);
+  void check_codes_under_comp() const;
+  [[noreturn]] void refuse_under_comp(const Word& word, const char* linuxcnc) const;
+  void compensated_line(const Eigen::Vector3d& target, bool rapid, const SourceLocation& at);
+  // False when compensation leaves the arc as programmed.
+  bool compensated_arc(const Eigen::Vector3d& centre, const Eigen::Vector3d& end, int turn, const SourceLocation& at);
+  void finish_comp();
+  void release_compensated();
+
   // Canned cycles (GcodeCannedCycles.cpp).
   void execute_cycle(const SourceLocation& at);
 
@@ -118,6 +129,12 @@ class GcodeInterpreter {
   NurbsCurveAssembler nurbs_;
   UniformNurbsAssembler uniform_nurbs_;
   MotionModal curve_modal_;  // the modal state at the block that started the curve
+  // G41/G42 in force (also with a radius of 0, which moves nothing but still refuses what LinuxCNC
+  // refuses under compensation); comp_ is on only with a radius.
+  std::optional<CompSide> comp_side_;
+  int comp_since_line_ = 0;
+  CutterCompensation comp_;
+  bool straight_after_comp_ = false;  // the move after G40 (with a radius) must be straight
   std::vector<MotionBlock> pending_;
   std::size_t next_pending_ = 0;
   bool finished_ = false;

@@ -59,7 +59,6 @@ const std::map<std::string, std::string> out_of_scope = {
     {"g84/g18/g99", "G84 tapping: spindle-synchronised, refused without a spindle (issue #21)"},
     {"g84/g19/g98", "G84 tapping: spindle-synchronised, refused without a spindle (issue #21)"},
     {"g84/g19/g99", "G84 tapping: spindle-synchronised, refused without a spindle (issue #21)"},
-    {"inside-corners", "G41/G42 cutter radius compensation: refused (not implemented yet)"},
     {"exists", "an A axis word: nurbsd drives X Y Z only"},
     {"rotation/g53", "an A axis move: nurbsd drives X Y Z only"},
     {"unit-conversion", "A B C axis moves: nurbsd drives X Y Z only"},
