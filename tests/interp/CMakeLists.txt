@@ -2,6 +2,7 @@ add_executable(interp_tests
   ArcTest.cpp
   CannedCycleTest.cpp
   ControlFlowTest.cpp
+  CutterCompTest.cpp
   GcodeInterpreterTest.cpp
   LineLexerTest.cpp
   NurbsBlocksTest.cpp

@@ -11,16 +11,15 @@ namespace nurbsd::interp {
 namespace {
 
 TEST(ProgramError, WhatIsTheEditorLine) {
-  ProgramError e = test::error_of("G0 X1\n  G41 X2\n");
+  ProgramError e = test::error_of("G0 X1\n  G93 X2\n");
   EXPECT_EQ(std::string(e.what()),
-            "test.ngc:2:3: error: G41 (cutter radius compensation) is not supported: the CAM must "
-            "write the compensated path; G40 is accepted");
+            "test.ngc:2:3: error: G93 (inverse time feed) is not supported: only G94 (feed per minute)");
 }
 
 TEST(ProgramError, RefusedAndUnknownCodes) {
   EXPECT_PROGRAM_ERROR("G93 G1 X1 F1\n", 1, 1, "G93 (inverse time feed) is not supported");
   EXPECT_PROGRAM_ERROR("G1 G95 X1 F1\n", 1, 4, "G95 (feed per revolution) is not supported");
-  EXPECT_PROGRAM_ERROR("G42 X1\n", 1, 1, "G42 (cutter radius compensation) is not supported");
+  EXPECT_PROGRAM_ERROR("G19 G42 X1\n", 1, 5, "G42 works in the G17 (XY) and G18 (ZX) planes, not in G19");
   EXPECT_PROGRAM_ERROR("G0 X0\nG84 X1 Y1 Z-1 R1\n", 2, 1, "G84 (tapping cycle) needs a spindle");
   EXPECT_PROGRAM_ERROR("G86 X1 Y1 Z-1 R1 P1\n", 1, 1, "G86 (boring cycle) stops, orients or restarts the spindle");
   EXPECT_PROGRAM_ERROR("G76 P1 Z-1\n", 1, 1, "G76 (threading) is not supported");
@@ -44,7 +43,7 @@ TEST(ProgramError, RefusedAndUnknownCodes) {
 
 TEST(ProgramError, WordsThatAreNotOurs) {
   EXPECT_PROGRAM_ERROR("G0 X1 A20\n", 1, 7, "axis A is not supported: this interpreter drives X Y Z");
-  EXPECT_PROGRAM_ERROR("G1 X1 F1 D2\n", 1, 10, "D (cutter radius) is not supported");
+  EXPECT_PROGRAM_ERROR("G1 X1 F1 D2\n", 1, 10, "D2 is not used by any code on this line");
   EXPECT_PROGRAM_ERROR("E5\n", 1, 1, "E is not a word of RS274/NGC");
   EXPECT_PROGRAM_ERROR("G0 X1 I5\n", 1, 7, "I5 is not used by any code on this line");
   EXPECT_PROGRAM_ERROR("G1 X1 F60 L3\n", 1, 11, "L3 is not used by any code on this line");

@@ -10,11 +10,14 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <iostream>
 #include <fstream>
 #include <memory>
 #include <sstream>
 
 #include "CanonTrace.hpp"
+#include "LinuxCncToolTable.hpp"
+#include "RandomContour.hpp"
 #include "RandomProgram.hpp"
 #include "interp/GcodeInterpreter.hpp"
 
@@ -73,6 +76,98 @@ TEST(Rs274Differential, RandomProgramsMoveAsLinuxCncMovesThem) {
                     << (error.empty() ? *difference : error) << "\n" << program;
     }
   }
+  fs::remove_all(dir);
+}
+
+struct PeerRun {
+  std::string output;
+  std::string error;       // rs274's error sentence, when it refused the program
+  std::string error_line;  // ... and the line it refused
+};
+
+// A program's line, as rs274 prints the line it refused.
+std::string line_of(const std::string& program, int line_number) {
+  std::istringstream in(program);
+  std::string line;
+  for (int i = 0; i < line_number && std::getline(in, line); ++i) {}
+  return line;
+}
+
+// rs274 with a tool table; its stderr ends with the error sentence and the line it was on.
+PeerRun rs274_run(const fs::path& dir, const fs::path& table, const fs::path& program) {
+  const fs::path errors = dir / "stderr.txt";
+  std::string command = "cd '" + dir.string() + "' && '" NURBSD_RS274 "' -t '" + table.string() + "' -g '" +
+                        program.string() + "' 2>'" + errors.string() + "'";
+  std::unique_ptr<FILE, int (*)(FILE*)> pipe(::popen(command.c_str(), "r"), ::pclose);
+  PeerRun run;
+  if (!pipe) return run;
+  std::array<char, 4096> buffer{};
+  while (std::size_t n = std::fread(buffer.data(), 1, buffer.size(), pipe.get())) run.output.append(buffer.data(), n);
+  const int status = ::pclose(pipe.release());
+  if (status != 0) {
+    std::ifstream in(errors);
+    std::vector<std::string> lines;
+    for (std::string line; std::getline(in, line);) lines.push_back(line);
+    run.error = lines.size() >= 2 ? lines[lines.size() - 2] : "rs274 failed";
+    run.error_line = lines.empty() ? "" : lines.back();
+  }
+  return run;
+}
+
+// Cutter compensation on random contours: every compensated end point and arc centre as rs274's,
+// and a contour that gouges refused by both, with LinuxCNC's sentence. NURBSD_COMP_SEED=n replays one.
+TEST(Rs274Differential, CompensatedContoursMatchLinuxCnc) {
+  ASSERT_TRUE(fs::exists(NURBSD_RS274)) << NURBSD_RS274 << " is missing: run tools/install-deps.sh (linuxcnc-uspace)";
+  const fs::path dir = fs::temp_directory_path() / ("nurbsd-rs274-comp-" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  const fs::path table = dir / "tool.tbl";
+  std::ofstream(table) << fmt::format("T1 P1 D{:.6f} Z0 ;the contour cutter\n",
+                                      RandomContour::tool1_diameter_mm / rs274_machine_unit_mm);
+  InterpreterSettings settings;
+  settings.parameter_unit_mm = rs274_machine_unit_mm;
+  settings.tools = read_linuxcnc_tool_table(table);
+  unsigned first = 1, count = 200;
+  if (const char* s = std::getenv("NURBSD_COMP_SEED")) {
+    first = static_cast<unsigned>(std::strtoul(s, nullptr, 10));
+    count = 1;
+  }
+  int differences = 0, refused = 0, steps = 0, contours = 0;
+  for (unsigned seed = first; seed < first + count && differences < 3; ++seed, ++contours) {
+    const std::string program = RandomContour(seed).generate();
+    const fs::path file = dir / "contour.ngc";
+    std::ofstream(file) << program;
+    const PeerRun peer = rs274_run(dir, table, file);
+    std::istringstream peer_out(peer.output);
+    std::vector<CanonStep> expected = parse_canon(peer_out);
+    std::istringstream in(program);
+    GcodeInterpreter interpreter(in, "contour.ngc", settings);
+    std::vector<CanonStep> got;
+    std::string error, error_line;
+    try {
+      while (auto block = interpreter.next_block())
+        if (auto step = canon_step(*block)) got.push_back(*step);
+    } catch (const ProgramError& e) {
+      error = e.what();
+      error_line = line_of(program, e.where().line);
+    }
+    std::optional<std::string> difference = compare_steps(expected, got);
+    if (!peer.error.empty()) ++refused;
+    steps += static_cast<int>(expected.size());
+    std::string problem;
+    if (peer.error.empty() && !error.empty()) problem = "rs274 ran it, nurbsd refused: " + error;
+    else if (!peer.error.empty() && error.empty()) problem = "rs274 refused it (" + peer.error + "), nurbsd ran it";
+    else if (!peer.error.empty() && error.find(peer.error) == std::string::npos)
+      problem = "both refused, but rs274 says \"" + peer.error + "\" and nurbsd " + error;
+    else if (error_line != peer.error_line)
+      problem = "both refused, rs274 at \"" + peer.error_line + "\", nurbsd at \"" + error_line + "\"";
+    else if (difference) problem = *difference;
+    if (!problem.empty()) {
+      ++differences;
+      ADD_FAILURE() << "seed " << seed << " (NURBSD_COMP_SEED=" << seed << " replays it): " << problem << "\n" << program;
+    }
+  }
+  std::cout << "[ compared ] " << contours << " contours, " << steps << " canonical steps, " << refused
+            << " refused by both for gouging\n";
   fs::remove_all(dir);
 }
 
