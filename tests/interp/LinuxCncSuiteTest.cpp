@@ -185,6 +185,33 @@ TEST_P(LinuxCncSuite, MotionMatchesRs274) {
   if (auto difference = compare_steps(expected, got.steps)) ADD_FAILURE() << *difference;
 }
 
+// The suite's `bad` programs for cutter compensation: each names on its first line the sentence
+// LinuxCNC refuses it with; nurbsd must refuse it at the same place with that sentence.
+TEST(LinuxCncSuiteBad, CutterCompensationGougesAreRefusedInLinuxCncWords) {
+  int checked = 0;
+  for (const auto& entry : fs::directory_iterator(suite_dir / "bad")) {
+    const std::string name = entry.path().filename().string();
+    if (name.rfind("ccomp-", 0) != 0 || entry.path().extension() != ".ngc") continue;
+    std::ifstream in(entry.path());
+    std::string sentence;
+    std::getline(in, sentence);
+    ASSERT_FALSE(sentence.empty()) << name;
+    sentence.erase(0, 1);  // ";"
+    in.seekg(0);
+    InterpreterSettings settings;
+    settings.parameter_unit_mm = rs274_machine_unit_mm;
+    GcodeInterpreter interpreter(in, name, settings);
+    try {
+      while (interpreter.next_block()) {}
+      ADD_FAILURE() << name << ": LinuxCNC refuses it (" << sentence << "), nurbsd ran it";
+    } catch (const ProgramError& e) {
+      EXPECT_NE(std::string(e.what()).find(sentence), std::string::npos) << name << ": " << e.what();
+    }
+    ++checked;
+  }
+  EXPECT_EQ(checked, 2);
+}
+
 INSTANTIATE_TEST_SUITE_P(Cases, LinuxCncSuite, ::testing::ValuesIn(suite_cases()),
                          [](const ::testing::TestParamInfo<std::string>& info) {
                            std::string n = info.param;
