@@ -56,8 +56,8 @@ function(run_job_test name machine program expected)
     PASS_REGULAR_EXPRESSION "${machine} ${program}: done after [0-9.]+ s, 100.0 % of the path, ${expected}.*nurbsd real-time loop: [0-9]+ cycles, [0-9]+ overruns, [0-9]+ starved")
 endfunction()
 run_job_test(run_job_simulated_drives gantry-xyz sample-mix.ngc "last line 21")
-# A CAM-style job: tool change and G43, G28/G53 retracts, G81/G83 holes, an O-word loop and a subroutine.
-run_job_test(run_job_cam_sample gantry-xyz cam-drill-contour.ngc "last line 45")
+# A CAM-style job: tool change and G43, G28/G53 retracts, G81/G83 holes, G41 contour passes in an O-word loop, a subroutine.
+run_job_test(run_job_cam_sample gantry-xyz cam-drill-contour.ngc "last line 52")
 # A KRL job (.src: PTP, LIN, CIRC, WAIT, SPLINE) on the KR6 driven over CAN.
 run_job_test(run_job_krl_kr6 kr6r900-can kr6-sample.src "last line 23")
 

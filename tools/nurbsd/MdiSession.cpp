@@ -43,6 +43,7 @@ std::string group_of(const std::string& g) {
   if (g.starts_with("G54") || g.starts_with("G55") || g.starts_with("G56") || g.starts_with("G57") ||
       g.starts_with("G58") || g.starts_with("G59"))
     return "work offset";
+  if (g == "G40" || g == "G41" || g == "G42" || g == "G41.1" || g == "G42.1") return "cutter comp";
   if (g == "G43" || g == "G49") return "tool length";
   if (g == "G61" || g == "G64") return "path";
   if (g == "G0" || g == "G1" || g == "G2" || g == "G3") return "motion";
@@ -79,7 +80,8 @@ std::string MdiSession::modal_text() const {
     return out;
   }
   // In the order RS274/NGC executes them: units before anything that takes a length.
-  for (const char* g : {"units", "distance", "arc distance", "plane", "work offset", "tool length", "path", "motion", "feed"}) {
+  for (const char* g : {"units", "distance", "arc distance", "plane", "cutter comp", "work offset", "tool length", "path",
+                        "motion", "feed"}) {
     if (auto it = groups_.find(g); it != groups_.end()) out += (out.empty() ? "" : " ") + it->second;
   }
   return out;
@@ -134,7 +136,8 @@ void MdiSession::accept(const std::string& argument) {
         groups_["feed"] = "F" + number;
         continue;
       }
-      if ((letter == 'H' && pending == "tool length") || (letter == 'P' && pending == "path")) {
+      if ((letter == 'H' && pending == "tool length") || (letter == 'P' && pending == "path") ||
+          (letter == 'D' && pending == "cutter comp")) {
         groups_[pending] += " " + std::string(1, letter) + number;
         continue;
       }

@@ -75,6 +75,12 @@ RunFromLine run_from_line(const ProgramText& program, int line, const machine::M
     prefix += lines[std::size_t(i)] + "\n";
     modal.accept(lines[std::size_t(i)]);
   }
+  // Mid-contour under G41/G42 the tool's place depends on the moves before and after: started there,
+  // the first move would be a new entry move and cut a different path.
+  if (const std::string m = modal.modal_text(); m.find("G41") != std::string::npos || m.find("G42") != std::string::npos)
+    return refuse(fmt::format("start at line {}: cutter radius compensation (G41/G42) is on there: start at a line "
+                              "before it is turned on or after its G40",
+                              line));
   PrefixEnd end;
   try {
     end = interpret_prefix(prefix, program.name, machine::ProgramTrajectory::interpreter_at(machine, started_at));

@@ -336,6 +336,15 @@ TEST_F(OperatorVerbs, RunFromALineMatchesTheFullRunFromThatLine) {
   RecordProperty("run_from_line_worst_counts", worst);
   // Out of range and a KRL-only machine's refusal come with the reason.
   EXPECT_FALSE(executor_->start_at(99, true).ok);
+  // Inside a cutter-compensated contour the tool's place depends on the moves around the line: refused.
+  ASSERT_TRUE(executor_->load(program("comp.ngc", "G21 G90 G17 G54\nG0 X0 Y-10 Z0\nG41 D1\nG1 X0 Y0 F1200\n"
+                                                  "G1 X20\nG1 Y20\nG40\nG1 X30 Y30\nM2\n"))
+                  .ok);
+  const auto inside = executor_->start_at(5, true);
+  EXPECT_FALSE(inside.ok);
+  EXPECT_NE(inside.message.find("cutter radius compensation (G41/G42) is on there"), std::string::npos)
+      << inside.message;
+  EXPECT_TRUE(executor_->start_at(8, true).ok);
 }
 
 }  // namespace
