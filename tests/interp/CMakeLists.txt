@@ -37,8 +37,7 @@ endif()
 add_executable(interp_rs274_tests Rs274DifferentialTest.cpp CanonTrace.cpp)
 target_link_libraries(interp_rs274_tests PRIVATE nurbsd_interp GTest::gtest_main)
 target_compile_definitions(interp_rs274_tests PRIVATE NURBSD_RS274="${NURBSD_RS274}")
-# rs274 keeps its tool table in memory shared between its processes: two at once read each other's.
-gtest_discover_tests(interp_rs274_tests PROPERTIES LABELS peer RESOURCE_LOCK rs274)
+gtest_discover_tests(interp_rs274_tests PROPERTIES LABELS peer)
 
 # KUKA KRL subset.
 target_sources(interp_tests PRIVATE KrlInterpreterTest.cpp KrlNurbsMatchesGcodeTest.cpp RobotPathTest.cpp)

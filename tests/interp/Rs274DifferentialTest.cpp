@@ -27,7 +27,8 @@ namespace {
 namespace fs = std::filesystem;
 
 std::string rs274_output(const fs::path& dir, const fs::path& program) {
-  std::string command = "cd '" + dir.string() + "' && '" NURBSD_RS274 "' -g '" + program.string() + "' 2>/dev/null";
+  // HOME: rs274 keeps its tool table in $HOME/.tool.mmap, shared by every rs274 of that HOME.
+  std::string command = "cd '" + dir.string() + "' && HOME='" + dir.string() + "' '" NURBSD_RS274 "' -g '" + program.string() + "' 2>/dev/null";
   std::unique_ptr<FILE, int (*)(FILE*)> pipe(::popen(command.c_str(), "r"), ::pclose);
   if (!pipe) return {};
   std::string out;
@@ -96,7 +97,7 @@ std::string line_of(const std::string& program, int line_number) {
 // rs274 with a tool table; its stderr ends with the error sentence and the line it was on.
 PeerRun rs274_run(const fs::path& dir, const fs::path& table, const fs::path& program) {
   const fs::path errors = dir / "stderr.txt";
-  std::string command = "cd '" + dir.string() + "' && '" NURBSD_RS274 "' -t '" + table.string() + "' -g '" +
+  std::string command = "cd '" + dir.string() + "' && HOME='" + dir.string() + "' '" NURBSD_RS274 "' -t '" + table.string() + "' -g '" +
                         program.string() + "' 2>'" + errors.string() + "'";
   std::unique_ptr<FILE, int (*)(FILE*)> pipe(::popen(command.c_str(), "r"), ::pclose);
   PeerRun run;
