@@ -76,7 +76,20 @@ const CompensatedMove* CutterCompensation::front_move() const {
   return nullptr;
 }
 
+void CutterCompensation::check_room(const SourceLocation& at) const {
+  if (queue_.size() >= max_held)
+    throw ProgramError(at, fmt::format("cutter compensation holds the last move in the plane until the next one "
+                                       "shows its corner: more than {} blocks came between two of them",
+                                       max_held));
+}
+
+void CutterCompensation::hold(MotionBlock block) {
+  check_room(block.source);
+  queue_.push_back(Held{std::move(block)});
+}
+
 void CutterCompensation::enqueue(CompensatedMove move, const Eigen::Vector2d& direction, double sweep) {
+  check_room(move.at);
   tool_ = move.end;
   queue_.push_back(Held{std::move(move), direction, sweep});
 }

@@ -11,6 +11,7 @@
 // move no longer than the radius) is a ProgramError at the move that reveals it, in LinuxCNC's words.
 
 #include <Eigen/Core>
+#include <cstddef>
 #include <variant>
 #include <vector>
 
@@ -50,7 +51,11 @@ class CutterCompensation {
   bool on() const { return on_; }
   bool moved() const { return on_ && !first_move_; }  // the entry move has been made
   bool holding() const { return !queue_.empty(); }
-  void hold(MotionBlock block) { queue_.push_back(Held{std::move(block)}); }
+  void hold(MotionBlock block);
+
+  // What may stand between two moves in the plane (blocks, moves along the normal) before the
+  // program is refused: what is held is bounded, as the program streams.
+  static constexpr std::size_t max_held = 10000;
 
   // A programmed move from `from` to `to` (program coordinates). For an arc, `centre` is the
   // programmed centre (at from's height), turn as in CompensatedMove.
@@ -73,6 +78,7 @@ class CutterCompensation {
   Eigen::Vector3d lift(const Eigen::Vector2d& p, double height) const;
   double height(const Eigen::Vector3d& p) const { return p[axes_.normal]; }
   const CompensatedMove* front_move() const;
+  void check_room(const SourceLocation& at) const;
   void enqueue(CompensatedMove move, const Eigen::Vector2d& direction = Eigen::Vector2d::Zero(), double sweep = 0);
   void release_all();
   void set_endpoint(const Eigen::Vector2d& p) {

@@ -447,6 +447,11 @@ void GcodeInterpreter::execute_motion(const CodeWord& code, bool machine_coordin
         if (new_cycle) throw ProgramError(at, fmt::format("{} needs axis words: where to drill", g_name(modal_.cycle.code)));
         return;
       }
+      if (comp_side_)  // a cycle left in force from before G41/G42
+        throw ProgramError(at, fmt::format("{} cannot drill while cutter radius compensation is on (since line {}): "
+                                           "G40 first (LinuxCNC: \"Cannot use canned cycles with cutter compensation "
+                                           "on\")",
+                                           g_name(modal_.cycle.code), comp_since_line_));
       execute_cycle(at);
       return;
   }

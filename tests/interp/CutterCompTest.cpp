@@ -169,6 +169,9 @@ TEST(CutterComp, CodesLinuxCncRefusesUnderCompensationAreRefused) {
   EXPECT_PROGRAM_ERROR(on + "G41 D1\n", 4, 1, "Cannot turn cutter radius comp on when on");
   EXPECT_PROGRAM_ERROR(on + "G6.2 P4 K0 X0 Y0 Z0 R1\n", 4, 1, "Cannot convert spline with cutter radius compensation");
   EXPECT_PROGRAM_ERROR(on + "M62 P1\n", 4, 1, "Cannot set motion digital output with cutter radius compensation on");
+  EXPECT_PROGRAM_ERROR("G0 X-5 Y0\nG81 X-5 Y0 Z-1 R1 F100\nG41.1 D2\nX0 Y0\n", 4, 1,
+                       "Cannot use canned cycles with cutter compensation on");
+  EXPECT_PROGRAM_ERROR(on + "o1 repeat [20000]\nM9\no1 endrepeat\n", 5, 1, "more than 10000 blocks came between");
   EXPECT_PROGRAM_ERROR("G41.1 D2 L3\n", 1, 10, "lathe tool");
   EXPECT_PROGRAM_ERROR("G41 D7\n", 1, 5, "tool 7 is not in the tool table");
   EXPECT_PROGRAM_ERROR("G41.1\n", 1, 1, "G41.1 with no D word");
