@@ -71,6 +71,11 @@ std::vector<std::string> mdi_lines(const std::string& argument) {
   return out;
 }
 
+bool MdiSession::cutter_comp_on() const {
+  const auto it = groups_.find("cutter comp");
+  return it != groups_.end() && !it->second.starts_with("G40");
+}
+
 std::size_t MdiSession::carried_lines() const { return krl_ ? 1 + assignments_.size() : 1; }
 
 std::string MdiSession::modal_text() const {
@@ -80,8 +85,8 @@ std::string MdiSession::modal_text() const {
     return out;
   }
   // In the order RS274/NGC executes them: units before anything that takes a length.
-  for (const char* g : {"units", "distance", "arc distance", "plane", "cutter comp", "work offset", "tool length", "path",
-                        "motion", "feed"}) {
+  // Not cutter compensation: a line cannot carry it with the codes LinuxCNC refuses under it (G54.., G61/G64).
+  for (const char* g : {"units", "distance", "arc distance", "plane", "work offset", "tool length", "path", "motion", "feed"}) {
     if (auto it = groups_.find(g); it != groups_.end()) out += (out.empty() ? "" : " ") + it->second;
   }
   return out;

@@ -30,6 +30,9 @@ class MdiSession {
   // The modal state as it is carried ("" at first), the motion mode included (G0..G3 without an
   // axis word do not move).
   std::string modal_text() const;
+  // G41/G42 is in force after the lines accepted (it is not carried: a program, and so an MDI
+  // command, ends it).
+  bool cutter_comp_on() const;
 
  private:
   std::size_t carried_lines() const;

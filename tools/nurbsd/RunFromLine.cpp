@@ -77,7 +77,7 @@ RunFromLine run_from_line(const ProgramText& program, int line, const machine::M
   }
   // Mid-contour under G41/G42 the tool's place depends on the moves before and after: started there,
   // the first move would be a new entry move and cut a different path.
-  if (const std::string m = modal.modal_text(); m.find("G41") != std::string::npos || m.find("G42") != std::string::npos)
+  if (modal.cutter_comp_on())
     return refuse(fmt::format("start at line {}: cutter radius compensation (G41/G42) is on there: start at a line "
                               "before it is turned on or after its G40",
                               line));

@@ -115,11 +115,13 @@ TEST(OperatorArguments, MdiCarriesTheModalStateOfGcode) {
   // Errors come back in the operator's own line numbers.
   EXPECT_EQ(s.locate("mdi:3:7: error: word Q is not used"), "mdi:2:7: error: word Q is not used");
   EXPECT_FALSE(s.program(" | ").error.empty());
-  // Cutter compensation with its D stays on from one command to the next, until G40.
+  // Cutter compensation is seen, not carried: an MDI command, as any program, ends it.
+  EXPECT_FALSE(s.cutter_comp_on());
   s.accept("G41 D1 G1 X5");
-  EXPECT_EQ(s.modal_text(), "G21 G90 G18 G41 D1 G55 G49 G61 G1 F600.5");
+  EXPECT_TRUE(s.cutter_comp_on());
+  EXPECT_EQ(s.modal_text(), "G21 G90 G18 G55 G49 G61 G1 F600.5");
   s.accept("G40");
-  EXPECT_EQ(s.modal_text(), "G21 G90 G18 G40 G55 G49 G61 G1 F600.5");
+  EXPECT_FALSE(s.cutter_comp_on());
 }
 
 TEST(OperatorArguments, MdiCarriesTheSystemVariablesOfKrl) {
