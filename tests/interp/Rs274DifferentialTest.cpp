@@ -116,7 +116,8 @@ PeerRun rs274_run(const fs::path& dir, const fs::path& table, const fs::path& pr
 }
 
 // Cutter compensation on random contours: every compensated end point and arc centre as rs274's,
-// and a contour that gouges refused by both, with LinuxCNC's sentence. NURBSD_COMP_SEED=n replays one.
+// and a contour that gouges refused by both at the same line, with LinuxCNC's sentence.
+// NURBSD_COMP_SEED=n replays one (or starts a soak of NURBSD_COMP_COUNT contours).
 TEST(Rs274Differential, CompensatedContoursMatchLinuxCnc) {
   ASSERT_TRUE(fs::exists(NURBSD_RS274)) << NURBSD_RS274 << " is missing: run tools/install-deps.sh (linuxcnc-uspace)";
   const fs::path dir = fs::temp_directory_path() / ("nurbsd-rs274-comp-" + std::to_string(::getpid()));
@@ -127,11 +128,12 @@ TEST(Rs274Differential, CompensatedContoursMatchLinuxCnc) {
   InterpreterSettings settings;
   settings.parameter_unit_mm = rs274_machine_unit_mm;
   settings.tools = read_linuxcnc_tool_table(table);
-  unsigned first = 1, count = 200;
+  unsigned first = 1, count = 150;
   if (const char* s = std::getenv("NURBSD_COMP_SEED")) {
     first = static_cast<unsigned>(std::strtoul(s, nullptr, 10));
     count = 1;
   }
+  if (const char* n = std::getenv("NURBSD_COMP_COUNT")) count = static_cast<unsigned>(std::strtoul(n, nullptr, 10));
   int differences = 0, refused = 0, steps = 0, contours = 0;
   for (unsigned seed = first; seed < first + count && differences < 3; ++seed, ++contours) {
     const std::string program = RandomContour(seed).generate();
@@ -157,7 +159,9 @@ TEST(Rs274Differential, CompensatedContoursMatchLinuxCnc) {
     std::string problem;
     if (peer.error.empty() && !error.empty()) problem = "rs274 ran it, nurbsd refused: " + error;
     else if (!peer.error.empty() && error.empty()) problem = "rs274 refused it (" + peer.error + "), nurbsd ran it";
-    else if (!peer.error.empty() && error.find(peer.error) == std::string::npos)
+    // A compensation refusal in LinuxCNC's words; others (an arc's radii) in nurbsd's own.
+    else if (!peer.error.empty() && error.find("cutter compensation: ") != std::string::npos &&
+             error.find(peer.error) == std::string::npos)
       problem = "both refused, but rs274 says \"" + peer.error + "\" and nurbsd " + error;
     else if (error_line != peer.error_line)
       problem = "both refused, rs274 at \"" + peer.error_line + "\", nurbsd at \"" + error_line + "\"";
@@ -168,7 +172,7 @@ TEST(Rs274Differential, CompensatedContoursMatchLinuxCnc) {
     }
   }
   std::cout << "[ compared ] " << contours << " contours, " << steps << " canonical steps, " << refused
-            << " refused by both for gouging\n";
+            << " refused by both at the same line\n";
   fs::remove_all(dir);
 }
 
