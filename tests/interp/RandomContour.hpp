@@ -45,15 +45,20 @@ class RandomContour {
     }
     const double out_angle = std::atan2(points[0].second, points[0].first);
     const double out_r = value(28, 35);
-    out_ += fmt::format("G0 {}{} {}{} {}5\nG1 {}-1\n", a_, len(out_r * std::cos(out_angle)), b_,
-                        len(out_r * std::sin(out_angle)), normal, normal);
+    out_ += fmt::format("G0 {}{} {}{} {}5\nG1 {}-1\n", a_, len(std::round(out_r * std::cos(out_angle) * 1000) / 1000),
+                        b_, len(std::round(out_r * std::sin(out_angle) * 1000) / 1000), normal, normal);
     const char* side = pick(2) ? "41" : "42";
     switch (pick(3)) {
       case 0: out_ += fmt::format("G{} D1\n", side); break;
       case 1: out_ += fmt::format("G{}.1 D{}\n", side, len(value(0.2, 4))); break;
       default: out_ += fmt::format("G{}.1 D-{}\n", side, len(value(0.2, 4))); break;
     }
-    out_ += fmt::format("G1 {}{} {}{}\n", a_, len(points[0].first), b_, len(points[0].second));
+    const std::pair<double, double> start{std::round(out_r * std::cos(out_angle) * 1000) / 1000,
+                                          std::round(out_r * std::sin(out_angle) * 1000) / 1000};
+    if (pick(6) == 0)
+      edge(start, points[0], true);  // an entry arc
+    else
+      out_ += fmt::format("G1 {}{} {}{}\n", a_, len(points[0].first), b_, len(points[0].second));
     for (int i = 1; i <= n; ++i) {
       between(normal);
       edge(points[i - 1], points[i % n]);
@@ -78,14 +83,14 @@ class RandomContour {
     }
   }
 
-  void edge(std::pair<double, double> from, std::pair<double, double> to) {
+  void edge(std::pair<double, double> from, std::pair<double, double> to, bool arc = false) {
     // Absolute, or incremental from the programmed point.
     const bool incremental = pick(4) == 0;
     const double ea = incremental ? to.first - from.first : to.first, eb = incremental ? to.second - from.second : to.second;
     const std::string end = fmt::format("{}{} {}{}", a_, len(ea), b_, len(eb));
     const char* mode = incremental ? "G91 " : "";
     const char* back = incremental ? "G90\n" : "";
-    if (pick(5) < 3) {
+    if (!arc && pick(5) < 3) {
       out_ += fmt::format("{}G1 {}\n{}", mode, end, back);
       return;
     }
