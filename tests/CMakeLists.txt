@@ -17,10 +17,19 @@ endfunction()
 
 # One precompiled header for every unit-test program: GoogleTest, Eigen and fmt are most of what a test
 # file parses. The test programs only: the product's files compile without it, so a header of the
-# product that misses an include still fails to build.
-add_library(nurbsd_test_pch STATIC TestPch.cpp)
-target_link_libraries(nurbsd_test_pch PUBLIC GTest::gtest Eigen3::Eigen fmt::fmt)
-target_precompile_headers(nurbsd_test_pch PRIVATE <gtest/gtest.h> <Eigen/Core> <Eigen/Geometry> <fmt/format.h>)
+# product that misses an include still fails to build. Off under ccache by default: ccache caches no
+# compile that uses a precompiled header (unless told to be sloppy), and a cache hit is cheaper still.
+if(CMAKE_CXX_COMPILER_LAUNCHER MATCHES "ccache")
+  set(test_pch_default OFF)
+else()
+  set(test_pch_default ON)
+endif()
+option(NURBSD_TEST_PCH "Unit-test programs share one precompiled header" ${test_pch_default})
+if(NURBSD_TEST_PCH)
+  add_library(nurbsd_test_pch STATIC TestPch.cpp)
+  target_link_libraries(nurbsd_test_pch PUBLIC GTest::gtest Eigen3::Eigen fmt::fmt)
+  target_precompile_headers(nurbsd_test_pch PRIVATE <gtest/gtest.h> <Eigen/Core> <Eigen/Geometry> <fmt/format.h>)
+endif()
 
 # A unit-test program: TARGET's tests discovered with the label unit (the other arguments go to
 # gtest_discover_tests). tools/test-all runs the unit tests once, under ASan+UBSan; the Release suite
@@ -45,7 +54,9 @@ function(nurbsd_unit_tests target)
     list(INSERT args ${at} LABELS ${label})
   endif()
   gtest_discover_tests(${target} ${args})
-  target_precompile_headers(${target} REUSE_FROM nurbsd_test_pch)
+  if(NURBSD_TEST_PCH)
+    target_precompile_headers(${target} REUSE_FROM nurbsd_test_pch)
+  endif()
   # Where the program is not built (the Release suite), gtest's stand-in test TARGET_NOT_BUILT is a unit
   # test too: -L unit still fails on it, -LE unit leaves it out.
   file(GENERATE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/${target}_not_built_label.cmake CONTENT
