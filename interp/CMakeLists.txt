@@ -37,6 +37,7 @@ endif()
 # KUKA KRL subset (interp/krl): robot blocks; the NURBS extension is checked with the planner's Nurbs.
 target_sources(nurbsd_interp PRIVATE
   krl/KrlInterpreter.cpp
+  krl/KrlLineSelection.cpp
   krl/KrlLexer.cpp
   krl/KrlMotionSyntax.cpp
   krl/KrlNurbsBlock.cpp

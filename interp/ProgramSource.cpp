@@ -44,7 +44,7 @@ krl::KrlRobot krl_robot(const std::string& file_name, const ProgramMachine& mach
   if (k.cartesian_dof() != 6 || k.joint_count() != 6)
     throw ProgramError(program_start(file_name), "a KRL program (.src) runs on a 6R robot; machine '" +
                                                      machine.kinematics->name + "' is a " + machine.kinematics->kind);
-  krl::KrlRobot robot{&k, machine.limits, kinematics::JointVector::Zero(6)};
+  krl::KrlRobot robot{&k, machine.limits, kinematics::JointVector::Zero(6), machine.krl_first_line};
   if (machine.start_joints) {
     robot.start_joints = *machine.start_joints;
     return robot;

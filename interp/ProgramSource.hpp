@@ -30,6 +30,9 @@ struct ProgramMachine {
   planner::MotionLimits limits;
   // A robot's joints at the start (KRL); empty: the inverse of start_machine with the machine's tool orientation.
   std::optional<kinematics::JointVector> start_joints;
+  // A KRL program run from this line: the statements before it are interpreted, its motions there not
+  // run (krl::KrlRobot::first_line). G-code's run from a line rewrites the program text instead.
+  int krl_first_line = 0;
 };
 
 class ProgramSource final : public planner::PathSource {

@@ -97,6 +97,7 @@ std::optional<planner::PathItem> KrlPathSource::next() {
       break;
     }
     ++blocks_;
+    if (block->source.line < robot_.first_line) continue;
     // A PTP or a WAIT starts from rest (KRL too stops there: no CP-PTP approximation here).
     if (!ready_.empty() && !std::holds_alternative<LinMove>(block->payload) &&
         !std::holds_alternative<CircMove>(block->payload) && !std::holds_alternative<SplineMove>(block->payload) &&

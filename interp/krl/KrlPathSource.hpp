@@ -35,6 +35,10 @@ struct KrlRobot {
   const kinematics::Kinematics* kinematics = nullptr;  // 6 joints, cartesian_dof() == 6
   planner::MotionLimits limits;                 // the machine's path limits
   kinematics::JointVector start_joints;                // where the robot stands before the program
+  // Run from a line (KrlLineSelection.hpp): the interpreter reads every statement before this line,
+  // so the settings, variables and last target are the program's own there, but the motions and waits
+  // it hands out before it are dropped; the first one planned starts from start_joints, at rest.
+  int first_line = 0;
 };
 
 class KrlPathSource final : public planner::PathSource {

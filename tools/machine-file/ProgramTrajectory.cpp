@@ -48,7 +48,7 @@ interp::InterpreterSettings ProgramTrajectory::interpreter_at(const MachineFile&
 ProgramTrajectory::ProgramTrajectory(std::istream& program, const std::string& name, const MachineFile& machine,
                                      const Start& start, Options options)
     : interpreter_(interpreter_at(machine, start.machine)),
-      program_machine_{&interpreter_, &machine.kinematics, machine.limits, start.joints},
+      program_machine_{&interpreter_, &machine.kinematics, machine.limits, start.joints, start.krl_first_line},
       source_(program, name, program_machine_, start.machine),
       fitter_(with_tool_orientation(source_, machine), machine.fit),
       trajectory_(fitter_, planner_options(machine, name, start, options), start.machine) {

@@ -25,6 +25,8 @@ class ProgramTrajectory {
     Eigen::Vector3d machine = Eigen::Vector3d::Zero();  // where the tool stands (machine coordinates, mm)
     // A robot's joints there, where a KRL program starts; empty: the inverse of `machine`.
     std::optional<kinematics::JointVector> joints;
+    // A KRL program run from this line, from `joints` (interp::ProgramMachine::krl_first_line).
+    int krl_first_line = 0;
   };
   struct Options {
     // false: a robot's Cartesian path only, as if its joints had no limits (nurbs-plan --no-joint-limits).

@@ -24,6 +24,7 @@ add_library(nurbsd_motion STATIC
   JogProgram.cpp
   MachineHoming.cpp
   RunFromLine.cpp
+  KrlRunFromLine.cpp
   PlannerFaultHook.cpp
   MotionJobExecutor.cpp
   ProgramDryRun.cpp

@@ -23,7 +23,7 @@ JobPlanner::JobPlanner(const ProgramText& program, const machine::MachineFile& m
                        std::function<void()> primed)
     : machine_(machine),
       text_(program.text),
-      motion_(text_, program.name, machine, {start_machine, options.start_joints}),
+      motion_(text_, program.name, machine, {start_machine, options.start_joints, program.krl_first_line}),
       codes_(motion_.stops(), {options.optional_stop, false}),
       spindle_override_(options.spindle_override),
       queue_(queue),

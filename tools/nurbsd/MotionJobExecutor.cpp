@@ -12,6 +12,7 @@
 #include "hal/DriveStartup.hpp"
 #include "interp/ProgramPathSource.hpp"
 #include "tools/nurbsd/JogProgram.hpp"
+#include "tools/nurbsd/KrlRunFromLine.hpp"
 #include "tools/nurbsd/RunFromLine.hpp"
 
 namespace nurbsd::daemon {
@@ -183,7 +184,7 @@ ExecutorResult MotionJobExecutor::load(const ProgramText& program) {
   if (!plan.ok()) return ExecutorResult::failure(plan.error);
   spdlog::info("program '{}': {} blocks, {} moves, {:.3f} mm in {:.3f} s ({} cycles), reachable", program.name,
                plan.blocks, plan.moves, plan.length_mm, plan.duration_s, plan.cycles);
-  loaded_ = Loaded{program, plan, machine_position()};
+  loaded_ = Loaded{program, plan, machine_position(), {}};
   return ExecutorResult::success();
 }
 
@@ -203,14 +204,23 @@ ExecutorResult MotionJobExecutor::start() {
 ExecutorResult MotionJobExecutor::start_at(int line, bool check) {
   if (!loaded_) return ExecutorResult::failure("no program is loaded");
   if (const std::string why = homing_->refusal(); !why.empty()) return ExecutorResult::failure(why);
-  // The lines before are taken as run from the machine's program start ([path].start_mm), where a
-  // full run of the program starts after power-on.
-  const Eigen::Vector3d origin = interp::start_position(machine_.interpreter);
-  const RunFromLine r = run_from_line(loaded_->program, line, machine_, origin);
+  const ProgramText& program = loaded_->program;
+  const bool krl = interp::program_kind(program.name) == interp::ProgramKind::krl;
+  if (krl)
+    if (const std::string why = krl_line_refusal(program, line); !why.empty()) return ExecutorResult::failure(why);
+  // G-code: the lines before are taken as run from the machine's program start ([path].start_mm),
+  // where a full run of the program starts after power-on. A KRL program starts where the robot
+  // stands (its first PTP usually goes home): its lines before are taken as run from here.
+  const machine::ProgramTrajectory::Start origin =
+      krl ? machine::ProgramTrajectory::Start{machine_position(), joint_position()}
+          : machine::ProgramTrajectory::Start{interp::start_position(machine_.interpreter), {}};
+  RunFromLine r = krl ? RunFromLine{} : run_from_line(program, line, machine_, origin.machine);
   if (!r.ok()) return ExecutorResult::failure(r.error);
   // Where the full run stands when the line starts, and how fast it goes there.
-  const DryRun full = dry_run(loaded_->program, machine_, origin, {}, line);
+  const DryRun full = dry_run(program, machine_, origin.machine, origin.joints, line);
   if (!full.ok() || !full.probe_point) return ExecutorResult::failure(full.ok() ? "the program ends before that line" : full.error);
+  if (krl) r = run_from_krl_line(program, line, machine_, origin, full);
+  if (!r.ok()) return ExecutorResult::failure(r.error);
   // The lines before are not run on the machine: a spindle, coolant or output they leave on would
   // not be on, and a cut would start without its spindle.
   const machine::MachineIo& io = full.probe_io;
@@ -228,7 +238,7 @@ ExecutorResult MotionJobExecutor::start_at(int line, bool check) {
     return ExecutorResult::failure(fmt::format("the approach to line {} ({}): {}", line, r.approach_summary, approach.error));
   DryRun rest;
   if (!at_rest) {
-    rest = dry_run(r.program, machine_, r.point);
+    rest = dry_run(r.program, machine_, r.point, r.joints);
     if (!rest.ok()) return ExecutorResult::failure(rest.error);
   }
   const std::string how = at_rest ? "the full run's own setpoints from there"
@@ -237,14 +247,14 @@ ExecutorResult MotionJobExecutor::start_at(int line, bool check) {
                                           approach.length_mm, approach.duration_s, how);
   if (check) return {true, summary};
   if (ExecutorResult started = run_job(r.approach, approach); !started.ok) return started;
-  after_approach_ = at_rest ? AfterApproach{Loaded{loaded_->program, full, origin}, line}
-                            : AfterApproach{Loaded{r.program, rest, r.point}, 0};
+  after_approach_ = at_rest ? AfterApproach{Loaded{program, full, origin.machine, origin.joints}, line}
+                            : AfterApproach{Loaded{r.program, rest, r.point, r.joints}, 0};
   spdlog::info("start at {}", summary);
   return {true, summary};
 }
 
 ExecutorResult MotionJobExecutor::run_job(const ProgramText& program, const DryRun& plan, std::int32_t first_line,
-                                         std::optional<Eigen::Vector3d> start) {
+                                         std::optional<machine::ProgramTrajectory::Start> start) {
   if (!fault_.empty()) return ExecutorResult::failure("fault: " + fault_);
   if (moving()) return ExecutorResult::failure("the last motion is still coming to a stop");
   if (homing_->running()) return ExecutorResult::failure("homing is running");
@@ -256,7 +266,7 @@ ExecutorResult MotionJobExecutor::run_job(const ProgramText& program, const DryR
   follower_->begin(job_id_);
   SetpointFollower* follower = follower_.get();
   const bool from_start = !start.has_value();
-  JobPlanner::Options options{job_id_, lead, feed_override_, from_start ? std::optional(joint_position()) : std::nullopt,
+  JobPlanner::Options options{job_id_, lead, feed_override_, from_start ? std::optional(joint_position()) : start->joints,
                               follower, fault_hook_, first_line};
   options.spindle_override = spindle_override_;
   options.optional_stop = optional_stop_;
@@ -264,7 +274,7 @@ ExecutorResult MotionJobExecutor::run_job(const ProgramText& program, const DryR
     hal::CanOpenMaster* master = master_.get();
     options.spindle_actual_rpm = [master] { return master->auxiliary_report().spindle_actual_rpm; };
   }
-  job_ = std::make_unique<JobPlanner>(running_, machine_, start.value_or(machine_position()), follower_->queue(), options,
+  job_ = std::make_unique<JobPlanner>(running_, machine_, from_start ? machine_position() : start->machine, follower_->queue(), options,
                                       [follower] { follower->primed(); });
   ended_job_stopped_ = false;
   job_length_mm_ = plan.length_mm;
@@ -468,9 +478,11 @@ void MotionJobExecutor::poll(ExecutorSnapshot& snapshot) {
     // The approach is at the line's start, at rest: the program from its line on.
     const AfterApproach next = std::move(*after_approach_);
     after_approach_.reset();
-    const ExecutorResult r = next.first_line > 0
-                                 ? run_job(next.program.program, next.program.plan, next.first_line, next.program.at)
-                                 : run_job(next.program.program, next.program.plan);
+    const ExecutorResult r =
+        next.first_line > 0
+            ? run_job(next.program.program, next.program.plan, next.first_line,
+                      machine::ProgramTrajectory::Start{next.program.at, next.program.joints})
+            : run_job(next.program.program, next.program.plan);
     if (!r.ok) fault_ = "start at a line: " + r.message;
   }
   const SetpointFollower::Report r = follower_->report();

@@ -24,6 +24,7 @@
 #include "hal/CanOpenMaster.hpp"
 #include "hal/RealtimeLoop.hpp"
 #include "tools/machine-file/MachineFile.hpp"
+#include "tools/machine-file/ProgramTrajectory.hpp"
 #include "tools/nurbsd/BusSpec.hpp"
 #include "tools/nurbsd/DaemonMain.hpp"
 #include "tools/nurbsd/DriveBus.hpp"
@@ -87,6 +88,7 @@ class MotionJobExecutor final : public JobExecutor {
     ProgramText program;
     DryRun plan;
     Eigen::Vector3d at = Eigen::Vector3d::Zero();  // where the machine stood when it was validated
+    std::optional<kinematics::JointVector> joints;  // a robot's joints there (a KRL program starts from them)
   };
   struct Jog {
     JogCommand command;
@@ -103,7 +105,7 @@ class MotionJobExecutor final : public JobExecutor {
   // Runs `program` (validated: plan) as the next job from where the machine stands.
   // first_line / start: run from a line of a program planned from where it started.
   ExecutorResult run_job(const ProgramText& program, const DryRun& plan, std::int32_t first_line = 0,
-                         std::optional<Eigen::Vector3d> start = {});
+                         std::optional<machine::ProgramTrajectory::Start> start = {});
   // A continuous jog whose keep-alive stopped: the jerk-limited stop on its path.
   void watch_dead_man();
   ExecutorResult act(JobPlanner::Action action, double factor = 1.0);

@@ -28,29 +28,33 @@ DryRun dry_run(const ProgramText& program, const machine::MachineFile& machine, 
   kinematics::JointVector q = kinematics::JointVector::Zero(k.joint_count()), solved = q, first = q;
   std::size_t blocks = 0, moves = 0;
   try {
-    machine::ProgramTrajectory motion(text, program.name, machine, {start_machine, start_joints});  // as the job runs it
+    machine::ProgramTrajectory motion(text, program.name, machine, {start_machine, start_joints, program.krl_first_line});  // as the job runs it
     // The job's stops as the job has them; nobody presses resume here, and the spindle is its model.
     machine::OfflineMachineCodes codes(motion.stops(), machine, true);
     planner::PathSetpoint sp;
     bool seeded = false;
     Eigen::Vector3d last_point = start_machine;
+    std::optional<kinematics::JointVector> last_joints = start_joints;
     double last_speed = 0.0;
     while (motion.next(sp)) {
       ++result.cycles;
       if (probe_line > 0 && !result.probe_point && sp.line >= probe_line) {
         result.probe_point = last_point;
+        result.probe_joints = last_joints;
         result.probe_speed_mm_s = last_speed;
         result.probe_io = codes.runner().io();  // as the lines before left it
       }
       codes.cycle(motion.trajectory().planner(), sp.t);
-      last_point = sp.machine;
-      last_speed = sp.path.v;
       // The first point is solved from the zero seed; then each from the last, as the loop does.
       const kinematics::IkResult r =
           planner::setpoint_joints(sp, k, machine.kinematics.tool_orientation, seeded ? q : solved, solved);
       if (!r)
         return {fmt::format("{}:{}:1: the machine cannot reach ({:.3f}, {:.3f}, {:.3f}) mm: {}", program.name,
                             sp.line, sp.machine.x(), sp.machine.y(), sp.machine.z(), kinematics::describe(r, k))};
+      // A joint move's setpoint is a point of its virtual line: the tool stands where its joints put it.
+      last_point = sp.joint_move ? Eigen::Vector3d(k.forward(solved).translation()) : sp.machine;
+      last_joints = solved;
+      last_speed = sp.path.v;
       if (!seeded) first = solved;
       if (const auto beyond = machine.soft_limits.check(solved, first))
         return {fmt::format("{}:{}:1: {}", program.name, sp.line, machine.soft_limits.describe(*beyond, machine.kinematics))};

@@ -24,6 +24,7 @@ struct DryRun {
   std::size_t moves = 0;
   // With a probe line: the last setpoint before that line's first (machine coordinates) and its speed.
   std::optional<Eigen::Vector3d> probe_point;
+  std::optional<kinematics::JointVector> probe_joints;  // the joints there (as the loop solves them)
   double probe_speed_mm_s = 0.0;
   // With a probe line: what the machine codes before it command there (spindle, coolant, tool).
   machine::MachineIo probe_io;

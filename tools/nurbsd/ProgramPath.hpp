@@ -15,6 +15,9 @@ struct ProgramText {
   std::string name;             // as the client gave it, relative to the program directory
   std::filesystem::path file;   // its real path
   std::string text;
+  // Run from a line of a KRL program: the statements before it are interpreted, their motions not
+  // run (KrlRunFromLine.hpp); 0: the whole program.
+  int krl_first_line = 0;
 };
 
 struct ProgramRead {

@@ -64,7 +64,7 @@ std::string g54_word(char axis, double machine, const machine::MachineFile& mach
 RunFromLine run_from_line(const ProgramText& program, int line, const machine::MachineFile& machine,
                           const Eigen::Vector3d& started_at) {
   if (interp::program_kind(program.name) != interp::ProgramKind::gcode)
-    return refuse("start at a line: only G-code programs (a KRL program starts from its beginning)");
+    return refuse("start at a line: this is G-code's; a KRL program's is run_from_krl_line");
   const std::vector<std::string> lines = split_lines(program.text);
   if (line < 2 || line > int(lines.size()))
     return refuse(fmt::format("start at line {}: '{}' has lines 1 to {} (line 1 is a plain start)", line, program.name,

@@ -1,5 +1,5 @@
 #pragma once
-// Run from line N of a loaded G-code program: the lines before N are interpreted (nothing moves)
+// Run from line N of a loaded G-code program (a KRL program's: KrlRunFromLine.hpp): the lines before N are interpreted (nothing moves)
 // for the modal state they leave and the point where line N starts; the program then runs as two
 // jobs from where the machine stands:
 //   approach  gantry: up to the top of Z's soft travel, across in X and Y, down to the point (G1);
@@ -9,6 +9,7 @@
 //             keeps its number, so setpoints and errors name the program's own lines.
 // Both are validated (dry run) before anything moves; the summary says what the approach does.
 #include <Eigen/Core>
+#include <optional>
 #include <string>
 
 #include "tools/machine-file/MachineFile.hpp"
@@ -20,6 +21,7 @@ struct RunFromLine {
   ProgramText approach;
   ProgramText program;
   Eigen::Vector3d point = Eigen::Vector3d::Zero();  // machine coordinates where line N starts
+  std::optional<kinematics::JointVector> joints;    // a robot's joints there (KRL); empty: the inverse of point
   std::string approach_summary;                     // "up to Z -5.000, across to X 350.000 Y 300.000, down to Z -75.000"
   std::string error;
 

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <chrono>
+#include <functional>
 #include <memory>
 #include <string>
 #include <thread>
@@ -14,9 +15,13 @@
 
 namespace nurbsd::daemon::test {
 
-inline std::unique_ptr<MotionJobExecutor> executor_on_simulated_drives(const std::string& machine_file,
-                                                                      std::shared_ptr<SimulatedDrives>& drives) {
-  const auto machine = std::make_shared<const machine::MachineFile>(machine::load_machine_file(machine_file));
+// edit: changes to the machine file as read (a test's own bus timing), before the drives come up.
+inline std::unique_ptr<MotionJobExecutor> executor_on_simulated_drives(
+    const std::string& machine_file, std::shared_ptr<SimulatedDrives>& drives,
+    const std::function<void(machine::MachineFile&)>& edit = {}) {
+  auto file = std::make_shared<machine::MachineFile>(machine::load_machine_file(machine_file));
+  if (edit) edit(*file);
+  const std::shared_ptr<const machine::MachineFile> machine = file;
   const auto open = [&drives](const machine::MachineFile& m, const BusSpec&) {
     drives = std::make_shared<SimulatedDrives>(*m.bus, power_on_joints(m));
     return DriveBus{drives->master_end(), drives};
