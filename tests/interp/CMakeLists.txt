@@ -42,7 +42,7 @@ gtest_discover_tests(interp_rs274_tests PROPERTIES LABELS peer)
 target_sources(interp_tests PRIVATE KrlInterpreterTest.cpp KrlNurbsMatchesGcodeTest.cpp RobotPathTest.cpp)
 
 # A KRL program planned on the KR6 (interp over planner and kinematics).
-add_executable(interp_robot_tests KrlOnKr6Test.cpp KrlTrajectoryTest.cpp)
+add_executable(interp_robot_tests KrlOnKr6Test.cpp KrlTrajectoryTest.cpp KrlFirstLineTest.cpp)
 target_link_libraries(interp_robot_tests PRIVATE nurbsd_interp nurbsd_kinematics nurbsd_machine_file GTest::gtest_main)
 target_compile_definitions(interp_robot_tests PRIVATE NURBSD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(interp_robot_tests PROPERTIES LABELS unit)

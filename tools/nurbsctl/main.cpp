@@ -261,7 +261,8 @@ int main(int argc, char** argv) {
   bool start_check = false;
   auto* start_cmd = app.add_subcommand("start", "start the loaded program (--line N: from line N, after a safe approach)");
   start_cmd->add_option("--line", start_line, "run from this line: modal state from the lines before, then a safe "
-                                              "approach (gantry: up in Z, across, down; robot: PTP)")
+                                              "approach (gantry: up in Z, across, down; robot: PTP; KRL: a PTP "
+                                              "at 10 % joint speed to the full run's joints there)")
       ->check(CLI::PositiveNumber);
   start_cmd->add_flag("--check", start_check, "with --line: only validate and show the approach; nothing moves");
   app.add_subcommand("pause", "decelerate along the path and hold");
