@@ -284,10 +284,10 @@ int main(int argc, char** argv) {
   std::string jog_frame;
   auto* jog_cmd = app.add_subcommand("jog", "move one axis or joint by hand: continuous while nurbsctl runs "
                                              "(its keep-alive; Ctrl-C or --for ends it), or by --distance");
-  jog_cmd->add_option("AXIS", jog_axis, "X, Y, Z; on a robot also A1..A6 (joints)")->required();
+  jog_cmd->add_option("AXIS", jog_axis, "X, Y, Z; on a robot also A, B, C (the tool turned about Z, Y, X through the tool point) and A1..A6 (joints)")->required();
   jog_cmd->add_option("SPEED", jog_speed, "mm/s or deg/s; its sign is the direction of a continuous jog")->required();
   jog_cmd->add_option("--distance", jog_distance, "incremental jog by this much (mm or deg, signed)");
-  jog_cmd->add_option("--frame", jog_frame, "robot X/Y/Z: base (default) or tool")->check(CLI::IsMember({"base", "tool"}));
+  jog_cmd->add_option("--frame", jog_frame, "robot X/Y/Z/A/B/C: base (default) or tool")->check(CLI::IsMember({"base", "tool"}));
   jog_cmd->add_option("--for", jog_for_s, "continuous jog: stop sending the keep-alive after this many seconds")
       ->check(CLI::PositiveNumber);
   std::vector<std::string> mdi_lines;

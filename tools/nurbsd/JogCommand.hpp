@@ -1,9 +1,10 @@
 #pragma once
 // The argument of the `jog` verb: "[base|tool] AXIS SPEED [DISTANCE]".
-//   AXIS      X, Y or Z (a gantry's axes, a robot's tool point), or a robot joint (A1..A6 or its name)
+//   AXIS      X, Y or Z (a gantry's axes, a robot's tool point), A, B or C (a robot's tool turned about
+//             Z, Y or X through the tool point), or a robot joint (A1..A6 or its name)
 //   SPEED     mm/s or deg/s, not 0; without DISTANCE its sign is the direction (continuous jog)
 //   DISTANCE  mm or deg, signed: an incremental jog by that much at |SPEED|
-//   base|tool the frame of a robot's Cartesian jog (default base)
+//   base|tool the frame of a robot's Cartesian jog or turn (default base)
 // A continuous jog runs while the same command is repeated (the dead-man keep-alive) at least every
 // JogCommand::keep_alive.
 #include <chrono>

@@ -8,6 +8,7 @@
 
 #include "interp/krl/KukaFrame.hpp"
 #include "kinematics/GantryXyz.hpp"
+#include "kinematics/JointRates.hpp"
 
 namespace nurbsd::daemon {
 
@@ -105,9 +106,72 @@ std::string axis_aggregate(const kinematics::Kinematics& k, const kinematics::Jo
   return "{" + out + "}";
 }
 
+// A joint turns r times as fast as the tool (r grows without bound towards a singularity): the turn's
+// acceleration is lowered to what every joint has, with room for r growing along the turn (the
+// planner checks the whole turn); under a tenth of the machine's it is refused: near a singularity.
+struct TurnAcceleration {
+  double rad_s2 = 0.0;
+  std::string error;
+};
+
+TurnAcceleration turn_acceleration(const machine::MachineFile& machine, const kinematics::JointVector& q,
+                                   const Eigen::Vector3d& axis_base, const std::string& axis) {
+  constexpr double room = 0.5, least_share = 0.1;
+  const kinematics::Kinematics& k = *machine.kinematics.kinematics;
+  kinematics::Twist unit_turn;
+  unit_turn << 0, 0, 0, axis_base;  // the tool point stays; 1 rad/s about the axis
+  kinematics::JointVector rates(k.joint_count());
+  if (!kinematics::joint_rates(k, q, unit_turn, rates).ok)
+    return {0.0, fmt::format("jog {}: the robot stands in a singularity: the tool cannot turn about that axis here; "
+                             "move a joint first (on a 6R wrist, A5 away from 0)", axis)};
+  const double machine_alpha = machine.limits.max_orientation_accel_rad_s2;
+  double alpha = machine_alpha;
+  int binding = -1;
+  for (int i = 0; i < k.joint_count(); ++i) {
+    const double a = room * k.joints()[std::size_t(i)].max_accel / std::abs(rates[i]);
+    if (a < alpha) alpha = a, binding = i;
+  }
+  if (binding >= 0 && std::isfinite(machine_alpha) && alpha < least_share * machine_alpha) {
+    const kinematics::JointLimit& j = k.joints()[std::size_t(binding)];
+    const double per_deg = kinematics::to_user_units(j, std::abs(rates[binding])) * M_PI / 180.0;
+    return {0.0, fmt::format("jog {}: near a singularity: joint '{}' turns {:.2f} {} per deg of the tool's turn here, "
+                             "so the turn could accelerate at {:.1f} deg/s^2 at most (the machine's {:g}): move a "
+                             "joint away first (on a 6R wrist, A5 away from 0)",
+                             axis, j.name, per_deg, kinematics::user_unit(j), alpha * 180.0 / M_PI,
+                             machine_alpha * 180.0 / M_PI)};
+  }
+  return {alpha, {}};
+}
+
+JogProgram robot_turn(const JogCommand& jog, const machine::MachineFile& machine, const kinematics::JointVector& q,
+                      const std::string& axis) {
+  const double speed = std::abs(jog.speed);
+  const double vmax = machine.limits.max_orientation_rad_s * 180.0 / M_PI;
+  if (speed > vmax + 1e-9)
+    return refuse(fmt::format("jog {}: speed {:.3f} deg/s is above the tool's orientation speed {:.3f} deg/s ([path] "
+                              "max_orientation_deg_s)", axis, speed, vmax));
+  if (jog.distance && std::abs(*jog.distance) > max_jog_turn_deg)
+    return refuse(fmt::format("jog {} by {:.3f} deg: one jog turns the tool at most {:g} deg (a turn takes the shorter "
+                              "way round): jog again", axis, *jog.distance, max_jog_turn_deg));
+  const kinematics::Kinematics& k = *machine.kinematics.kinematics;
+  Eigen::Vector3d w = Eigen::Vector3d::Unit(axis == "A" ? 2 : axis == "B" ? 1 : 0);
+  if (jog.frame == JogCommand::Frame::tool) w = k.forward(q).linear() * w;
+  const TurnAcceleration accel = turn_acceleration(machine, q, w, axis);
+  if (!accel.error.empty()) return refuse(accel.error);
+  JogProgram p;
+  p.turn_accel_deg_s2 = accel.rad_s2 * 180.0 / M_PI;
+  p.cartesian_robot = true;
+  p.turn = true;
+  p.direction = (jog.distance ? (*jog.distance > 0 ? 1.0 : -1.0) : (jog.speed > 0 ? 1.0 : -1.0)) * w;
+  p.length = jog.distance ? std::abs(*jog.distance) : 0.0;
+  if (jog.distance) p.program = robot_turn_program(machine, q, p.direction, p.length, speed, p.turn_accel_deg_s2);
+  return p;
+}
+
 JogProgram robot_jog(const JogCommand& jog, const machine::MachineFile& machine, const kinematics::JointVector& q) {
   const kinematics::Kinematics& k = *machine.kinematics.kinematics;
   const std::string axis = upper(jog.axis);
+  if (axis == "A" || axis == "B" || axis == "C") return robot_turn(jog, machine, q, axis);
   if (axis == "X" || axis == "Y" || axis == "Z") {
     const Eigen::Isometry3d pose = k.forward(q);
     Eigen::Vector3d d = Eigen::Vector3d::Unit(axis[0] - 'X');
@@ -127,10 +191,10 @@ JogProgram robot_jog(const JogCommand& jog, const machine::MachineFile& machine,
   if (j < 0) {
     std::string names;
     for (const auto& limit : k.joints()) names += (names.empty() ? "" : ", ") + limit.name;
-    return refuse(fmt::format("jog: unknown axis '{}' (this robot has X, Y, Z and the joints A1..A{}: {})", jog.axis,
+    return refuse(fmt::format("jog: unknown axis '{}' (this robot has X, Y, Z, A, B, C and the joints A1..A{}: {})", jog.axis,
                               k.joint_count(), names));
   }
-  if (jog.frame_given) return refuse("jog: a joint jog takes no frame (base and tool are for X, Y, Z)");
+  if (jog.frame_given) return refuse("jog: a joint jog takes no frame (base and tool are for X, Y, Z, A, B, C)");
   const kinematics::JointLimit& limit = k.joints()[std::size_t(j)];
   const double vmax = kinematics::to_user_units(limit, limit.max_velocity);
   const double speed = std::abs(jog.speed);
@@ -162,6 +226,22 @@ ProgramText robot_line_program(const machine::MachineFile& machine, const kinema
   return {"jog.src", {}, fmt::format("DEF jog()\n$VEL.CP = {:.9f}\nLIN {{X {:.9f}, Y {:.9f}, Z {:.9f}, A {:.9f}, "
                                      "B {:.9f}, C {:.9f}}}\nEND\n",
                                      speed_mm_s / 1000.0, p.x(), p.y(), p.z(), abc.x(), abc.y(), abc.z())};
+}
+
+ProgramText robot_turn_program(const machine::MachineFile& machine, const kinematics::JointVector& q,
+                               const Eigen::Vector3d& axis, double angle_deg, double speed_deg_s, double accel_deg_s2) {
+  const Eigen::Isometry3d pose = machine.kinematics.kinematics->forward(q);
+  const Eigen::Vector3d p = pose.translation();
+  const Eigen::Matrix3d turned = Eigen::AngleAxisd(angle_deg * M_PI / 180.0, axis.normalized()).toRotationMatrix() * pose.linear();
+  const Eigen::Vector3d abc =
+      interp::krl::abc_deg_of(turned * Eigen::AngleAxisd(-M_PI / 2, Eigen::Vector3d::UnitY()).toRotationMatrix());
+  // $VEL.CP only because a LIN needs one: the tool point stays.
+  std::string accel;
+  if (std::isfinite(accel_deg_s2)) accel = fmt::format("$ACC.ORI1 = {0:.9f}\n$ACC.ORI2 = {0:.9f}\n", accel_deg_s2);
+  return {"jog.src", {}, fmt::format("DEF jog()\n$VEL.CP = {:.9f}\n$VEL.ORI1 = {:.9f}\n$VEL.ORI2 = {:.9f}\n{}"
+                                     "LIN {{X {:.9f}, Y {:.9f}, Z {:.9f}, A {:.9f}, B {:.9f}, C {:.9f}}}\nEND\n",
+                                     machine.limits.max_feed_mm_s / 1000.0, speed_deg_s, speed_deg_s, accel, p.x(),
+                                     p.y(), p.z(), abc.x(), abc.y(), abc.z())};
 }
 
 JogProgram jog_program(const JogCommand& jog, const machine::MachineFile& machine, const kinematics::JointVector& q) {

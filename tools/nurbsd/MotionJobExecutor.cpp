@@ -315,15 +315,17 @@ ExecutorResult MotionJobExecutor::jog(const std::string& argument) {
   if (!jog.ok()) return ExecutorResult::failure(jog.error);
   DryRun plan;
   if (jog.cartesian_robot && command.continuous()) {
-    // As far as the robot can go along the line (reach, travel, soft limits, singularities), to 1 mm.
+    // As far as the robot can go along the line or the turn (reach, travel, soft limits,
+    // singularities), to 1 mm or 1 deg.
     const double speed = std::abs(command.speed);
     auto try_length = [&](double length) {
-      ProgramText p = robot_line_program(machine_, q, jog.direction, length, speed);
+      ProgramText p = jog.turn ? robot_turn_program(machine_, q, jog.direction, length, speed, jog.turn_accel_deg_s2)
+                               : robot_line_program(machine_, q, jog.direction, length, speed);
       DryRun d = dry_run(p, machine_, machine_position(), q);
       if (d.ok()) jog.program = std::move(p);
       return d;
     };
-    double good = 0.0, bad = 1000.0;
+    double good = 0.0, bad = jog.turn ? max_jog_turn_deg : 1000.0;
     DryRun far = try_length(bad);
     if (far.ok()) {
       plan = far;

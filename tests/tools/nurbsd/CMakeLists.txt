@@ -24,7 +24,7 @@ target_compile_definitions(machine_codes_job_tests PRIVATE NURBSD_GANTRY_TOML="$
 gtest_discover_tests(machine_codes_job_tests PROPERTIES LABELS unit RUN_SERIAL TRUE DISCOVERY_TIMEOUT 30)
 
 # The operator's verbs (e-stop, jogs, MDI, run from a line, soft limits) in-process on the gantry and the KR6.
-add_executable(operator_verbs_tests OperatorVerbsTest.cpp OperatorVerbsKr6Test.cpp RunFromKrlLineTest.cpp)
+add_executable(operator_verbs_tests OperatorVerbsTest.cpp OperatorVerbsKr6Test.cpp RunFromKrlLineTest.cpp JogTurnKr6Test.cpp)
 target_link_libraries(operator_verbs_tests PRIVATE nurbsd_simulated_drives GTest::gtest_main)
 target_compile_definitions(operator_verbs_tests PRIVATE NURBSD_GANTRY_TOML="${PROJECT_SOURCE_DIR}/machines/gantry-xyz.toml"
   NURBSD_KR6_TOML="${PROJECT_SOURCE_DIR}/machines/kr6r900-can.toml" NURBSD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
