@@ -87,12 +87,11 @@ CodeLookup lookup_m(int number) {
   switch (number) {
     case 0: case 1: case 2: case 30: case 60: return {G::stop, {}};
     case 3: case 4: case 5: return {G::spindle, {}};
-    case 6: return {G::tool_change, {}};
+    case 6: case 61: return {G::tool_change, {}};  // M61 Q: the tool in the spindle, without a change
     case 7: case 8: case 9: return {G::coolant, {}};
     case 48: case 49: case 50: case 51: case 52: case 53:
       return {{}, fmt::format("M{} (override switches) is not supported", number)};
     case 62: case 63: case 64: case 65: return {G::output, {}};
-    case 61: return {{}, "M61 (set the current tool) is not supported: change tools with T and M6"};
     case 66: case 67: case 68:
       return {{}, fmt::format("M{} (waiting on inputs, analog outputs) is not supported: M62-M65 switch digital "
                               "outputs", number)};

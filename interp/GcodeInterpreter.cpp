@@ -264,7 +264,14 @@ void GcodeInterpreter::execute_ordinary() {
     modal_.selected_tool = integer_word(*t, 0, 99999, "tool number");
     emit_event(EventKind::tool_select, modal_.selected_tool, *t);
   }
-  if (const CodeWord& c = block_.code(G::tool_change)) {
+  if (const CodeWord& c = block_.code(G::tool_change); c && c.key == 61) {
+    // LinuxCNC's M61 Q: says which tool is in the spindle; nothing is changed, nothing stops.
+    const Word* q = block_.take('Q', "M61");
+    if (!q) throw ProgramError(block_.at(*c.word), "M61 needs Q, the number of the tool in the spindle");
+    modal_.loaded_tool = integer_word(*q, 0, 99999, "tool number");
+    loaded_tool_changed();
+    emit_event(EventKind::tool_set, modal_.loaded_tool, *c.word);
+  } else if (c) {
     modal_.loaded_tool = modal_.selected_tool;
     loaded_tool_changed();
     emit_event(EventKind::tool_change, modal_.loaded_tool, *c.word);

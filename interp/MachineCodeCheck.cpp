@@ -79,6 +79,10 @@ void MachineCodeCheck::check_event(const MachineEvent& event, const SourceLocati
       on_ = false;  // the change stops the spindle
       return;
     }
+    case EventKind::tool_set:
+      if (event.value != 0 && !tools_->find(static_cast<int>(event.value)))  // Q0: the spindle is empty
+        throw ProgramError(at, fmt::format("M61: tool {:g} is not in the machine file's tool table", event.value));
+      return;
     case EventKind::output_on:
     case EventKind::output_off:
       if (event.value >= machine_->digital_outputs)

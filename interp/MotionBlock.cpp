@@ -15,6 +15,7 @@ const char* to_string(EventKind kind) {
     case EventKind::coolant_off: return "coolant off";
     case EventKind::tool_select: return "tool select";
     case EventKind::tool_change: return "tool change";
+    case EventKind::tool_set: return "tool set";
     case EventKind::pause: return "pause";
     case EventKind::optional_pause: return "optional pause";
     case EventKind::program_end: return "program end";

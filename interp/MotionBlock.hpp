@@ -85,6 +85,7 @@ enum class EventKind {
   coolant_off,            // M9
   tool_select,            // T: value = tool number
   tool_change,            // M6: value = tool number now loaded
+  tool_set,               // M61 Q: value = the tool in the spindle (no change, no stop)
   pause,                 // M0, M60: value = 0 or 60
   optional_pause,         // M1
   program_end,            // M2, M30

@@ -90,6 +90,7 @@ void ProgramPathSource::gather(const MachineEvent& event, const MotionBlock& blo
       spindle_wait_ = false;
       break;
     }
+    case EventKind::tool_set: loaded_tool_ = static_cast<int>(event.value); break;
     case EventKind::spindle_speed:
       spindle_rpm_ = event.value;
       spindle_wait_ = spindle_direction_ != 0 && spindle_rpm_ > 0.0;

@@ -56,6 +56,13 @@ TEST(MachineCodeCheck, SpeedBeyondTheSpindlesRange) {
   EXPECT_TRUE(check("S24000 M3\nS0\nM5\n", mill()).ok());  // the maximum itself, and S0
 }
 
+// LinuxCNC's M61 Q: the tool in the spindle without a change (run from a line puts it on its modal line).
+TEST(MachineCodeCheck, M61SaysWhichToolIsInTheSpindle) {
+  EXPECT_TRUE(check("M61 Q2\nG43\nG0 X1\nM61 Q0\n", mill()).ok());
+  EXPECT_EQ(error_line("G0 X1\n M61 Q7\n", mill()), "mill.ngc:2:2: error: M61: tool 7 is not in the machine file's tool table");
+  EXPECT_EQ(error_line("M61\n", mill()), "mill.ngc:1:1: error: M61 needs Q, the number of the tool in the spindle");
+}
+
 TEST(MachineCodeCheck, ToolChangeToAToolNotInTheTable) {
   EXPECT_EQ(error_line("T1 M6\nG0 X1\nT7\nM6\n", mill()),
             "mill.ngc:4:1: error: M6: tool 7 is not in the machine file's tool table");

@@ -31,7 +31,7 @@ TEST(ProgramError, RefusedAndUnknownCodes) {
   EXPECT_PROGRAM_ERROR("G0 X0\nG2.2 X1 Y1 P1\n", 2, 1, "G2.2 is not a G code of RS274/NGC, Fanuc or LinuxCNC");
   EXPECT_PROGRAM_ERROR("G1.25 X1\n", 1, 1, "G1.25 is not a G code");
   EXPECT_PROGRAM_ERROR("G-1\n", 1, 1, "G-1 is not a G code");
-  EXPECT_PROGRAM_ERROR("M61 Q1\n", 1, 1, "M61 (set the current tool) is not supported");
+  EXPECT_PROGRAM_ERROR("M61\n", 1, 1, "M61 needs Q, the number of the tool in the spindle");
   EXPECT_PROGRAM_ERROR("M66 P0 L3\n", 1, 1, "M66 (waiting on inputs, analog outputs) is not supported");
   EXPECT_PROGRAM_ERROR("M62\n", 1, 1, "M62 needs P, the output number");
   EXPECT_PROGRAM_ERROR("M64 P1.5\n", 1, 5, "output number: P1.5 is out of range");

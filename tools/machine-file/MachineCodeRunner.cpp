@@ -31,6 +31,7 @@ void MachineCodeRunner::apply(const interp::MachineEvent& event) {
       changing_to_ = static_cast<int>(event.value);
       io_.spindle_direction = 0;  // the change stops the spindle
       break;
+    case K::tool_set: io_.tool = static_cast<int>(event.value); break;
     case K::output_on: io_.outputs |= 1u << static_cast<unsigned>(event.value); break;
     case K::output_off: io_.outputs &= ~(1u << static_cast<unsigned>(event.value)); break;
     case K::program_end: stop_machine(); break;

@@ -221,6 +221,7 @@ ExecutorResult MotionJobExecutor::start_at(int line, bool check) {
   if (!full.ok() || !full.probe_point) return ExecutorResult::failure(full.ok() ? "the program ends before that line" : full.error);
   if (krl) r = run_from_krl_line(program, line, machine_, origin, full);
   if (!r.ok()) return ExecutorResult::failure(r.error);
+  if (!krl && full.probe_io.tool != 0) restore_tool_change(r, line, full.probe_io.tool);
   // The lines before are not run on the machine: a spindle, coolant or output they leave on would
   // not be on, and a cut would start without its spindle.
   const machine::MachineIo& io = full.probe_io;

@@ -61,6 +61,22 @@ std::string g54_word(char axis, double machine, const machine::MachineFile& mach
 
 }  // namespace
 
+void restore_tool_change(RunFromLine& r, int line, int tool) {
+  std::vector<std::string> program = split_lines(r.program.text), approach = split_lines(r.approach.text);
+  if (line < 2 || int(program.size()) < line - 1 || approach.empty()) return;
+  program[std::size_t(line - 2)] = fmt::format("M61 Q{} {}", tool, program[std::size_t(line - 2)]);
+  approach.insert(approach.begin() + 1, fmt::format("T{} M6", tool));
+  const auto join = [](const std::vector<std::string>& lines) {
+    std::string out;
+    for (const std::string& l : lines) out += l + "\n";
+    return out;
+  };
+  r.program.text = join(program);
+  r.approach.text = join(approach);
+  r.approach_summary = fmt::format("the change to tool {} (the lines before load it: resume once it is in the spindle), "
+                                   "then {}", tool, r.approach_summary);
+}
+
 RunFromLine run_from_line(const ProgramText& program, int line, const machine::MachineFile& machine,
                           const Eigen::Vector3d& started_at) {
   if (interp::program_kind(program.name) != interp::ProgramKind::gcode)

@@ -28,6 +28,13 @@ struct RunFromLine {
   bool ok() const { return error.empty(); }
 };
 
+// The tool an M6 before the line loaded (the full run's, at the line): the approach begins with its
+// change (the job stands at rest, "change to tool N", until the operator resumes, as at the M6 itself:
+// the tool may be in the spindle already), and the program from the line is told it is in the
+// spindle (LinuxCNC's M61 Q on the modal line), so its G43 without H, its #5400 and a later M6 to it
+// are as in the full run.
+void restore_tool_change(RunFromLine& r, int line, int tool);
+
 // started_at: where the program's own run would have started (machine coordinates).
 RunFromLine run_from_line(const ProgramText& program, int line, const machine::MachineFile& machine,
                           const Eigen::Vector3d& started_at);

@@ -18,7 +18,7 @@ gtest_discover_tests(motion_executor_tests PROPERTIES LABELS unit DISCOVERY_TIME
 
 # The machine codes in a job on the gantry's simulated drives (spindle node 5, I/O node 6), with the
 # operator's verbs at a program stop. Waits on a real-time loop's timing: alone.
-add_executable(machine_codes_job_tests MachineCodesJobTest.cpp)
+add_executable(machine_codes_job_tests MachineCodesJobTest.cpp RunFromLineToolTest.cpp)
 target_link_libraries(machine_codes_job_tests PRIVATE nurbsd_simulated_drives GTest::gtest_main)
 target_compile_definitions(machine_codes_job_tests PRIVATE NURBSD_GANTRY_TOML="${PROJECT_SOURCE_DIR}/machines/gantry-xyz.toml")
 gtest_discover_tests(machine_codes_job_tests PROPERTIES LABELS unit RUN_SERIAL TRUE DISCOVERY_TIMEOUT 30)
