@@ -489,6 +489,47 @@ class WebPendantTest(unittest.TestCase):
         self.assertIn(21, lines)
         wait.until(lambda d: self.text(d, "state") == "done")
 
+    def test_home_optional_stop_and_spindle_override(self):
+        driver, wait = self.open_page()
+        wait.until(lambda d: self.text(d, "state") == "idle")
+        before = list(self.dds_status().position)
+        # The optional-stop switch follows the daemon's, and a click turns the daemon's off and on.
+        switch = driver.find_element(By.ID, "optional-stop")
+        self.assertTrue(self.dds_status().optional_stop)
+        wait.until(lambda d: switch.is_selected())
+        switch.click()
+        self.wait_dds(lambda s: not s.optional_stop, "turn the optional stop off")
+        wait.until(lambda d: self.text(d, "reply") == "optional-stop off: optional stop off (M1 goes on)")
+        self.assertFalse(switch.is_selected())
+        switch.click()
+        self.wait_dds(lambda s: s.optional_stop, "turn the optional stop on again")
+        # The spindle override slider: keys as an operator's, an arrow one step (5 %).
+        slider = driver.find_element(By.ID, "spindle-slider")
+        wait.until(lambda d: slider.get_attribute("value") == "100")
+        driver.execute_script("arguments[0].focus()", slider)
+        slider.send_keys(*[Keys.ARROW_LEFT] * 4)
+        self.wait_dds(lambda s: abs(s.spindle_override - 0.80) < 1e-9, "follow the spindle slider to 80 %")
+        wait.until(lambda d: self.text(d, "spindle-slider-value") == "80 %")
+        slider.send_keys(*[Keys.ARROW_RIGHT] * 4)
+        self.wait_dds(lambda s: abs(s.spindle_override - 1.0) < 1e-9, "follow the spindle slider back to 100 %")
+        # Home: the gantry's drives run their homing methods (limit switches, Z first); the page shows
+        # every joint homed, as the daemon's status says.
+        self.assertEqual(self.text(driver, "homed"), "not " + self.dds_status().not_homed)
+        self.click(driver, "home")
+        self.wait_dds(lambda s: s.state == "homing", "start homing")
+        status = self.wait_dds(lambda s: s.state == "idle" and not s.not_homed, "home every joint", timeout=90)
+        self.assertEqual(status.error, "")
+        wait.until(lambda d: self.text(d, "homed") == status.homed)
+        self.assertIn("Z", status.homed.split(","))
+        driver.save_screenshot(str(self.artifacts / "pendant-homed.png"))
+        # Back where it stood (homing leaves X and Y at their switches, by the soft limits), for the
+        # tests after this one: across at the top, then down.
+        x, y, z = before
+        reply = self.dds.request(MACHINE, "mdi", f"G21 G90 G54 G49 G0 X{x:.4f} Y{y:.4f} | G0 Z{z:.4f}")
+        self.assertTrue(reply.accepted, reply.message)
+        self.wait_dds(lambda s: s.state == "idle" and max(abs(a - b) for a, b in zip(s.position, before)) < 1e-3,
+                      "go back where it stood", timeout=60)
+
     def test_daemon_restart(self):
         driver, wait = self.open_page()
         wait.until(lambda d: self.text(d, "state") == "idle")
@@ -570,6 +611,18 @@ class WebPendantTest(unittest.TestCase):
             (self.command(json.dumps({"machine": MACHINE, "verb": "mdi", "argument": "G1 X10 F600\nG1 X20 Q5"})), 409,
              "mdi:2:8:"),
             (self.command(json.dumps({"machine": MACHINE, "verb": "estop", "argument": "now"})), 409, "takes no argument"),
+            # Home, the optional stop and the spindle override: their shape is checked before the daemon ...
+            (self.command(json.dumps({"machine": MACHINE, "verb": "home", "argument": "X;rm -rf"})), 400,
+             "not an axis or joint name"),
+            (self.command(json.dumps({"machine": MACHINE, "verb": "optional-stop", "argument": "maybe"})), 400,
+             "takes on or off"),
+            (self.command(json.dumps({"machine": MACHINE, "verb": "spindle-override", "argument": "200"})), 400,
+             "outside 50 to 120 %"),
+            (self.command(json.dumps({"machine": MACHINE, "verb": "spindle-override", "argument": "lots"})), 400,
+             "is not a number"),
+            # ... which axes a machine has, the daemon.
+            (self.command(json.dumps({"machine": MACHINE, "verb": "home", "argument": "Q"})), 409,
+             "no such axis or joint"),
             (self.command(json.dumps({"machine": MACHINE, "verb": "start", "argument": "seventeen"})), 409,
              "expected a line number"),
         ]

@@ -34,6 +34,11 @@ std::string status_event(const hal::StatusSample& s, bool present) {
       {"overruns", s.overruns},
       {"max_cycle_us", s.max_cycle_us},
       {"error", s.error},
+      {"homed", s.homed},
+      {"not_homed", s.not_homed},
+      {"optional_stop", s.optional_stop},
+      {"spindle_override", s.spindle_override},
+      {"tool", s.tool},
       {"sent_ms", wall_ms()},  // lets the page measure the relay's latency
   };
   // The daemon's strings were length-checked by DdsStatusReader; replace any invalid UTF-8 rather than throw.

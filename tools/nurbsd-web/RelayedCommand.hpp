@@ -1,7 +1,9 @@
 #pragma once
 // What the pendant relays to a daemon, and the shape of each argument it can judge without the
 // daemon: the verb is one of the daemon's, a jog's argument parses (daemon::parse_jog), an MDI
-// text is lines of printable text within the command's size. Everything else (state, limits,
+// text is lines of printable text within the command's size, `home` names one axis or joint (or
+// none), `optional-stop` is on or off, `spindle-override` a percentage the daemon's own
+// SpindleOverride::parse takes (50 to 120). Everything else (state, limits,
 // reach, the G-code itself) is the daemon's to judge, and its reply says why.
 #include <string>
 

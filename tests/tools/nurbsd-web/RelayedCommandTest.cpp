@@ -38,11 +38,28 @@ TEST(RelayedCommand, HeldJogsAreContinuousOnly) {
             std::string::npos);
 }
 
+TEST(RelayedCommand, HomeOptionalStopAndSpindleOverrideKeepTheirShape) {
+  EXPECT_EQ(relayed_command("home", "").error, "");
+  EXPECT_EQ(relayed_command("home", "joint_a3").argument, "joint_a3");
+  EXPECT_EQ(relayed_command("home", "X;rm").error,
+            "home: 'X;rm' is not an axis or joint name (up to 64 letters, digits, '_' or '-'; nothing: every joint)");
+  EXPECT_NE(relayed_command("home", std::string(65, 'X')).error.find("is not an axis or joint name"), std::string::npos);
+  EXPECT_EQ(relayed_command("optional-stop", "off").argument, "off");
+  EXPECT_EQ(relayed_command("optional-stop", "maybe").error, "optional-stop takes on or off, not 'maybe'");
+  EXPECT_EQ(relayed_command("optional-stop", "").error, "optional-stop takes on or off, not ''");
+  EXPECT_EQ(relayed_command("spindle-override", "80").argument, "80");
+  EXPECT_EQ(relayed_command("spindle-override", "120%").error, "");
+  EXPECT_EQ(relayed_command("spindle-override", "200").error, "spindle override 200 % is outside 50 to 120 %");
+  EXPECT_NE(relayed_command("spindle-override", "nan").error.find("is not a number"), std::string::npos);
+  // Which joints exist is the daemon's to judge.
+  EXPECT_EQ(relayed_command("home", "Q").error, "");
+}
+
 TEST(RelayedCommand, UnknownVerbsAndTheVerbsThatLetAHeldJogGo) {
   EXPECT_NE(relayed_command("selfdestruct", "").error.find("unknown verb 'selfdestruct'"), std::string::npos);
   for (const char* verb : {"load", "start", "pause", "resume", "abort", "reset", "override", "enable", "disable", "estop"})
     EXPECT_EQ(relayed_command(verb, "").error, "") << verb;
-  for (const char* verb : {"estop", "abort", "pause", "disable", "reset"}) EXPECT_TRUE(stops_jog(verb)) << verb;
+  for (const char* verb : {"estop", "abort", "pause", "disable", "reset", "home"}) EXPECT_TRUE(stops_jog(verb)) << verb;
   for (const char* verb : {"jog", "mdi", "override", "start"}) EXPECT_FALSE(stops_jog(verb)) << verb;
 }
 

@@ -10,6 +10,7 @@ let selected = localStorage.getItem('nurbsd.machine') || '';
 let shownProgram = null;     // program whose text and toolpath are on the page
 let highlighted = null;
 let sliderHeldUntil = 0;     // while the operator drags, the daemon's value does not move the slider
+let spindleHeldUntil = 0;    // the same for the spindle override
 let frameQueued = false;
 const views = new ToolpathViews({ xy: $('view-xy'), xz: $('view-xz'), yz: $('view-yz') });
 const feedPlot = new FeedPlot($('feed-plot'));
@@ -155,6 +156,13 @@ function render() {
   $('cycles').textContent = String(s.cycles);
   $('overruns').textContent = String(s.overruns);
   $('max-cycle').textContent = fixed(s.max_cycle_us, 1);
+  $('homed').textContent = s.not_homed ? `not ${s.not_homed}` : s.homed ? `${s.homed}` : 'not needed';
+  $('tool').textContent = s.tool ? `T${s.tool}` : '–';
+  if (Date.now() > optionalHeldUntil) $('optional-stop').checked = !!s.optional_stop;
+  if (Date.now() > spindleHeldUntil) {
+    $('spindle-slider').value = String(Math.round(s.spindle_override * 100));
+    $('spindle-slider-value').textContent = `${Math.round(s.spindle_override * 100)} %`;
+  }
   $('error').hidden = !s.error;
   $('error').textContent = s.error;
   if (s.program !== shownProgram && s.present) showProgram(s.program);
@@ -211,6 +219,14 @@ $('machine-select').addEventListener('change', e => {
 $('btn-load').addEventListener('click', () => send('load', $('program-select').value));
 for (const verb of ['start', 'pause', 'resume', 'abort', 'reset', 'enable', 'disable'])
   $(`btn-${verb}`).addEventListener('click', () => send(verb));
+$('btn-home').addEventListener('click', () => { releaseJog(); send('home'); });
+// The switch shows the daemon's state; a click asks for the other one (put back if refused).
+let optionalHeldUntil = 0;
+$('optional-stop').addEventListener('change', async e => {
+  optionalHeldUntil = Date.now() + 1500;
+  const on = e.target.checked;
+  if (!await send('optional-stop', on ? 'on' : 'off')) e.target.checked = !on;
+});
 // E-stop on the press, not the release; a keyboard's Enter or Space comes as a click without a press.
 const estop = () => {
   releaseJog();
@@ -351,6 +367,24 @@ slider.addEventListener('input', () => {
   $('override-slider-value').textContent = `${slider.value} %`;
   overrideWanted = (slider.value / 100).toFixed(2);
   sendOverride();
+});
+// The spindle override as the feed's: one command in flight, then the newest percentage.
+const spindle = $('spindle-slider');
+let spindleSending = false, spindleWanted = null;
+async function sendSpindle() {
+  if (spindleSending || spindleWanted === null) return;
+  spindleSending = true;
+  const percent = spindleWanted;
+  spindleWanted = null;
+  await send('spindle-override', percent);
+  spindleSending = false;
+  sendSpindle();
+}
+spindle.addEventListener('input', () => {
+  spindleHeldUntil = Date.now() + 1500;
+  $('spindle-slider-value').textContent = `${spindle.value} %`;
+  spindleWanted = spindle.value;
+  sendSpindle();
 });
 $('login').addEventListener('submit', async e => {
   e.preventDefault();
