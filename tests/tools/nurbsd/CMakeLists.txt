@@ -18,15 +18,16 @@ nurbsd_unit_tests(motion_executor_tests PROPERTIES DISCOVERY_TIMEOUT 30)
 
 # The machine codes in a job on the gantry's simulated drives (spindle node 5, I/O node 6), with the
 # operator's verbs at a program stop. Waits on a real-time loop's timing: alone.
-add_executable(machine_codes_job_tests MachineCodesJobTest.cpp)
+add_executable(machine_codes_job_tests MachineCodesJobTest.cpp RunFromLineToolTest.cpp)
 target_link_libraries(machine_codes_job_tests PRIVATE nurbsd_simulated_drives GTest::gtest_main)
 target_compile_definitions(machine_codes_job_tests PRIVATE NURBSD_GANTRY_TOML="${PROJECT_SOURCE_DIR}/machines/gantry-xyz.toml")
 nurbsd_unit_tests(machine_codes_job_tests PROPERTIES RUN_SERIAL TRUE DISCOVERY_TIMEOUT 30)
 
 # The operator's verbs (e-stop, jogs, MDI, run from a line, soft limits) in-process on the gantry and the KR6.
-add_executable(operator_verbs_tests OperatorVerbsTest.cpp)
+add_executable(operator_verbs_tests OperatorVerbsTest.cpp RunFromKrlLineTest.cpp JogTurnKr6Test.cpp)
 target_link_libraries(operator_verbs_tests PRIVATE nurbsd_simulated_drives GTest::gtest_main)
-target_compile_definitions(operator_verbs_tests PRIVATE NURBSD_GANTRY_TOML="${PROJECT_SOURCE_DIR}/machines/gantry-xyz.toml")
+target_compile_definitions(operator_verbs_tests PRIVATE NURBSD_GANTRY_TOML="${PROJECT_SOURCE_DIR}/machines/gantry-xyz.toml"
+  NURBSD_KR6_TOML="${PROJECT_SOURCE_DIR}/machines/kr6r900-can.toml" NURBSD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 # Counts cycles of a real real-time loop (e-stop within two): alone, so no other test starves it.
 nurbsd_unit_tests(operator_verbs_tests PROPERTIES RUN_SERIAL TRUE DISCOVERY_TIMEOUT 30)
 # The KR6's: how far a kept-alive jog goes in wall time is a Release figure (ASan slows the loop), so
