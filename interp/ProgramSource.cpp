@@ -84,6 +84,11 @@ void ProgramSource::keep_stops(ProgramStops& stops) {
 std::size_t ProgramSource::blocks() const { return krl_ ? krl_->source.blocks() : gcode_->source.blocks(); }
 std::size_t ProgramSource::moves() const { return krl_ ? krl_->source.moves() : gcode_->source.moves(); }
 
+std::optional<std::map<int, double>> ProgramSource::persistent_parameters() const {
+  if (!gcode_) return std::nullopt;
+  return gcode_->interpreter.persistent_parameters();
+}
+
 ProgramCheck check_program_file(std::istream& program, const std::string& file_name, const InterpreterSettings& settings) {
   if (program_kind(file_name) == ProgramKind::gcode) return check_program(program, file_name, settings);
   krl::KrlInterpreter krl(program, file_name);

@@ -5,6 +5,7 @@
 
 #include <cstddef>
 #include <istream>
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
@@ -55,6 +56,9 @@ class ProgramSource final : public planner::PathSource {
   ProgramKind kind() const { return kind_; }
   std::size_t blocks() const;  // blocks read
   std::size_t moves() const;   // moves that became curves
+  // A G-code program's parameters a parameter file keeps (GcodeInterpreter::persistent_parameters),
+  // as far as the interpreter has read; empty for KRL.
+  std::optional<std::map<int, double>> persistent_parameters() const;
 
  private:
   struct Gcode;

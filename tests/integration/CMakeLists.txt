@@ -15,7 +15,7 @@ target_link_libraries(nurbsd-scripted PRIVATE nurbsd_scripted_executor)
 # Process tests: an independent client on the Cyclone DDS Python binding against the daemon.
 set(python ${NURBSD_VENV}/bin/python)
 set(dds_domain 60)
-foreach(case commands two_daemons status_rate shutdown nurbsctl krl operator homing)
+foreach(case commands two_daemons status_rate shutdown nurbsctl krl operator homing parameters)
   add_test(NAME daemon_${case}
     COMMAND ${python} ${CMAKE_CURRENT_SOURCE_DIR}/test_daemon_${case}.py
       --daemon $<TARGET_FILE:nurbsd-scripted> --nurbsctl $<TARGET_FILE:nurbsctl> --nurbsd $<TARGET_FILE:nurbsd>

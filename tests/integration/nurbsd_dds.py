@@ -247,11 +247,14 @@ def machine_file_named(name):
 class Daemon:
     """nurbsd-scripted for one machine, in a temp folder with its own program directory."""
 
-    def __init__(self, binary, machine, domain, programs, line_ms=50, extra_args=(), env=None):
-        self.folder = tempfile.TemporaryDirectory(prefix=f"nurbsd-{machine}-")
-        folder = Path(self.folder.name)
+    def __init__(self, binary, machine, domain, programs, line_ms=50, extra_args=(), env=None, folder=None,
+                 machine_extra=""):
+        """folder: the daemon's folder (machine file, log), kept after stop() (a restart in it); else a
+        temporary one. machine_extra: appended to the machine file."""
+        self.folder = None if folder else tempfile.TemporaryDirectory(prefix=f"nurbsd-{machine}-")
+        folder = Path(folder or self.folder.name)
         self.machine_file = folder / f"{machine}.toml"
-        self.machine_file.write_text(machine_file_named(machine))
+        self.machine_file.write_text(machine_file_named(machine) + machine_extra)
         self.log_path = folder / "daemon.log"
         env = dict(os.environ, NURBSD_SCRIPTED_LINE_MS=str(line_ms), **(env or {}))
         with open(self.log_path, "wb") as log:
@@ -274,7 +277,8 @@ class Daemon:
             self.process.wait()
             raise AssertionError(f"daemon did not stop on SIGTERM within {timeout} s:\n{self.log()}")
         finally:
-            self.folder.cleanup()
+            if self.folder:
+                self.folder.cleanup()
 
 
 def make_programs(root):

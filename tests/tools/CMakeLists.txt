@@ -52,7 +52,7 @@ function(nurbs_plan_test target label)
   endif()
 endfunction()
 
-nurbs_plan_test(nurbs_plan_tests unit NurbsPlanLimitsTest.cpp NurbsPlanActionsTest.cpp NurbsPlanOutputTest.cpp MachineFileTest.cpp
+nurbs_plan_test(nurbs_plan_tests unit NurbsPlanLimitsTest.cpp NurbsPlanActionsTest.cpp NurbsPlanOutputTest.cpp MachineFileTest.cpp KeptParametersTest.cpp
                 NurbsPlanMachineCodesTest.cpp)
 # A robot's joints through the planner: the KR6's setpoints inside its joint limits, refusals before motion.
 nurbs_plan_test(nurbs_plan_joint_tests unit NurbsPlanJointLimitsTest.cpp)

@@ -100,6 +100,16 @@ void read_homes(const std::filesystem::path& file, const toml::table& root, Mach
   m.interpreter.g30_home_mm = r.vector3_or("g30_mm", Eigen::Vector3d::Zero());
 }
 
+// [interpreter].parameter_file: relative to the machine file; without it nothing is kept.
+void read_interpreter(const std::filesystem::path& file, const toml::table& root, MachineFile& m) {
+  const toml::table* interpreter = root["interpreter"].as_table();
+  if (!interpreter) return;
+  const MachineTableReader r(file, *interpreter, "[interpreter]");
+  if (!r.has("parameter_file")) return;
+  const std::filesystem::path kept = r.string("parameter_file", "the parameter file's name (relative to the machine file)");
+  m.kept_parameters = std::make_shared<KeptParameters>(kept.is_absolute() ? kept : file.parent_path() / kept);
+}
+
 // A gantry's axis limits are its motors' (the slower of two on one axis; jerk infinite unless
 // given); a robot's Cartesian axes are no motors, so only the path limits bound them.
 void read_axis_limits(MachineFile& m) {
@@ -263,6 +273,7 @@ MachineFile load_machine_file(const std::filesystem::path& file) {
   read_work_offsets(file, root, m);
   read_tools(file, root, m);
   read_homes(file, root, m);
+  read_interpreter(file, root, m);
   read_machine_io(file, root, m);
   read_axis_limits(m);
   read_orientation_mode(file, root, m);

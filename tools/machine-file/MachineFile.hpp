@@ -8,6 +8,7 @@
 // Every error names the file, the line:column and key, and what was expected.
 
 #include <filesystem>
+#include <memory>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -20,6 +21,7 @@
 #include "planner/limits/MotionLimits.hpp"
 #include "planner/orientation/OrientationMode.hpp"
 #include "tools/machine-file/HomingPlan.hpp"
+#include "tools/machine-file/KeptParameters.hpp"
 #include "tools/machine-file/MachineFileError.hpp"
 #include "tools/machine-file/SoftLimits.hpp"
 
@@ -33,6 +35,8 @@ struct MachineFile {
   planner::MotionLimits limits;          // cycle from [cycle].hz, the rest from [path] and [[joints]]
   planner::LineRunFitterOptions fit;     // tolerance from [path].fit_tolerance_mm
   interp::InterpreterSettings interpreter;
+  // [interpreter].parameter_file: the offsets and homes kept from job to job; null: nothing kept.
+  std::shared_ptr<KeptParameters> kept_parameters;
   kinematics::MachineKinematics kinematics;
   // A robot's tool orientation along G-code moves ([kinematics] orientation_mode).
   planner::OrientationMode orientation_mode = planner::OrientationMode::fixed_orient;

@@ -1,6 +1,8 @@
 #include "tools/machine-file/ProgramTrajectory.hpp"
 
+#include "interp/ParameterTable.hpp"
 #include "interp/ProgramPathSource.hpp"
+#include "interp/WorkCoordinates.hpp"
 
 namespace nurbsd::machine {
 
@@ -40,8 +42,15 @@ ProgramTrajectory::Start ProgramTrajectory::machine_start(const MachineFile& mac
 interp::InterpreterSettings ProgramTrajectory::interpreter_at(const MachineFile& machine,
                                                             const Eigen::Vector3d& machine_position) {
   interp::InterpreterSettings settings = machine.interpreter;
-  const auto g54 = settings.work_offsets.find(54);
-  settings.start_mm = machine_position - (g54 == settings.work_offsets.end() ? Eigen::Vector3d::Zero() : g54->second);
+  if (machine.kept_parameters) settings.parameters = machine.kept_parameters->values();
+  // G54 as the interpreter will start in it: the machine file's origin, then what the parameter
+  // file kept (G10 L2 P1, G92) over it.
+  interp::ParameterTable table;
+  interp::WorkCoordinates coords(table, settings.parameter_unit_mm);
+  if (const auto g54 = settings.work_offsets.find(54); g54 != settings.work_offsets.end()) coords.set_origin(1, g54->second);
+  for (const auto& [index, value] : settings.parameters)
+    if (interp::ParameterTable::valid(index)) table.set(index, value);
+  settings.start_mm = coords.to_program_in(1, machine_position);
   return settings;
 }
 

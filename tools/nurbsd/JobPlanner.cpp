@@ -231,7 +231,23 @@ void JobPlanner::run(std::stop_token stop) {
     }
     if (options_.follower) options_.follower->planner_failed();
   }
+  {
+    std::lock_guard lock(mutex_);
+    kept_ = motion_.source().persistent_parameters();
+    ended_ = true;
+  }
   changed_.notify_all();
+}
+
+void JobPlanner::stop() {
+  thread_.request_stop();
+  changed_.notify_all();
+  if (thread_.joinable()) thread_.join();
+}
+
+std::optional<std::map<int, double>> JobPlanner::persistent_parameters() const {
+  std::lock_guard lock(mutex_);
+  return ended_ ? kept_ : std::nullopt;
 }
 
 }  // namespace nurbsd::daemon

@@ -8,6 +8,7 @@
 #include <condition_variable>
 #include <cstdint>
 #include <functional>
+#include <map>
 #include <memory>
 #include <mutex>
 #include <optional>
@@ -74,6 +75,12 @@ class JobPlanner {
   // Every setpoint of the job, the last included, is queued.
   bool complete() const;
   CodesStatus codes_status() const;
+  // Ends the planning thread (an abort's stop, a fault); the queued setpoints stay queued.
+  void stop();
+  // A G-code job's parameters for the parameter file, once the planning thread has ended (the last
+  // setpoint queued, a failure, stop()): as far as the interpreter read, which at the end of a
+  // job is the whole program. Empty before, and for KRL.
+  std::optional<std::map<int, double>> persistent_parameters() const;
 
  private:
   struct Request {
@@ -118,6 +125,8 @@ class JobPlanner {
   std::string failure_;
   bool complete_ = false;
   CodesStatus codes_status_;
+  bool ended_ = false;
+  std::optional<std::map<int, double>> kept_;
   std::jthread thread_;
 };
 

@@ -78,6 +78,14 @@ MotionJobExecutor::MotionJobExecutor(std::shared_ptr<const machine::MachineFile>
     spdlog::warn("TEST HOOK NURBSD_TEST_PLANNER_FAULT: {}; never set it on a machine", fault_hook_.describe());
   const Eigen::Vector3d start = interp::start_position(machine_.interpreter);
   offset_mm_ = start - machine_.interpreter.start_mm;
+  if (!machine_.kept_parameters)
+    spdlog::info("{}: no [interpreter].parameter_file: offsets and homes set by programs (G10, G92, G28.1) are not "
+                 "kept from job to job", machine_.path.string());
+  else if (const std::string why = parameter_refusal(); !why.empty())
+    spdlog::error("{}; jobs are refused until it is fixed or removed", why);
+  else
+    spdlog::info("offsets and homes kept in {} ({} parameters read)", machine_.kept_parameters->file().string(),
+                 machine_.kept_parameters->values().size());
   DriveBus opened = open_bus(machine_, bus);
   drives_ = std::move(opened.drives);
   bus_ = std::move(opened.bus);
@@ -173,30 +181,56 @@ void MotionJobExecutor::drop_job() {
   follower_->cancel();
   // Nothing commands the spindle and the outputs any more: off, as a job that ended leaves them.
   if (job_) master_->request_auxiliary_stop();
+  if (job_) {
+    job_->stop();
+    keep_parameters();
+  }
   job_.reset();
   jog_.reset();
   after_approach_.reset();
 }
 
+std::string MotionJobExecutor::parameter_refusal() const {
+  if (!machine_.kept_parameters) return "";
+  const std::string error = machine_.kept_parameters->error();
+  return error.empty() ? "" : "the parameter file is damaged, so no job runs from it: " + error;
+}
+
+void MotionJobExecutor::keep_parameters() {
+  if (!machine_.kept_parameters || !job_ || kept_job_ == job_id_) return;
+  const std::optional<std::map<int, double>> parameters = job_->persistent_parameters();
+  if (!parameters) return;  // still planning
+  kept_job_ = job_id_;
+  if (*parameters == machine_.kept_parameters->values()) return;
+  try {
+    machine_.kept_parameters->replace(*parameters);
+    ++kept_version_;
+  } catch (const std::exception& e) {
+    spdlog::error("the job's offsets and homes are not kept: {}", e.what());
+  }
+}
+
 ExecutorResult MotionJobExecutor::load(const ProgramText& program) {
   if (!moving()) drop_job();
+  if (const std::string why = parameter_refusal(); !why.empty()) return ExecutorResult::failure(why);
   DryRun plan = dry_run(program, machine_, machine_position(), joint_position());
   if (!plan.ok()) return ExecutorResult::failure(plan.error);
   spdlog::info("program '{}': {} blocks, {} moves, {:.3f} mm in {:.3f} s ({} cycles), reachable", program.name,
                plan.blocks, plan.moves, plan.length_mm, plan.duration_s, plan.cycles);
-  loaded_ = Loaded{program, plan, machine_position(), {}};
+  loaded_ = Loaded{program, plan, machine_position(), {}, kept_version_};
   return ExecutorResult::success();
 }
 
 ExecutorResult MotionJobExecutor::start() {
   if (!loaded_) return ExecutorResult::failure("no program is loaded");
   if (const std::string why = homing_->refusal(); !why.empty()) return ExecutorResult::failure(why);
-  if ((machine_position() - loaded_->at).norm() > at_start_mm) {
-    // Jogged or moved by MDI since LOAD: the program starts from here, so it is validated from here.
+  if ((machine_position() - loaded_->at).norm() > at_start_mm || loaded_->kept_version != kept_version_) {
+    // Jogged or moved by MDI since LOAD (or its offsets changed): the program starts from here, so it is validated from here.
     DryRun plan = dry_run(loaded_->program, machine_, machine_position(), joint_position());
     if (!plan.ok()) return ExecutorResult::failure("from where the machine stands now: " + plan.error);
     loaded_->plan = plan;
     loaded_->at = machine_position();
+    loaded_->kept_version = kept_version_;
   }
   return run_job(loaded_->program, loaded_->plan);
 }
@@ -248,8 +282,8 @@ ExecutorResult MotionJobExecutor::start_at(int line, bool check) {
                                           approach.length_mm, approach.duration_s, how);
   if (check) return {true, summary};
   if (ExecutorResult started = run_job(r.approach, approach); !started.ok) return started;
-  after_approach_ = at_rest ? AfterApproach{Loaded{program, full, origin.machine, origin.joints}, line}
-                            : AfterApproach{Loaded{r.program, rest, r.point, r.joints}, 0};
+  after_approach_ = at_rest ? AfterApproach{Loaded{program, full, origin.machine, origin.joints, kept_version_}, line}
+                            : AfterApproach{Loaded{r.program, rest, r.point, r.joints, kept_version_}, 0};
   spdlog::info("start at {}", summary);
   return {true, summary};
 }
@@ -259,6 +293,7 @@ ExecutorResult MotionJobExecutor::run_job(const ProgramText& program, const DryR
   if (!fault_.empty()) return ExecutorResult::failure("fault: " + fault_);
   if (moving()) return ExecutorResult::failure("the last motion is still coming to a stop");
   if (homing_->running()) return ExecutorResult::failure("homing is running");
+  if (const std::string why = parameter_refusal(); !why.empty()) return ExecutorResult::failure(why);
   if (ExecutorResult enabled = enable(); !enabled.ok) return enabled;
   drop_job();
   running_ = program;
@@ -488,6 +523,7 @@ void MotionJobExecutor::poll(ExecutorSnapshot& snapshot) {
             : run_job(next.program.program, next.program.plan);
     if (!r.ok) fault_ = "start at a line: " + r.message;
   }
+  keep_parameters();  // once the job's planning has ended: a kill after it keeps what it set
   const SetpointFollower::Report r = follower_->report();
   const auto phase = follower_->phase();
   if (fault_.empty()) {

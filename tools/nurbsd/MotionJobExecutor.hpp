@@ -89,6 +89,7 @@ class MotionJobExecutor final : public JobExecutor {
     DryRun plan;
     Eigen::Vector3d at = Eigen::Vector3d::Zero();  // where the machine stood when it was validated
     std::optional<kinematics::JointVector> joints;  // a robot's joints there (a KRL program starts from them)
+    std::uint64_t kept_version = 0;  // the parameter file's state it was validated with
   };
   struct Jog {
     JogCommand command;
@@ -101,6 +102,11 @@ class MotionJobExecutor final : public JobExecutor {
   kinematics::JointVector joint_position() const;
   // Leaves the job: its planner thread is stopped and the loop follows nothing.
   void drop_job();
+  // The machine's parameter file is damaged: why no job runs; else empty.
+  std::string parameter_refusal() const;
+  // The job's offsets and homes into the parameter file, once its planning has ended (done,
+  // aborted or faulted: as LinuxCNC writes its var file at a program's end); once per job.
+  void keep_parameters();
   bool moving() const;
   // Runs `program` (validated: plan) as the next job from where the machine stands.
   // first_line / start: run from a line of a program planned from where it started.
@@ -136,6 +142,8 @@ class MotionJobExecutor final : public JobExecutor {
   MdiSession mdi_;
   std::unique_ptr<JobPlanner> job_;
   std::uint32_t job_id_ = 0;
+  std::uint32_t kept_job_ = 0;      // the last job whose parameters were kept
+  std::uint64_t kept_version_ = 0;  // counts the parameter file's replacements
   double job_length_mm_ = 0.0;
   double feed_override_ = 1.0;
   double spindle_override_ = 1.0;
