@@ -4,10 +4,12 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <map>
 #include <sstream>
 
 #include "MachineFile.hpp"
 #include "ProgramTrajectory.hpp"
+#include "interp/ParameterFile.hpp"
 #include "RunNurbsPlan.hpp"
 
 namespace nurbsd::test {
@@ -66,7 +68,8 @@ TEST(KeptParameters, ADamagedFileIsAnErrorNamingItsLineAndIsNotOverwritten) {
   const machine::MachineFile m = machine::load_machine_file(file);
   EXPECT_NE(m.kept_parameters->error().find("kept.var:2: expected the value of #5222"), std::string::npos)
       << m.kept_parameters->error();
-  EXPECT_THROW(m.kept_parameters->replace({{5221, 1.0}}), interp::ParameterFileError);
+  const std::map<int, double> other{{5221, 1.0}};
+  EXPECT_THROW(m.kept_parameters->replace(other), interp::ParameterFileError);
   std::ifstream in(dir / "kept.var");
   EXPECT_EQ(std::string((std::istreambuf_iterator<char>(in)), {}), "5221 10\n5222 ten\n");
   std::filesystem::remove_all(dir);
