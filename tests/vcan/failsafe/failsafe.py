@@ -96,12 +96,16 @@ class Sdo:
 class Nurbsd:
     def __init__(self, binary, programs, domain, work, tag, env_extra=None):
         env = dict(os.environ, NURBSD_STATE_DIR=str(work / "state"), **(env_extra or {}))
+        self.tag = tag
         self.log_path = work / f"nurbsd-{tag}.log"
         self.log = open(self.log_path, "w")
         self.started_ns = time.monotonic_ns()
         self.process = subprocess.Popen([binary, "--machine", str(MACHINE), "--bus", "socketcan:vcan0", "--programs",
-                                         str(programs), "--domain", str(domain)], stdout=self.log,
-                                        stderr=subprocess.STDOUT, env=env)
+                                         str(programs), "--domain", str(domain),
+                                         # Inside the test VM on its loopback only; this test is about the
+                                         # fail-safe on CAN, not DDS Security (tests/integration/
+                                         # test_daemon_security.py is).
+                                         "--insecure"], stdout=self.log, stderr=subprocess.STDOUT, env=env)
 
     def text(self):
         self.log.flush()
@@ -223,7 +227,9 @@ def main():
     args = ap.parse_args()
 
     sys.path.insert(0, args.client_dir)
+    sys.path.insert(0, str(HERE.parent))
     import can
+    from vm_logs import show_logs
     from nurbsd_dds import Client, use_loopback
     use_loopback()
 
@@ -350,14 +356,13 @@ def main():
         sim.terminate()
         sim.wait(30)
         sim_log.close()
-        failed = bool(failures) or sys.exc_info()[0] is not None
-        for d in daemons:
-            for line in d.log_path.read_text().splitlines():
-                if failed or "fault" in line or "restarted" in line or "TEST HOOK" in line:
-                    print(f"nurbsd: {line}", flush=True)
-        if failed:
-            for line in (work / "drive-sim.log").read_text().splitlines()[-20:]:
-                print(f"nurbs-drive-sim: {line}", flush=True)
+        if failures or sys.exc_info()[0] is not None:
+            show_logs([(f"nurbsd ({d.tag})", d.log_path) for d in daemons] + [("nurbs-drive-sim", work / "drive-sim.log")])
+        else:
+            for d in daemons:
+                for line in d.log_path.read_text().splitlines():
+                    if "fault" in line or "restarted" in line or "TEST HOOK" in line:
+                        print(f"nurbsd ({d.tag}): {line}", flush=True)
 
     print("\n".join(["", "measured detection times:"] + measured), flush=True)
     print(f"{len(failures)} check(s) failed" if failures else "all checks passed", flush=True)
