@@ -122,6 +122,7 @@ void Cia402Master::watch_path_stop(std::int64_t cycle) {
 void Cia402Master::watch_feedback(std::size_t i, std::int64_t cycle) {
   auto& d = drives_[i];
   d.silent_cycles = d.fresh ? 0 : d.silent_cycles + 1;
+  d.unheard_cycles = d.fresh ? 0 : d.unheard_cycles + 1;
   if (d.silent_cycles > int(config_.tpdo_timeout_cycles))
     raise({DriveFault::Kind::tpdo_missing, node(i), 0, 0, d.silent_cycles, cycle, config_.tpdo_timeout_cycles});
   if (d.jump) raise({DriveFault::Kind::position_jump, node(i), 0, 0, d.jump, cycle, d.step_limit});
@@ -131,9 +132,10 @@ void Cia402Master::watch_feedback(std::size_t i, std::int64_t cycle) {
 void Cia402Master::on_feedback(std::size_t drive, std::uint16_t statusword, std::int32_t position_actual) {
   auto& d = drives_[drive];
   if (d.heard && d.step_limit && !homing(drive)) {
-    // One TPDO per SYNC: since the last one the drive moved at most one cycle per SYNC missed.
+    // One TPDO per SYNC: since the last one the drive moved at most one cycle per SYNC missed (a fault
+    // reset in between, which restarts the TPDO timeout, does not shorten that time).
     const std::int64_t change = std::llabs(std::int64_t(position_actual) - d.actual);
-    if (change > std::int64_t(d.step_limit) * (1 + d.silent_cycles) && change > d.jump) d.jump = change;
+    if (change > std::int64_t(d.step_limit) * (1 + std::int64_t(d.unheard_cycles)) && change > d.jump) d.jump = change;
   }
   d.statusword = statusword;
   d.actual = position_actual;

@@ -84,7 +84,8 @@ class Cia402Master {
     std::uint64_t enabled_sends = 0;     // targets sent while in Operation enabled, in a row
     int resetting = 0;                   // cycles of fault-reset grace left
     bool reached_enabled = false;        // in Operation enabled since the goal became operation_enabled
-    int silent_cycles = 0;               // cycles since the last TPDO
+    int silent_cycles = 0;               // cycles since the last TPDO, or since a fault reset: its timeout
+    int unheard_cycles = 0;              // cycles since the last TPDO, whatever came between: the jump check's
     std::int64_t jump = 0;               // the largest implausible change a TPDO brought this cycle
     std::int32_t step_limit = 0;         // counts per cycle the drive's velocity limit allows; 0: unchecked
   };

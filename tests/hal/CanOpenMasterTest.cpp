@@ -281,6 +281,26 @@ TEST_F(MasterFixture, APositionThatJumpsFurtherThanTheDrivesVelocityLimitIsAFaul
   EXPECT_GT(master.fault().value, 2001);
 }
 
+TEST_F(MasterFixture, AfterAJumpTheDriveSilentWhileItsFaultIsResetComesBackWithoutAJump) {
+  enable();
+  slaves[2]->position_jump = 50'000;
+  for (int i = 0; i < 3 && !master.has_fault(); ++i) run_cycle();
+  ASSERT_EQ(master.fault().kind, DriveFault::Kind::position_jump);
+  // Silent for 100 cycles (pre-operational) while the jump goes away; its first TPDO after the reset moves
+  // the position back by 50000 counts, within what 100 cycles allow (100 x 2001): no new fault.
+  slaves[2]->mute_tpdo = true;
+  for (int i = 0; i < 100; ++i) run_cycle();
+  slaves[2]->position_jump = 0;
+  slaves[2]->mute_tpdo = false;
+  master.request_fault_reset();
+  for (int i = 0; i < 10; ++i) run_cycle();
+  EXPECT_FALSE(master.has_fault()) << describe(master.fault());
+  // A jump in one cycle is still one.
+  slaves[2]->position_jump = 50'000;
+  for (int i = 0; i < 3 && !master.has_fault(); ++i) run_cycle();
+  EXPECT_EQ(master.fault().kind, DriveFault::Kind::position_jump);
+}
+
 TEST_F(MasterFixture, AFaultRaisedFromAnotherThreadStopsEveryDriveInTheNextCycle) {
   enable();
   std::thread([this] { master.raise({DriveFault::Kind::planner_deadline, 0, 0, 0, 45'000'000, 0, 40'000'000}); }).join();
