@@ -1,5 +1,7 @@
 // Each injectable fault, from the manufacturer objects 0x2000..0x2003 over SDO and from the
 // command line's schedule (after N SYNC frames).
+#include <algorithm>
+
 #include <gtest/gtest.h>
 
 #include "tests/tools/DriveOnBus.hpp"
@@ -136,6 +138,25 @@ TEST(FaultInjection, PositionJumpShowsInThePositionActual) {
   bus.must_write(0x2006, 0, 50'000, 4);
   EXPECT_EQ(std::int32_t(bus.read(0x6064, 0)), 50'000);
   EXPECT_DOUBLE_EQ(bus.drive().motor_position(), 0.0) << "the motor did not move";
+}
+
+TEST(FaultInjection, PositionJumpIsNoFollowingErrorOfTheDrive) {
+  DriveOnBus bus;
+  bus.must_write(0x6065, 0, 1000, 4);  // following error window, counts; time out 0x6066 = 0
+  bus.enable_in_csp(0);
+  bus.must_write(0x2006, 0, 50'000, 4);
+  for (int i = 0; i < 5; ++i) {
+    bus.rpdo1(0x0F, 0);
+    bus.sync();
+  }
+  const auto frames = bus.received();
+  const auto tpdo = std::find_if(frames.rbegin(), frames.rend(), [](const hal::CanFrame& f) { return f.id == 0x181; });
+  ASSERT_NE(tpdo, frames.rend());
+  EXPECT_EQ(std::int32_t(tpdo->data[2] | tpdo->data[3] << 8 | tpdo->data[4] << 16 | std::uint32_t(tpdo->data[5]) << 24),
+            50'000) << "the TPDO carries the jump";
+  EXPECT_TRUE(std::none_of(frames.begin(), frames.end(), [](const hal::CanFrame& f) { return f.id == 0x81; }))
+      << "no EMCY: the drive's own loop follows its target";
+  EXPECT_EQ(bus.drive().state(), Cia402State::operation_enabled);
 }
 
 TEST(FaultInjection, IgnoredSyncMeansNoStepAndNoTpdo) {

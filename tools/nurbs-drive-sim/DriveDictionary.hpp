@@ -28,7 +28,7 @@ constexpr std::uint16_t fault_emcy_code = 0x2002;
 constexpr std::uint16_t fault_following_error = 0x2003;
 constexpr std::uint16_t fault_quick_stop = 0x2004;     // the drive quick-stops by itself (its own input, STO)
 constexpr std::uint16_t fault_stop_tpdo = 0x2005;      // TPDOs stop, the heartbeat goes on
-constexpr std::uint16_t fault_position_jump = 0x2006;  // counts added to the position actual
+constexpr std::uint16_t fault_position_jump = 0x2006;  // counts added to the position actual it reports (not to its loop's)
 constexpr std::uint16_t fault_ignore_sync = 0x2007;    // SYNC is not acted on: no motion step, no TPDO
 // CiA 402.
 constexpr std::uint16_t abort_connection_option_code = 0x6007;

@@ -436,7 +436,10 @@ void SimulatedDrive::step_motion(double dt) {
     following_error_time_s_ = 0;
     return;
   }
-  const double error = position_demand_ - double(reported_position());
+  // The injected position jump is in what the drive reports (a garbage or foreign TPDO the master has to
+  // catch), not in what its own loop follows: it is no following error of the drive.
+  const double jump = double(dictionary_.get(o::fault_position_jump, 0));
+  const double error = position_demand_ - (double(reported_position()) - jump);
   const auto window = std::uint32_t(dictionary_.get(o::following_error_window, 0));
   // 0xFFFFFFFF switches the monitoring off (CiA 402-2 0x6065).
   following_error_exceeded_ = window != 0xFFFF'FFFF && std::abs(error) > double(window);
