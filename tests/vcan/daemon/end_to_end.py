@@ -122,7 +122,9 @@ def main():
     args = ap.parse_args()
 
     sys.path.insert(0, args.client_dir)
+    sys.path.insert(0, str(HERE.parent))
     import can
+    from vm_processes import as_drives
     from nurbsd_dds import Client, use_loopback
     use_loopback()
 
@@ -135,7 +137,7 @@ def main():
     sim_log = open(work / "drive-sim.log", "w")
     daemon_log_path = work / "nurbsd.log"
     daemon_log = open(daemon_log_path, "w")
-    sim = subprocess.Popen([args.drive_sim, "--bus", "socketcan:vcan0", "--nodes", "1-3", "--record", str(record)],
+    sim = subprocess.Popen(as_drives([args.drive_sim, "--bus", "socketcan:vcan0", "--nodes", "1-3", "--record", str(record)]),
                            stdout=sim_log, stderr=subprocess.STDOUT)
     time.sleep(0.5)
     daemon = subprocess.Popen([args.nurbsd, "--machine", str(MACHINE), "--bus", "socketcan:vcan0", "--programs",

@@ -95,24 +95,22 @@ def main():
     args = ap.parse_args()
 
     sys.path.insert(0, args.client_dir)
+    sys.path.insert(0, str(HERE.parent))
     from nurbsd_dds import Client, use_loopback
+    from vm_processes import as_drives, show_logs
     use_loopback()
 
     work = Path(tempfile.mkdtemp(prefix="nurbsd-mcodes-", dir="/tmp"))
     machine = work / "mill-vm.toml"
-    # The planning thread runs 400 ms ahead: under TCG it stalls for tens of ms, and the spindle wait and the
-    # stops are long enough that a later feed reaction does not matter here.
-    gantry = (HERE / "gantry-vm.toml").read_text().replace("[cycle]\nhz = 250\n", "[cycle]\nhz = 250\nplanner_lead_ms = 400\n")
-    assert "planner_lead_ms" in gantry, "gantry-vm.toml's [cycle] changed: update this test"
-    machine.write_text(gantry + EXTRA)
+    machine.write_text((HERE / "gantry-vm.toml").read_text() + EXTRA)
     programs = work / "programs"
     programs.mkdir()
     (programs / "mcodes.ngc").write_text(PROGRAM)
     record = work / "record.csv"
     sim_log = open(work / "drive-sim.log", "w")
     daemon_log = open(work / "nurbsd.log", "w")
-    sim = subprocess.Popen([args.drive_sim, "--bus", "socketcan:vcan0", "--nodes", "1-3,5", "--io-nodes", "6",
-                            "--record", str(record)],
+    sim = subprocess.Popen(as_drives([args.drive_sim, "--bus", "socketcan:vcan0", "--nodes", "1-3,5", "--io-nodes", "6",
+                                      "--record", str(record)]),
                            stdout=sim_log, stderr=subprocess.STDOUT)
     time.sleep(0.5)
     daemon = subprocess.Popen([args.nurbsd, "--machine", str(machine), "--bus", "socketcan:vcan0", "--programs",
@@ -162,6 +160,9 @@ def main():
         check(s.state == "aborted" and s.spindle_commanded_rpm == 0 and s.spindle_actual_rpm == 0,
               f"aborted, the spindle stopped: {s.spindle_commanded_rpm:.0f} / {s.spindle_actual_rpm:.0f} rpm")
         time.sleep(0.5)
+    except BaseException:
+        show_logs([("nurbsd", work / "nurbsd.log"), ("nurbs-drive-sim", work / "drive-sim.log")])
+        raise
     finally:
         daemon.terminate()
         code = daemon.wait(30)
@@ -190,9 +191,13 @@ def main():
     first_run = [v for v in velocity if v[0] < marks["end"]]
     at_12000 = [t for t, v in first_run if v == 12000]
     check(bool(at_12000), f"the spindle's target velocity reaches 12000 rpm ({[v for _, v in first_run]})")
-    # The first cut: Z from the rapid's end (program -20 + tool 75 = 55 mm) down towards 45 mm.
-    z = [(int(r["time_ns"]), int(r["target_position"])) for r in axes if r["node"] == "3"]
-    cut = [t for t, c in z if marks["m6_resume"] < t < marks["m0"] and c < 55 * COUNTS - 5]
+    # The first cut: Z from the rapid's end (program -20 + tool 75 = 55 mm) down towards 45 mm. The rapid
+    # climbs to 55 mm from below (the machine stands at Z 0 after M6), so the cut is the first target
+    # below 55 mm after Z got there.
+    z = [(int(r["time_ns"]), int(r["target_position"])) for r in axes if r["node"] == "3"
+         and marks["m6_resume"] < int(r["time_ns"]) < marks["m0"]]
+    rapid_end = next((t for t, c in z if c >= 55 * COUNTS - 5), None)
+    cut = [t for t, c in z if rapid_end is not None and t > rapid_end and c < 55 * COUNTS - 5]
     if at_12000 and cut:
         check(at_12000[0] < cut[0], "12000 rpm is commanded before the first cut moves")
         waited = (cut[0] - at_12000[0]) / 1e9
@@ -209,7 +214,7 @@ def main():
 
     print(f"{len(failures)} failed", flush=True)
     if failures:
-        print((work / "nurbsd.log").read_text()[-4000:], flush=True)
+        show_logs([("nurbsd", work / "nurbsd.log"), ("nurbs-drive-sim", work / "drive-sim.log")])
     return 1 if failures else 0
 
 

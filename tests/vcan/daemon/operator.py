@@ -2,6 +2,8 @@
 """In the VM, on vcan0: the operator's verbs on nurbsd (its CANopen master) against nurbs-drive-sim,
 with candump recording every frame, driven by nurbsctl and the independent Cyclone DDS client.
 
+  0. homing (required by the machine file): MDI refused until homed; `nurbsctl home` runs each drive's
+     CiA 402 homing mode (limit-switch method 17 to nurbs-drive-sim's switch) in the file's order, Z first;
   1. a continuous jog of X for 1 s: when the keep-alive stops, X stops on the jerk-limited ramp;
      the stop distance measured in the RPDO targets equals the ramp's, v T / 2;
   2. a jog into X's soft limit (150 mm) stops there: the last target is the limit's count and the
@@ -40,23 +42,50 @@ def check(ok, what):
         failures.append(what)
 
 
-def read_candump(path):
-    """[(kind, node, a, b)] in bus order: ('sync',), ('rpdo', node, controlword, target), ('tpdo', node, statusword, pos)."""
-    out = []
-    for line in open(path):
+class BusLog:
+    """candump -L's log as frames [(kind, node, a, b)] in bus order: ('sync',), ('rpdo', node, controlword, target),
+    ('tpdo', node, statusword, pos), ('sdo', node, index << 8 | subindex, value) of an expedited download,
+    ('heartbeat', node, time_s, state).
+    Parsed as it grows: the whole log (1750 frames a second) read again for every question took the emulated
+    CPU from the daemon and the drives for seconds (a drive's heartbeat missed by 750 ms)."""
+
+    def __init__(self, path):
+        self.path = path
+        self.file = None
+        self.partial = ""
+        self.frames_so_far = []
+
+    def frames(self):
+        if self.file is None:
+            self.file = open(self.path)
+        lines = (self.partial + self.file.read()).split("\n")
+        self.partial = lines.pop()  # a line candump is still writing
+        for line in lines:
+            frame = self.parse(line)
+            if frame:
+                self.frames_so_far.append(frame)
+        return self.frames_so_far
+
+    @staticmethod
+    def parse(line):
         parts = line.split()
         if len(parts) < 3 or "#" not in parts[2]:
-            continue
+            return None
         ident, data = parts[2].split("#", 1)
         ident = int(ident, 16)
         raw = bytes.fromhex(data) if data else b""
         if ident == 0x080:
-            out.append(("sync", 0, 0, 0))
-        elif 0x200 < ident < 0x280 and len(raw) >= 6:
-            out.append(("rpdo", ident - 0x200, int.from_bytes(raw[0:2], "little"), int.from_bytes(raw[2:6], "little", signed=True)))
-        elif 0x180 < ident < 0x200 and len(raw) >= 6:
-            out.append(("tpdo", ident - 0x180, int.from_bytes(raw[0:2], "little"), int.from_bytes(raw[2:6], "little", signed=True)))
-    return out
+            return ("sync", 0, 0, 0)
+        if 0x200 < ident < 0x280 and len(raw) >= 6:
+            return ("rpdo", ident - 0x200, int.from_bytes(raw[0:2], "little"), int.from_bytes(raw[2:6], "little", signed=True))
+        if 0x180 < ident < 0x200 and len(raw) >= 6:
+            return ("tpdo", ident - 0x180, int.from_bytes(raw[0:2], "little"), int.from_bytes(raw[2:6], "little", signed=True))
+        if 0x700 < ident < 0x780 and len(raw) == 1:
+            return ("heartbeat", ident - 0x700, float(parts[0].strip("()")), raw[0])
+        if 0x600 < ident < 0x680 and len(raw) >= 8 and raw[0] in (0x2F, 0x2B, 0x23):
+            return ("sdo", ident - 0x600, int.from_bytes(raw[1:3], "little") << 8 | raw[3],
+                    int.from_bytes(raw[4:8], "little", signed=True))
+        return None
 
 
 def targets(frames, node):
@@ -101,7 +130,9 @@ def main():
     args = ap.parse_args()
 
     sys.path.insert(0, args.client_dir)
+    sys.path.insert(0, str(HERE.parent))
     from nurbsd_dds import Client, use_loopback
+    from vm_processes import as_drives, show_logs
     use_loopback()
 
     work = Path(tempfile.mkdtemp(prefix="nurbsd-operator-", dir="/tmp"))
@@ -114,26 +145,33 @@ def main():
     sim_log = open(work / "drive-sim.log", "w")
     daemon_log_path = work / "nurbsd.log"
     daemon_log = open(daemon_log_path, "w")
-    sim = subprocess.Popen([args.drive_sim, "--bus", "socketcan:vcan0", "--nodes", "1-3"], stdout=sim_log,
+    switches = [a for node in NODES for a in ("--negative-limit-switch", f"{node}:-2000")]  # operator-vm.toml [homing]
+    sim = subprocess.Popen(as_drives([args.drive_sim, "--bus", "socketcan:vcan0", "--nodes", "1-3", *switches]), stdout=sim_log,
                            stderr=subprocess.STDOUT)
     time.sleep(0.5)
     daemon = subprocess.Popen([args.nurbsd, "--machine", str(MACHINE), "--bus", "socketcan:vcan0", "--programs",
-                               str(programs), "--domain", str(args.domain)], stdout=daemon_log, stderr=subprocess.STDOUT)
+                               str(programs), "--domain", str(args.domain),
+                               # Inside the test VM on its loopback only; this test is about the operator's verbs
+                               # on CAN, not DDS Security (tests/integration/test_daemon_security.py is).
+                               "--insecure"], stdout=daemon_log, stderr=subprocess.STDOUT)
     env = dict(os.environ)
 
     def ctl(*a):
-        r = subprocess.run([args.nurbsctl, "--domain", str(args.domain), "--machine", NAME, "--timeout", "30", *a],
+        r = subprocess.run([args.nurbsctl, "--domain", str(args.domain), "--machine", NAME, "--timeout", "30",
+                            "--insecure", *a],  # as the daemon
                            capture_output=True, text=True, timeout=120, env=env)
         return r
 
+    bus_log = BusLog(dump_path)
+
     def frames_since(mark):
-        return read_candump(dump_path)[mark:]
+        return bus_log.frames()[mark:]
 
     def mark():
         time.sleep(0.3)
-        return len(read_candump(dump_path))
+        return len(bus_log.frames())
 
-    states = {"idle", "loaded", "running", "paused", "done", "aborted", "fault", "jogging", "mdi"}
+    states = {"idle", "loaded", "running", "paused", "done", "aborted", "fault", "jogging", "mdi", "homing"}
     try:
         client = Client(args.domain, name="operator-python-client")
         client.wait_for([NAME], timeout=90)
@@ -142,12 +180,38 @@ def main():
             deadline = time.monotonic() + 60
             while time.monotonic() < deadline:
                 s = client.wait_state(NAME, states, timeout=60)
-                if s.state not in ("jogging", "mdi", "running") and s.feed_mm_s == 0.0:
+                if s.state not in ("jogging", "mdi", "running", "homing") and s.feed_mm_s == 0.0:
                     return s
                 time.sleep(0.05)
             return s
 
-        # 6. Bad arguments first, from rest: refused with the reason, nothing moves.
+        # 0. Homing (the machine file requires it): MDI and start refused until homed; `nurbsctl home` puts
+        # each drive in homing mode (0x6060 = 6) in the machine file's order, Z first, and each runs its
+        # limit-switch method down to its switch and back to the edge, which reads 0.
+        s = rest()
+        check((s.homed, s.not_homed) == ("", "X,Y,Z"), f"at power-on nothing is homed ({s.homed!r}, not {s.not_homed!r})")
+        reply = client.request(NAME, "mdi", "G91 G1 X1 F600", timeout=30)
+        check(not reply.accepted and "home first" in reply.message, f"mdi refused until homed: {reply.message}")
+        m = mark()
+        r = ctl("home")
+        check(r.returncode == 0, f"nurbsctl home exits 0 ({(r.stdout + r.stderr).strip().splitlines()[-1:]})")
+        s = rest()
+        check((s.homed, s.not_homed) == ("X,Y,Z", ""), f"homed {s.homed!r}, not homed {s.not_homed!r}")
+        check(all(-1e-3 <= q < 0.05 for q in s.joints), f"every joint at its home, off its switch: {list(s.joints)}")
+        frames = frames_since(m)
+        homing = [f[1] for f in frames if f[0] == "sdo" and f[2] == 0x606000 and f[3] == 6]
+        check(homing == [3, 1, 2], f"homing mode set on nodes {homing} (the order Z, X, Y is nodes 3, 1, 2)")
+        for node in NODES:
+            lowest = min((f[3] for f in frames if f[0] == "tpdo" and f[1] == node), default=None)
+            check(lowest is not None and lowest <= -1900,
+                  f"node {node} went down to its switch at -2000 counts (lowest position {lowest})")
+        # Homed, each joint stands off its switch by the drive's zero-speed stop (16 um here): back to the
+        # program's start, where the full run below starts as after power-on.
+        r = ctl("mdi", "G90 G0 X0 Y0 Z0")
+        s = rest()
+        check(r.returncode == 0 and all(abs(q) < 1e-6 for q in s.joints), f"mdi G0 to the program's start: {list(s.joints)}")
+
+        # 6. Bad arguments, from rest: refused with the reason, nothing moves.
         before = rest().position
         for verb, argument, reason in (("jog", "Q 10", "unknown axis 'Q'"), ("jog", "X nan", "finite"),
                                        ("jog", "X 10 1000", "beyond its soft limit"),
@@ -178,7 +242,9 @@ def main():
         def from_line4(seq_x, seq_y):
             # From the last cycle standing at (30, 5) before moving on to (30, 25); a target held for a
             # cycle the planner did not fill (an emulated CPU) is one target.
-            k = max(i for i in range(len(seq_x)) if seq_x[i] == 30000 and seq_y[i] == 5000)
+            k = max((i for i in range(len(seq_x)) if seq_x[i] == 30000 and seq_y[i] == 5000), default=None)
+            if k is None:
+                return []
             out = []
             for p in zip(seq_x[k:], seq_y[k:]):
                 if not out or out[-1] != p:
@@ -200,7 +266,8 @@ def main():
         x = targets(frames_since(m), 1)
         measured, expected = stop_distance(x, 40.0)
         check(measured is not None and abs(measured - expected) < 0.02,
-              f"dead-man stop: {measured if measured is None else round(measured, 4)} mm, the ramp's {expected:.4f} mm")
+              f"dead-man stop: {measured if measured is None else round(measured, 4)} mm, the ramp's "
+              f"{expected if expected is None else round(expected, 4)} mm")
 
         # 2. Into the soft limit.
         at = rest().position[0]
@@ -244,6 +311,8 @@ def main():
                 syncs += 1
                 rpdo, tpdo = {}, {}
                 continue
+            if f[0] not in ("rpdo", "tpdo"):
+                continue
             (rpdo if f[0] == "rpdo" else tpdo)[f[1]] = f[2]
             if sent is None and len(rpdo) == 3 and all((cw & 0x6) == 0x2 for cw in rpdo.values()):
                 sent = syncs
@@ -266,9 +335,18 @@ def main():
         dump.wait(10)
         daemon_log.close()
         sim_log.close()
-        for line in daemon_log_path.read_text().splitlines():
-            if "real-time loop" in line or "fault" in line or "jog" in line or "e-stop" in line:
-                print("nurbsd: " + line, flush=True)
+        if failures or sys.exc_info()[0] is not None:
+            show_logs([("nurbsd", daemon_log_path), ("nurbs-drive-sim", work / "drive-sim.log")])
+            # A heartbeat fault: whether the drives sent late or the daemon did not hear them.
+            for node in (*NODES, 127):
+                beats = [f[2] for f in bus_log.frames() if f[0] == "heartbeat" and f[1] == node]
+                gaps = sorted(((b - a, a) for a, b in zip(beats, beats[1:])), reverse=True)[:3]
+                print(f"bus: node {node}: {len(beats)} heartbeats on vcan0, longest gaps "
+                      + ", ".join(f"{g * 1000:.0f} ms after {a:.3f}" for g, a in gaps), flush=True)
+        else:
+            for line in daemon_log_path.read_text().splitlines():
+                if "real-time loop" in line or "fault" in line or "jog" in line or "e-stop" in line:
+                    print("nurbsd: " + line, flush=True)
 
     print(f"{len(failures)} check(s) failed" if failures else "all checks passed", flush=True)
     return 1 if failures else 0

@@ -229,7 +229,7 @@ def main():
     sys.path.insert(0, args.client_dir)
     sys.path.insert(0, str(HERE.parent))
     import can
-    from vm_logs import show_logs
+    from vm_processes import as_drives, show_logs
     from nurbsd_dds import Client, use_loopback
     use_loopback()
 
@@ -240,7 +240,7 @@ def main():
     (programs / PROGRAM.name).write_text(PROGRAM.read_text())
     record = work / "record.csv"
     sim_log = open(work / "drive-sim.log", "w")
-    sim = subprocess.Popen([args.drive_sim, "--bus", "socketcan:vcan0", "--nodes", "1-3", "--record", str(record)],
+    sim = subprocess.Popen(as_drives([args.drive_sim, "--bus", "socketcan:vcan0", "--nodes", "1-3", "--record", str(record)]),
                            stdout=sim_log, stderr=subprocess.STDOUT)
     time.sleep(0.5)
     sdo = Sdo(can)
@@ -301,7 +301,9 @@ def main():
 
         # 4. Restarted after the crash: says so, enables and moves nothing; then its planner throws.
         second = Nurbsd(args.nurbsd, programs, args.domain, work, "second",
-                        {"NURBSD_TEST_PLANNER_FAULT": "throw@1.0"})
+                        # Late enough in the 3 s job that the SIGSTOP below (at 5 % of it) comes
+                        # before: the planner runs planner_lead_ms (400) ahead of the drives.
+                        {"NURBSD_TEST_PLANNER_FAULT": "throw@2.0"})
         daemons.append(second)
         deadline = time.monotonic() + 120
         s = None
@@ -327,13 +329,13 @@ def main():
         check(t_seen is not None and "planner failed" in s.error and "injected planner failure" in s.error,
               f"planner exception: fault with the error ({s.error if s else None!r})")
         if t_seen:
-            measure(f"planner exception at 1.0 s of plan time: fault in the status {(t_seen - t_start) / 1e6:.0f} ms "
+            measure(f"planner exception at 2.0 s of plan time: fault in the status {(t_seen - t_start) / 1e6:.0f} ms "
                     f"after start")
         check_stopped_and_latched(client, record, t_seen or 0, "planner exception")
         reset_and_check_nothing_enables(client, record, "planner exception")
 
         # 5. SIGSTOP mid-job (a hung daemon), then SIGCONT: the drives stopped and stay stopped.
-        start_job(client)  # the hook throws at 1.0 s: stop it before
+        start_job(client)  # the hook throws at 2.0 s: stopped before
         wait_progress(client, 0.05)
         t_stop = time.monotonic_ns()
         second.signal(signal.SIGSTOP)
