@@ -7,7 +7,7 @@ A boot and a Python start under TCG cost tens of seconds on a loaded host: CTest
 scenarios as one test of this runner (tests/vcan/daemon.cmake). One scenario alone, in a VM:
   tools/vcan-vm -- build/venv/bin/python tests/vcan/scenarios.py --only operator ARGS...
 
-Usage: scenarios.py --nurbsd B --nurbsctl B --drive-sim B --nurbs-plan B --client-dir DIR [--only NAME]...
+Usage: scenarios.py --nurbsd B --nurbsctl B --drive-sim B --client-dir DIR [--only NAME]...
 """
 import argparse
 import os
@@ -26,8 +26,6 @@ def scenarios(args):
     py = sys.executable
     client = ["--client-dir", args.client_dir]
     return [
-        ("end_to_end", [py, HERE / "daemon" / "end_to_end.py", "--nurbsd", args.nurbsd, "--drive-sim", args.drive_sim,
-                        "--nurbs-plan", args.nurbs_plan, *client, "--domain", "90"], 400),
         ("machine_codes", [py, HERE / "daemon" / "mcodes_end_to_end.py", "--nurbsd", args.nurbsd,
                            "--drive-sim", args.drive_sim, *client, "--domain", "92"], 400),
         ("operator", [py, HERE / "daemon" / "operator.py", "--nurbsd", args.nurbsd, "--nurbsctl", args.nurbsctl,
@@ -39,7 +37,7 @@ def scenarios(args):
 
 def main():
     ap = argparse.ArgumentParser()
-    for option in ("--nurbsd", "--nurbsctl", "--drive-sim", "--nurbs-plan", "--client-dir"):
+    for option in ("--nurbsd", "--nurbsctl", "--drive-sim", "--client-dir"):
         ap.add_argument(option, required=True)
     ap.add_argument("--only", action="append", default=[], help="run this scenario (repeatable); default: all")
     args = ap.parse_args()

@@ -102,7 +102,11 @@ def main():
 
     work = Path(tempfile.mkdtemp(prefix="nurbsd-mcodes-", dir="/tmp"))
     machine = work / "mill-vm.toml"
-    machine.write_text((HERE / "gantry-vm.toml").read_text() + EXTRA)
+    # The planning thread runs 400 ms ahead: under TCG it stalls for tens of ms, and the spindle wait and the
+    # stops are long enough that a later feed reaction does not matter here.
+    gantry = (HERE / "gantry-vm.toml").read_text().replace("[cycle]\nhz = 250\n", "[cycle]\nhz = 250\nplanner_lead_ms = 400\n")
+    assert "planner_lead_ms" in gantry, "gantry-vm.toml's [cycle] changed: update this test"
+    machine.write_text(gantry + EXTRA)
     programs = work / "programs"
     programs.mkdir()
     (programs / "mcodes.ngc").write_text(PROGRAM)
