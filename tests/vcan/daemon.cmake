@@ -27,5 +27,5 @@ if(TARGET nurbsd AND TARGET nurbsctl AND TARGET nurbs-drive-sim)
     COMMAND ${NURBSD_VENV}/bin/python ${CMAKE_CURRENT_SOURCE_DIR}/scenarios.py
       --nurbsd $<TARGET_FILE:nurbsd> --nurbsctl $<TARGET_FILE:nurbsctl> --drive-sim $<TARGET_FILE:nurbs-drive-sim>
       --client-dir ${PROJECT_SOURCE_DIR}/tests/integration
-    TIMEOUT 1500)
+    TIMEOUT 2400)
 endif()

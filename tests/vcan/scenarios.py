@@ -22,16 +22,17 @@ HERE = Path(__file__).resolve().parent
 
 def scenarios(args):
     """(name, command, timeout s), in the order they run. Each gets a DDS domain of its own, so that
-    a process one left behind cannot answer for the next one's daemon."""
+    a process one left behind cannot answer for the next one's daemon. The timeouts are for a loaded
+    2-core host (operator: 400 s seen there), several times what an idle one takes."""
     py = sys.executable
     client = ["--client-dir", args.client_dir]
     return [
         ("machine_codes", [py, HERE / "daemon" / "mcodes_end_to_end.py", "--nurbsd", args.nurbsd,
-                           "--drive-sim", args.drive_sim, *client, "--domain", "92"], 400),
+                           "--drive-sim", args.drive_sim, *client, "--domain", "92"], 600),
         ("operator", [py, HERE / "daemon" / "operator.py", "--nurbsd", args.nurbsd, "--nurbsctl", args.nurbsctl,
-                      "--drive-sim", args.drive_sim, *client, "--domain", "93"], 400),
+                      "--drive-sim", args.drive_sim, *client, "--domain", "93"], 900),
         ("failsafe", [py, HERE / "failsafe" / "failsafe.py", "--nurbsd", args.nurbsd, "--drive-sim", args.drive_sim,
-                      *client, "--domain", "94"], 600),
+                      *client, "--domain", "94"], 900),
     ]
 
 
@@ -58,9 +59,14 @@ def main():
             code = process.wait(timeout)
             outcome = "passed" if code == 0 else f"FAILED (exit status {code})"
         except subprocess.TimeoutExpired:
-            os.killpg(process.pid, signal.SIGKILL)
-            process.wait()
-            outcome = f"FAILED (killed after {timeout} s)"
+            # SIGINT first: the script's finally stops its daemon and simulator and prints their logs.
+            os.kill(process.pid, signal.SIGINT)
+            try:
+                process.wait(60)
+            except subprocess.TimeoutExpired:
+                os.killpg(process.pid, signal.SIGKILL)
+                process.wait()
+            outcome = f"FAILED (stopped after {timeout} s)"
         try:
             os.killpg(process.pid, signal.SIGKILL)  # whatever it left running
         except ProcessLookupError:

@@ -39,6 +39,7 @@ HZ = 250
 CYCLE_MS = 1000 / HZ
 CONSUMER_MS = 1000  # [bus] master_heartbeat_timeout_ms
 NODES = (1, 2, 3)
+FEED_MM_S = 50  # long-line.ngc
 QUICK_STOP_DECELERATION = 200_000  # counts/s^2 written to node 1's 0x6085: a ramp the record can show
 
 failures = []
@@ -145,6 +146,18 @@ def wait_progress(client, progress, timeout=30):
         if s is not None and s.state == "running" and s.progress >= progress:
             return s
         if s is not None and s.state == "fault":
+            return s
+        time.sleep(0.005)
+    return status(client)
+
+
+def wait_cruise(client, timeout=30):
+    """Until the job moves at its programmed feed (long-line.ngc's F3000): a kill there gives the drives'
+    own ramp something to brake from (at a given progress the job may stand at the line's far end)."""
+    deadline = time.monotonic() + timeout
+    while time.monotonic() < deadline:
+        s = status(client)
+        if s is not None and (s.state == "fault" or (s.state == "running" and s.feed_mm_s >= 0.9 * FEED_MM_S)):
             return s
         time.sleep(0.005)
     return status(client)
@@ -292,7 +305,7 @@ def main():
         # 3. kill -9 mid-job.
         sdo.write(1, 0x6085, QUICK_STOP_DECELERATION, 4)
         start_job(client)
-        wait_progress(client, 0.25)
+        wait_cruise(client)
         t_kill = time.monotonic_ns()
         first.signal(signal.SIGKILL)
         first.end()
@@ -301,7 +314,7 @@ def main():
 
         # 4. Restarted after the crash: says so, enables and moves nothing; then its planner throws.
         second = Nurbsd(args.nurbsd, programs, args.domain, work, "second",
-                        # Late enough in the 3 s job that the SIGSTOP below (at 5 % of it) comes
+                        # Late enough in the 3 s job that the SIGSTOP below (at its first cruise) comes
                         # before: the planner runs planner_lead_ms (400) ahead of the drives.
                         {"NURBSD_TEST_PLANNER_FAULT": "throw@2.0"})
         daemons.append(second)
@@ -336,7 +349,7 @@ def main():
 
         # 5. SIGSTOP mid-job (a hung daemon), then SIGCONT: the drives stopped and stay stopped.
         start_job(client)  # the hook throws at 2.0 s: stopped before
-        wait_progress(client, 0.05)
+        wait_cruise(client)
         t_stop = time.monotonic_ns()
         second.signal(signal.SIGSTOP)
         time.sleep(3.0)
