@@ -168,14 +168,22 @@ class Client:
         return self.writers[machine]
 
     def poll(self):
-        for sample in self.status.take(N=1000):
-            if not sample.sample_info.valid_data:
-                continue
-            self.latest[sample.machine] = sample
-            self.status_log.append((sample.machine, sample.state, sample.sample_info.source_timestamp))
-        for reply in (self.replies.take(N=1000) if self.replies else []):
-            if reply.sample_info.valid_data:
-                self.reply_log.append(reply)
+        # Until the reader is empty: after 40 s without a poll (25 Hz) one take of 1000 ends at a stale
+        # status, which `latest` would then be (the VM's operator test read X before its last jog).
+        while True:
+            samples = self.status.take(N=1000)
+            for sample in samples:
+                if not sample.sample_info.valid_data:
+                    continue
+                self.latest[sample.machine] = sample
+                self.status_log.append((sample.machine, sample.state, sample.sample_info.source_timestamp))
+            if len(samples) < 1000:
+                break
+        while self.replies:
+            replies = self.replies.take(N=1000)
+            self.reply_log.extend(r for r in replies if r.sample_info.valid_data)
+            if len(replies) < 1000:
+                break
 
     def wait_for(self, machines, timeout=20.0):
         """Until every machine was heard and our command and reply endpoints matched them all."""

@@ -141,7 +141,10 @@ def main():
     (programs / "steps.ngc").write_text("G21 G90 G17 G54 G61\nG1 X10 Y0 Z0 F1200\nG1 X30 Y5\nG1 X30 Y25\nG1 X5 Y25\nM2\n")
     (programs / "long-line.ngc").write_text((HERE / "long-line.ngc").read_text())
     dump_path = work / "bus.log"
-    dump = subprocess.Popen(["candump", "-L", "vcan0"], stdout=open(dump_path, "w"), stderr=subprocess.STDOUT)
+    # A socket buffer of 16 MB (some 100 000 frames): candump held up by the emulated CPU for a second
+    # overflowed the default one and dropped frames (a full run's corner target went missing).
+    dump = subprocess.Popen(["candump", "-L", "-r", str(16 << 20), "vcan0"], stdout=open(dump_path, "w"),
+                            stderr=subprocess.STDOUT)
     sim_log = open(work / "drive-sim.log", "w")
     daemon_log_path = work / "nurbsd.log"
     daemon_log = open(daemon_log_path, "w")
