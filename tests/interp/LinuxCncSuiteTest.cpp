@@ -59,7 +59,6 @@ const std::map<std::string, std::string> out_of_scope = {
     {"g84/g18/g99", "G84 tapping: spindle-synchronised, refused without a spindle (issue #21)"},
     {"g84/g19/g98", "G84 tapping: spindle-synchronised, refused without a spindle (issue #21)"},
     {"g84/g19/g99", "G84 tapping: spindle-synchronised, refused without a spindle (issue #21)"},
-    {"inside-corners", "G41/G42 cutter radius compensation: refused (not implemented yet)"},
     {"exists", "an A axis word: nurbsd drives X Y Z only"},
     {"rotation/g53", "an A axis move: nurbsd drives X Y Z only"},
     {"unit-conversion", "A B C axis moves: nurbsd drives X Y Z only"},
@@ -184,6 +183,33 @@ TEST_P(LinuxCncSuite, MotionMatchesRs274) {
                                          << got.errors[i];
   }
   if (auto difference = compare_steps(expected, got.steps)) ADD_FAILURE() << *difference;
+}
+
+// The suite's `bad` programs for cutter compensation: each names on its first line the sentence
+// LinuxCNC refuses it with; nurbsd must refuse it at the same place with that sentence.
+TEST(LinuxCncSuiteBad, CutterCompensationGougesAreRefusedInLinuxCncWords) {
+  int checked = 0;
+  for (const auto& entry : fs::directory_iterator(suite_dir / "bad")) {
+    const std::string name = entry.path().filename().string();
+    if (name.rfind("ccomp-", 0) != 0 || entry.path().extension() != ".ngc") continue;
+    std::ifstream in(entry.path());
+    std::string sentence;
+    std::getline(in, sentence);
+    ASSERT_FALSE(sentence.empty()) << name;
+    sentence.erase(0, 1);  // ";"
+    in.seekg(0);
+    InterpreterSettings settings;
+    settings.parameter_unit_mm = rs274_machine_unit_mm;
+    GcodeInterpreter interpreter(in, name, settings);
+    try {
+      while (interpreter.next_block()) {}
+      ADD_FAILURE() << name << ": LinuxCNC refuses it (" << sentence << "), nurbsd ran it";
+    } catch (const ProgramError& e) {
+      EXPECT_NE(std::string(e.what()).find(sentence), std::string::npos) << name << ": " << e.what();
+    }
+    ++checked;
+  }
+  EXPECT_EQ(checked, 2);
 }
 
 INSTANTIATE_TEST_SUITE_P(Cases, LinuxCncSuite, ::testing::ValuesIn(suite_cases()),
