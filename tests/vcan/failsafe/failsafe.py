@@ -58,11 +58,38 @@ def measure(what):
     measured.append(what)
 
 
+class Record:
+    """nurbs-drive-sim --record's CSV, parsed as it grows: read whole for every check, its rows (every target
+    of every drive, 750 a second) took the emulated CPU minutes by the third fault, and from the drives."""
+
+    def __init__(self, path):
+        self.path = path
+        self.file = None
+        self.header = None
+        self.partial = ""
+        self.rows_so_far = []
+
+    def rows(self):
+        if self.file is None:
+            self.file = open(self.path)
+        lines = (self.partial + self.file.read()).split("\n")
+        self.partial = lines.pop()  # a row the simulator is still writing
+        if self.header is None and lines:
+            self.header = next(csv.reader([lines.pop(0)]))
+        for r in csv.DictReader(lines, fieldnames=self.header):
+            self.rows_so_far.append(dict(r, node=int(r["node"]), time_ns=int(r["time_ns"]),
+                                         position_actual=int(r["position_actual"]),
+                                         target_position=int(r["target_position"]),
+                                         statusword=int(r["statusword"], 16)))
+        return self.rows_so_far
+
+
+records = {}
+
+
 def read_record(path):
-    with open(path) as f:
-        return [dict(r, node=int(r["node"]), time_ns=int(r["time_ns"]), position_actual=int(r["position_actual"]),
-                     target_position=int(r["target_position"]), statusword=int(r["statusword"], 16))
-                for r in csv.DictReader(f)]
+    """Every row of the record so far (one Record per path)."""
+    return records.setdefault(path, Record(path)).rows()
 
 
 def states_after(rows, node, t0):
