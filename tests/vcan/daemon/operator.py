@@ -140,6 +140,8 @@ def main():
     programs.mkdir()
     (programs / "steps.ngc").write_text("G21 G90 G17 G54 G61\nG1 X10 Y0 Z0 F1200\nG1 X30 Y5\nG1 X30 Y25\nG1 X5 Y25\nM2\n")
     (programs / "long-line.ngc").write_text((HERE / "long-line.ngc").read_text())
+    # For the e-stop: still moving (12 s) when nurbsctl, starting under TCG for seconds, sends it.
+    (programs / "slow-line.ngc").write_text("G21 G90 G17 G54 G64\nG1 X140 Y10 Z0 F600\nM2\n")
     dump_path = work / "bus.log"
     # A socket buffer of 16 MB (some 100 000 frames): candump held up by the emulated CPU for a second
     # overflowed the default one and dropped frames (a full run's corner target went missing).
@@ -296,12 +298,15 @@ def main():
               f"mdi G90 G1 X20 Y10: at ({s.position[0]:.6f}, {s.position[1]:.6f})")
 
         # 5. E-stop mid-move.
-        client.request(NAME, "load", "long-line.ngc", timeout=30)
+        client.request(NAME, "load", "slow-line.ngc", timeout=30)
         client.request(NAME, "start", timeout=30)
         client.wait_state(NAME, {"running"}, timeout=30)
         time.sleep(1.0)
         m = mark()
         r = ctl("estop")
+        client.poll()
+        before_stop = [st for _, st, _ in client.status_log[-50:]]
+        check("running" in before_stop, f"e-stop mid-move (the states before it: {sorted(set(before_stop))})")
         s = client.wait_state(NAME, {"fault"}, timeout=30)
         check(r.returncode == 0 and s.error == "e-stop", f"estop: state {s.state}, error {s.error!r}")
         time.sleep(0.5)
