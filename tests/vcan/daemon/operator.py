@@ -324,10 +324,13 @@ def main():
             (rpdo if f[0] == "rpdo" else tpdo)[f[1]] = f[2]
             if sent is None and len(rpdo) == 3 and all((cw & 0x6) == 0x2 for cw in rpdo.values()):
                 sent = syncs
-            if sent is not None and stopped is None and len(tpdo) == 3 and all((sw & 0x6F) == 0x07 for sw in tpdo.values()):
+            # Quick stop active, or Switch on disabled where 0x605A = 2 (the machine's) ends it: at once for
+            # a drive at standstill (Y and Z here).
+            if sent is not None and stopped is None and len(tpdo) == 3 and all(
+                    (sw & 0x6F) == 0x07 or (sw & 0x4F) == 0x40 for sw in tpdo.values()):
                 stopped = syncs
         check(sent is not None and stopped is not None and stopped - sent <= 2,
-              f"e-stop: every drive in quick stop active {None if stopped is None else stopped - sent} cycle(s) "
+              f"e-stop: every drive quick-stopped {None if stopped is None else stopped - sent} cycle(s) "
               f"after the RPDO that carried it")
         for verb in ("start", "mdi"):
             check(not client.request(NAME, verb, "G1 X1" if verb == "mdi" else "", timeout=30).accepted,
