@@ -184,7 +184,10 @@ def wait_cruise(client, timeout=30):
     deadline = time.monotonic() + timeout
     while time.monotonic() < deadline:
         s = status(client)
-        if s is not None and (s.state == "fault" or (s.state == "running" and s.feed_mm_s >= 0.9 * FEED_MM_S)):
+        # At the feed with 50 mm of its line left (line 3: X to 150, line 4: back to 0), not braking for its end.
+        ahead = None if s is None else 150 - s.position[0] if s.line == 3 else s.position[0] if s.line == 4 else 0
+        if s is not None and (s.state == "fault" or (s.state == "running" and s.feed_mm_s >= 0.9 * FEED_MM_S
+                                                     and ahead >= 50)):
             return s
         time.sleep(0.005)
     return status(client)
