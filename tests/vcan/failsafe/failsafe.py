@@ -13,8 +13,9 @@ evidence. One VM boot for all of it (an emulated CPU is slow):
      (0x1016) plus one cycle after nurbsd's last heartbeat, ends in Quick stop active or Switch on
      disabled, and the moving axis decelerates on its quick-stop ramp (0x6085) by its own clock;
   4. nurbsd restarted after the kill -9 says so in its status and enables or moves nothing until told;
-     its planner then throws mid-job (test hook): fault, every drive stopped;
-  5. SIGSTOP of nurbsd mid-job: the same as 3; after SIGCONT nothing moves again;
+  5. SIGSTOP of that nurbsd mid-job: the same as 3; after SIGCONT nothing moves again;
+  6. a third nurbsd, whose planner throws mid-job (test hook): fault, every drive stopped (a daemon
+     of its own, so that the throw cannot race the SIGSTOP of 5);
 (A hung planning thread, the watchdog's case, is tested in-process: tests/tools/nurbsd/ExecutorFailSafeTest.cpp.)
 
 Detection times are printed ("measured: ...").
@@ -203,6 +204,19 @@ def wait_fault(client, timeout=15):
     return status(client), None
 
 
+def wait_restarted(client, timeout=120):
+    """The status of a daemon started after another was killed: idle, and it says it was restarted
+    (the killed one's last status, still the latest until then, is neither)."""
+    deadline = time.monotonic() + timeout
+    s = None
+    while time.monotonic() < deadline:
+        s = status(client)
+        if s is not None and s.state == "idle" and "restarted" in s.error:
+            return s
+        time.sleep(0.05)
+    return s
+
+
 def check_stopped_and_latched(client, record, t_fault, what):
     """Every drive out of Operation enabled after the fault; start refused; reset enables nothing."""
     time.sleep(1.5)
@@ -342,19 +356,10 @@ def main():
         time.sleep(3.0)
         kill_analysis(record, t_kill, "kill -9")
 
-        # 4. Restarted after the crash: says so, enables and moves nothing; then its planner throws.
-        second = Nurbsd(args.nurbsd, programs, args.domain, work, "second",
-                        # Late enough in the 3 s job that the SIGSTOP below (at its first cruise) comes
-                        # before: the planner runs planner_lead_ms (400) ahead of the drives.
-                        {"NURBSD_TEST_PLANNER_FAULT": "throw@2.0"})
+        # 4. Restarted after the crash: says so, enables and moves nothing until told.
+        second = Nurbsd(args.nurbsd, programs, args.domain, work, "second")
         daemons.append(second)
-        deadline = time.monotonic() + 120
-        s = None
-        while time.monotonic() < deadline:
-            s = status(client)
-            if s is not None and "restarted" in s.error:
-                break
-            time.sleep(0.05)
+        s = wait_restarted(client)
         check(s is not None and s.state == "idle" and "restarted after nurbsd died" in s.error,
               f"restart after kill -9: idle, the status says so ({s.state if s else None}, {s.error if s else None!r})")
         check("restarted after nurbsd died" in second.text(), "restart after kill -9: the log says so")
@@ -367,18 +372,9 @@ def main():
             actual = {r["position_actual"] for r in rows if r["node"] == node and r["time_ns"] >= second.started_ns}
             check(len(targets) <= 1 and len(actual) <= 1,
                   f"restart: node {node} held still (targets {sorted(targets)[:3]}, positions {sorted(actual)[:3]})")
-        t_start = start_job(client)
-        s, t_seen = wait_fault(client)
-        check(t_seen is not None and "planner failed" in s.error and "injected planner failure" in s.error,
-              f"planner exception: fault with the error ({s.error if s else None!r})")
-        if t_seen:
-            measure(f"planner exception at 2.0 s of plan time: fault in the status {(t_seen - t_start) / 1e6:.0f} ms "
-                    f"after start")
-        check_stopped_and_latched(client, record, t_seen or 0, "planner exception")
-        reset_and_check_nothing_enables(client, record, "planner exception")
 
         # 5. SIGSTOP mid-job (a hung daemon), then SIGCONT: the drives stopped and stay stopped.
-        start_job(client)  # the hook throws at 2.0 s: stopped before
+        start_job(client)
         wait_cruise(client)
         t_stop = time.monotonic_ns()
         second.signal(signal.SIGSTOP)
@@ -393,6 +389,23 @@ def main():
                                                     f"{s.error if s else None})")
         second.signal(signal.SIGKILL)
         second.end()
+
+        # 6. The planner throws mid-job (test hook, at 2.0 s of the 3 s job's plan time).
+        third = Nurbsd(args.nurbsd, programs, args.domain, work, "third", {"NURBSD_TEST_PLANNER_FAULT": "throw@2.0"})
+        daemons.append(third)
+        s = wait_restarted(client)
+        check(s is not None and s.state == "idle", f"third start: idle ({s.state if s else None}, {s.error if s else None!r})")
+        t_start = start_job(client)
+        s, t_seen = wait_fault(client)
+        check(t_seen is not None and "planner failed" in s.error and "injected planner failure" in s.error,
+              f"planner exception: fault with the error ({s.error if s else None!r})")
+        if t_seen:
+            measure(f"planner exception at 2.0 s of plan time: fault in the status {(t_seen - t_start) / 1e6:.0f} ms "
+                    f"after start")
+        check_stopped_and_latched(client, record, t_seen or 0, "planner exception")
+        reset_and_check_nothing_enables(client, record, "planner exception")
+        third.signal(signal.SIGKILL)
+        third.end()
 
     finally:
         for d in daemons:
