@@ -13,8 +13,9 @@ evidence. One VM boot for all of it (an emulated CPU is slow):
      (0x1016) plus one cycle after nurbsd's last heartbeat, ends in Quick stop active or Switch on
      disabled, and the moving axis decelerates on its quick-stop ramp (0x6085) by its own clock;
   4. nurbsd restarted after the kill -9 says so in its status and enables or moves nothing until told;
-     its planner then throws mid-job (test hook): fault, every drive stopped;
-  5. SIGSTOP of nurbsd mid-job: the same as 3; after SIGCONT nothing moves again;
+  5. SIGSTOP of that nurbsd mid-job: the same as 3; after SIGCONT nothing moves again;
+  6. a third nurbsd, whose planner throws mid-job (test hook): fault, every drive stopped (a daemon
+     of its own, so that the throw cannot race the SIGSTOP of 5);
 (A hung planning thread, the watchdog's case, is tested in-process: tests/tools/nurbsd/ExecutorFailSafeTest.cpp.)
 
 Detection times are printed ("measured: ...").
@@ -39,6 +40,7 @@ HZ = 250
 CYCLE_MS = 1000 / HZ
 CONSUMER_MS = 1000  # [bus] master_heartbeat_timeout_ms
 NODES = (1, 2, 3)
+FEED_MM_S = 50  # long-line.ngc
 QUICK_STOP_DECELERATION = 200_000  # counts/s^2 written to node 1's 0x6085: a ramp the record can show
 
 failures = []
@@ -57,11 +59,38 @@ def measure(what):
     measured.append(what)
 
 
+class Record:
+    """nurbs-drive-sim --record's CSV, parsed as it grows: read whole for every check, its rows (every target
+    of every drive, 750 a second) took the emulated CPU minutes by the third fault, and from the drives."""
+
+    def __init__(self, path):
+        self.path = path
+        self.file = None
+        self.header = None
+        self.partial = ""
+        self.rows_so_far = []
+
+    def rows(self):
+        if self.file is None:
+            self.file = open(self.path)
+        lines = (self.partial + self.file.read()).split("\n")
+        self.partial = lines.pop()  # a row the simulator is still writing
+        if self.header is None and lines:
+            self.header = next(csv.reader([lines.pop(0)]))
+        for r in csv.DictReader(lines, fieldnames=self.header):
+            self.rows_so_far.append(dict(r, node=int(r["node"]), time_ns=int(r["time_ns"]),
+                                         position_actual=int(r["position_actual"]),
+                                         target_position=int(r["target_position"]),
+                                         statusword=int(r["statusword"], 16)))
+        return self.rows_so_far
+
+
+records = {}
+
+
 def read_record(path):
-    with open(path) as f:
-        return [dict(r, node=int(r["node"]), time_ns=int(r["time_ns"]), position_actual=int(r["position_actual"]),
-                     target_position=int(r["target_position"]), statusword=int(r["statusword"], 16))
-                for r in csv.DictReader(f)]
+    """Every row of the record so far (one Record per path)."""
+    return records.setdefault(path, Record(path)).rows()
 
 
 def states_after(rows, node, t0):
@@ -96,12 +125,16 @@ class Sdo:
 class Nurbsd:
     def __init__(self, binary, programs, domain, work, tag, env_extra=None):
         env = dict(os.environ, NURBSD_STATE_DIR=str(work / "state"), **(env_extra or {}))
+        self.tag = tag
         self.log_path = work / f"nurbsd-{tag}.log"
         self.log = open(self.log_path, "w")
         self.started_ns = time.monotonic_ns()
         self.process = subprocess.Popen([binary, "--machine", str(MACHINE), "--bus", "socketcan:vcan0", "--programs",
-                                         str(programs), "--domain", str(domain)], stdout=self.log,
-                                        stderr=subprocess.STDOUT, env=env)
+                                         str(programs), "--domain", str(domain),
+                                         # Inside the test VM on its loopback only; this test is about the
+                                         # fail-safe on CAN, not DDS Security (tests/integration/
+                                         # test_daemon_security.py is).
+                                         "--insecure"], stdout=self.log, stderr=subprocess.STDOUT, env=env)
 
     def text(self):
         self.log.flush()
@@ -146,6 +179,21 @@ def wait_progress(client, progress, timeout=30):
     return status(client)
 
 
+def wait_cruise(client, timeout=30):
+    """Until the job moves at its programmed feed (long-line.ngc's F3000): a kill there gives the drives'
+    own ramp something to brake from (at a given progress the job may stand at the line's far end)."""
+    deadline = time.monotonic() + timeout
+    while time.monotonic() < deadline:
+        s = status(client)
+        # At the feed with 50 mm of its line left (line 3: X to 150, line 4: back to 0), not braking for its end.
+        ahead = None if s is None else 150 - s.position[0] if s.line == 3 else s.position[0] if s.line == 4 else 0
+        if s is not None and (s.state == "fault" or (s.state == "running" and s.feed_mm_s >= 0.9 * FEED_MM_S
+                                                     and ahead >= 50)):
+            return s
+        time.sleep(0.005)
+    return status(client)
+
+
 def wait_fault(client, timeout=15):
     deadline = time.monotonic() + timeout
     while time.monotonic() < deadline:
@@ -154,6 +202,19 @@ def wait_fault(client, timeout=15):
             return s, time.monotonic_ns()
         time.sleep(0.002)
     return status(client), None
+
+
+def wait_restarted(client, timeout=120):
+    """The status of a daemon started after another was killed: idle, and it says it was restarted
+    (the killed one's last status, still the latest until then, is neither)."""
+    deadline = time.monotonic() + timeout
+    s = None
+    while time.monotonic() < deadline:
+        s = status(client)
+        if s is not None and s.state == "idle" and "restarted" in s.error:
+            return s
+        time.sleep(0.05)
+    return s
 
 
 def check_stopped_and_latched(client, record, t_fault, what):
@@ -223,7 +284,9 @@ def main():
     args = ap.parse_args()
 
     sys.path.insert(0, args.client_dir)
+    sys.path.insert(0, str(HERE.parent))
     import can
+    from vm_processes import as_drives, show_logs
     from nurbsd_dds import Client, use_loopback
     use_loopback()
 
@@ -234,7 +297,7 @@ def main():
     (programs / PROGRAM.name).write_text(PROGRAM.read_text())
     record = work / "record.csv"
     sim_log = open(work / "drive-sim.log", "w")
-    sim = subprocess.Popen([args.drive_sim, "--bus", "socketcan:vcan0", "--nodes", "1-3", "--record", str(record)],
+    sim = subprocess.Popen(as_drives([args.drive_sim, "--bus", "socketcan:vcan0", "--nodes", "1-3", "--record", str(record)]),
                            stdout=sim_log, stderr=subprocess.STDOUT)
     time.sleep(0.5)
     sdo = Sdo(can)
@@ -286,24 +349,17 @@ def main():
         # 3. kill -9 mid-job.
         sdo.write(1, 0x6085, QUICK_STOP_DECELERATION, 4)
         start_job(client)
-        wait_progress(client, 0.25)
+        wait_cruise(client)
         t_kill = time.monotonic_ns()
         first.signal(signal.SIGKILL)
         first.end()
         time.sleep(3.0)
         kill_analysis(record, t_kill, "kill -9")
 
-        # 4. Restarted after the crash: says so, enables and moves nothing; then its planner throws.
-        second = Nurbsd(args.nurbsd, programs, args.domain, work, "second",
-                        {"NURBSD_TEST_PLANNER_FAULT": "throw@1.0"})
+        # 4. Restarted after the crash: says so, enables and moves nothing until told.
+        second = Nurbsd(args.nurbsd, programs, args.domain, work, "second")
         daemons.append(second)
-        deadline = time.monotonic() + 120
-        s = None
-        while time.monotonic() < deadline:
-            s = status(client)
-            if s is not None and "restarted" in s.error:
-                break
-            time.sleep(0.05)
+        s = wait_restarted(client)
         check(s is not None and s.state == "idle" and "restarted after nurbsd died" in s.error,
               f"restart after kill -9: idle, the status says so ({s.state if s else None}, {s.error if s else None!r})")
         check("restarted after nurbsd died" in second.text(), "restart after kill -9: the log says so")
@@ -316,19 +372,10 @@ def main():
             actual = {r["position_actual"] for r in rows if r["node"] == node and r["time_ns"] >= second.started_ns}
             check(len(targets) <= 1 and len(actual) <= 1,
                   f"restart: node {node} held still (targets {sorted(targets)[:3]}, positions {sorted(actual)[:3]})")
-        t_start = start_job(client)
-        s, t_seen = wait_fault(client)
-        check(t_seen is not None and "planner failed" in s.error and "injected planner failure" in s.error,
-              f"planner exception: fault with the error ({s.error if s else None!r})")
-        if t_seen:
-            measure(f"planner exception at 1.0 s of plan time: fault in the status {(t_seen - t_start) / 1e6:.0f} ms "
-                    f"after start")
-        check_stopped_and_latched(client, record, t_seen or 0, "planner exception")
-        reset_and_check_nothing_enables(client, record, "planner exception")
 
         # 5. SIGSTOP mid-job (a hung daemon), then SIGCONT: the drives stopped and stay stopped.
-        start_job(client)  # the hook throws at 1.0 s: stop it before
-        wait_progress(client, 0.05)
+        start_job(client)
+        wait_cruise(client)
         t_stop = time.monotonic_ns()
         second.signal(signal.SIGSTOP)
         time.sleep(3.0)
@@ -343,6 +390,23 @@ def main():
         second.signal(signal.SIGKILL)
         second.end()
 
+        # 6. The planner throws mid-job (test hook, at 2.0 s of the 3 s job's plan time).
+        third = Nurbsd(args.nurbsd, programs, args.domain, work, "third", {"NURBSD_TEST_PLANNER_FAULT": "throw@2.0"})
+        daemons.append(third)
+        s = wait_restarted(client)
+        check(s is not None and s.state == "idle", f"third start: idle ({s.state if s else None}, {s.error if s else None!r})")
+        t_start = start_job(client)
+        s, t_seen = wait_fault(client)
+        check(t_seen is not None and "planner failed" in s.error and "injected planner failure" in s.error,
+              f"planner exception: fault with the error ({s.error if s else None!r})")
+        if t_seen:
+            measure(f"planner exception at 2.0 s of plan time: fault in the status {(t_seen - t_start) / 1e6:.0f} ms "
+                    f"after start")
+        check_stopped_and_latched(client, record, t_seen or 0, "planner exception")
+        reset_and_check_nothing_enables(client, record, "planner exception")
+        third.signal(signal.SIGKILL)
+        third.end()
+
     finally:
         for d in daemons:
             d.end()
@@ -350,14 +414,13 @@ def main():
         sim.terminate()
         sim.wait(30)
         sim_log.close()
-        failed = bool(failures) or sys.exc_info()[0] is not None
-        for d in daemons:
-            for line in d.log_path.read_text().splitlines():
-                if failed or "fault" in line or "restarted" in line or "TEST HOOK" in line:
-                    print(f"nurbsd: {line}", flush=True)
-        if failed:
-            for line in (work / "drive-sim.log").read_text().splitlines()[-20:]:
-                print(f"nurbs-drive-sim: {line}", flush=True)
+        if failures or sys.exc_info()[0] is not None:
+            show_logs([(f"nurbsd ({d.tag})", d.log_path) for d in daemons] + [("nurbs-drive-sim", work / "drive-sim.log")])
+        else:
+            for d in daemons:
+                for line in d.log_path.read_text().splitlines():
+                    if "fault" in line or "restarted" in line or "TEST HOOK" in line:
+                        print(f"nurbsd ({d.tag}): {line}", flush=True)
 
     print("\n".join(["", "measured detection times:"] + measured), flush=True)
     print(f"{len(failures)} check(s) failed" if failures else "all checks passed", flush=True)
