@@ -53,10 +53,10 @@ PrefixEnd interpret_prefix(const std::string& prefix, const std::string& name, c
   return end;
 }
 
-std::string g54_word(char axis, double machine, const machine::MachineFile& machine_file) {
-  const auto g54 = machine_file.interpreter.work_offsets.find(54);
-  const double offset = g54 == machine_file.interpreter.work_offsets.end() ? 0.0 : g54->second[axis - 'X'];
-  return fmt::format("{}{:.9f}", axis, machine - offset);
+// A machine point in G54 as the approach's interpreter reads it: the machine file's G54 and what the
+// parameter file kept over it (G10 L2 P1 with its rotation, G92), so the approach ends where it aims.
+Eigen::Vector3d in_g54(const Eigen::Vector3d& machine_point, const machine::MachineFile& machine) {
+  return machine::ProgramTrajectory::interpreter_at(machine, machine_point).start_mm;
 }
 
 }  // namespace
@@ -125,9 +125,9 @@ RunFromLine run_from_line(const ProgramText& program, int line, const machine::M
       top = std::min(top, std::max(m.sign * s.min + m.offset, m.sign * s.max + m.offset));
     }
     const double feed = end.feed_mm_s > 0 ? end.feed_mm_s : machine.limits.max_feed_mm_s / 4;
-    r.approach = {"approach", {}, fmt::format("G21 G90 G17 G54 G49 G61\nG0 {}\nG0 {} {}\nG1 {} F{:.9f}\nM2\n",
-                                              g54_word('Z', top, machine), g54_word('X', p.x(), machine),
-                                              g54_word('Y', p.y(), machine), g54_word('Z', p.z(), machine), feed * 60.0)};
+    const Eigen::Vector3d above = in_g54({p.x(), p.y(), top}, machine), at = in_g54(p, machine);
+    r.approach = {"approach", {}, fmt::format("G21 G90 G17 G54 G49 G61\nG0 Z{:.9f}\nG0 X{:.9f} Y{:.9f}\nG1 Z{:.9f} F{:.9f}\nM2\n",
+                                              above.z(), above.x(), above.y(), at.z(), feed * 60.0)};
     r.approach_summary = fmt::format("up to Z {:.3f}, across to X {:.3f} Y {:.3f}, down to Z {:.3f} at {:.1f} mm/s", top,
                                      p.x(), p.y(), p.z(), feed);
   } else {
