@@ -64,8 +64,8 @@ CodeLookup lookup_g(int key) {
     case 432:
       return {{}, "G43.2 (additional tool length offset) is not supported: use G43 H or G43.1"};
     case 740: case 840:
-      return {{}, fmt::format("{} (tapping cycle) needs a spindle synchronised with the feed, which this "
-                              "machine does not have", g_name(key))};
+      return {{}, fmt::format("{} (tapping cycle) needs the feed synchronised with the spindle's encoder, "
+                              "which nurbsd does not do", g_name(key))};
     case 841: return {{}, "G84.1 is not a canned cycle of LinuxCNC"};
     case 860: case 870: case 880:
       return {{}, fmt::format("{} (boring cycle) stops, orients or restarts the spindle, which this machine "

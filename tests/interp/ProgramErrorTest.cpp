@@ -20,7 +20,7 @@ TEST(ProgramError, RefusedAndUnknownCodes) {
   EXPECT_PROGRAM_ERROR("G93 G1 X1 F1\n", 1, 1, "G93 (inverse time feed) is not supported");
   EXPECT_PROGRAM_ERROR("G1 G95 X1 F1\n", 1, 4, "G95 (feed per revolution) is not supported");
   EXPECT_PROGRAM_ERROR("G19 G42 X1\n", 1, 5, "G42 works in the G17 (XY) and G18 (ZX) planes, not in G19");
-  EXPECT_PROGRAM_ERROR("G0 X0\nG84 X1 Y1 Z-1 R1\n", 2, 1, "G84 (tapping cycle) needs a spindle");
+  EXPECT_PROGRAM_ERROR("G0 X0\nG84 X1 Y1 Z-1 R1\n", 2, 1, "G84 (tapping cycle) needs the feed synchronised with the spindle");
   EXPECT_PROGRAM_ERROR("G86 X1 Y1 Z-1 R1 P1\n", 1, 1, "G86 (boring cycle) stops, orients or restarts the spindle");
   EXPECT_PROGRAM_ERROR("G76 P1 Z-1\n", 1, 1, "G76 (threading) is not supported");
   EXPECT_PROGRAM_ERROR("G43.2 H1\n", 1, 1, "G43.2 (additional tool length offset) is not supported");
