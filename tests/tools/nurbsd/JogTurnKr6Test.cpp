@@ -11,7 +11,7 @@
 #include <thread>
 
 #include "tests/tools/nurbsd/BusRecorder.hpp"
-#include "tests/tools/nurbsd/ExecutorOnSimulatedDrives.hpp"
+#include "tests/tools/nurbsd/Kr6ExecutorSuite.hpp"
 
 namespace {
 
@@ -25,20 +25,8 @@ constexpr double counts_per_deg = 1000.0;  // every drive of kr6r900-can.toml (s
 constexpr double hz = 400.0;               // [cycle] hz
 constexpr double orientation_accel = 1000.0;  // [path] max_orientation_accel_deg_s2
 
-class JogTurnKr6 : public ::testing::Test {
+class JogTurnKr6 : public nurbsd::daemon::test::Kr6ExecutorSuite<JogTurnKr6> {
  protected:
-  static void SetUpTestSuite() {
-    // What the drives are sent is the point here, not the loop's timing (see RunFromKrlLineTest).
-    executor_ = nurbsd::daemon::test::executor_on_simulated_drives(NURBSD_KR6_TOML, drives_, [](auto& m) {
-                  m.bus->planner_lead_ms = 400;
-                  m.bus->following_error_window = 5000;
-                }).release();
-  }
-  static void TearDownTestSuite() {
-    delete executor_;
-    executor_ = nullptr;
-    drives_.reset();
-  }
   // Every test starts at a joint pose of its own, by MDI: the sample's home (the wrist bent 45 deg).
   static void go_to(const char* axes) {
     const auto r = executor_->mdi(std::string("PTP ") + axes);
@@ -46,17 +34,10 @@ class JogTurnKr6 : public ::testing::Test {
     ASSERT_EQ(wait_end().fault, "");
   }
   void SetUp() override {
-    if (!nurbsd::daemon::test::poll(*executor_).fault.empty()) {
-      std::this_thread::sleep_for(2s);  // a stop along the path ends first
-      ASSERT_TRUE(executor_->reset().ok);
-    }
+    reset_a_fault();
     go_to("{A1 0, A2 -90, A3 90, A4 0, A5 45, A6 0}");
   }
-  static ExecutorSnapshot wait_end() {
-    return nurbsd::daemon::test::poll_until(
-        *executor_, [](const ExecutorSnapshot& x) { return x.finished || !x.fault.empty(); }, 30s);
-  }
-  static const nurbsd::kinematics::Kinematics& k() { return *executor_->machine().kinematics.kinematics; }
+  static ExecutorSnapshot wait_end() { return Kr6ExecutorSuite::wait_end(30s); }
   static Eigen::Isometry3d pose() {
     const ExecutorSnapshot s = nurbsd::daemon::test::poll(*executor_);
     nurbsd::kinematics::JointVector q(6);
@@ -77,13 +58,7 @@ class JogTurnKr6 : public ::testing::Test {
   static double turn_between(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b) {
     return Eigen::AngleAxisd(a.linear().transpose() * b.linear()).angle();
   }
-
-  static MotionJobExecutor* executor_;
-  static std::shared_ptr<nurbsd::daemon::SimulatedDrives> drives_;
 };
-
-MotionJobExecutor* JogTurnKr6::executor_ = nullptr;
-std::shared_ptr<nurbsd::daemon::SimulatedDrives> JogTurnKr6::drives_;
 
 TEST_F(JogTurnKr6, IncrementalTurnsAboutToolAndBaseAxesKeepTheToolPoint) {
   const Eigen::Isometry3d before = pose();

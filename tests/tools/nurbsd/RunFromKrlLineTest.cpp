@@ -16,7 +16,7 @@
 
 #include "interp/krl/KukaFrame.hpp"
 #include "tests/tools/nurbsd/BusRecorder.hpp"
-#include "tests/tools/nurbsd/ExecutorOnSimulatedDrives.hpp"
+#include "tests/tools/nurbsd/Kr6ExecutorSuite.hpp"
 
 namespace {
 
@@ -36,31 +36,10 @@ std::string sample() {
   return text.str();
 }
 
-class RunFromKrlLine : public ::testing::Test {
+class RunFromKrlLine : public nurbsd::daemon::test::Kr6ExecutorSuite<RunFromKrlLine> {
  protected:
-  static void SetUpTestSuite() {
-    // What the drives are sent is the point here, not the loop's timing: on two cores shared with
-    // builds the planning thread gets a long lead and the simulated drives' lag a wide window.
-    executor_ = nurbsd::daemon::test::executor_on_simulated_drives(NURBSD_KR6_TOML, drives_, [](auto& m) {
-                  m.bus->planner_lead_ms = 400;
-                  m.bus->following_error_window = 5000;
-                }).release();
-  }
-  static void TearDownTestSuite() {
-    delete executor_;
-    executor_ = nullptr;
-    drives_.reset();
-  }
-  void SetUp() override {
-    if (nurbsd::daemon::test::poll(*executor_).fault.empty()) return;
-    std::this_thread::sleep_for(2s);  // a stop along the path ends first
-    ASSERT_TRUE(executor_->reset().ok);
-  }
-  static ExecutorSnapshot wait_end() {
-    return nurbsd::daemon::test::poll_until(
-        *executor_, [](const ExecutorSnapshot& x) { return x.finished || !x.fault.empty(); }, 60s);
-  }
-  static const nurbsd::kinematics::Kinematics& k() { return *executor_->machine().kinematics.kinematics; }
+  void SetUp() override { reset_a_fault(); }
+  static ExecutorSnapshot wait_end() { return Kr6ExecutorSuite::wait_end(60s); }
   static nurbsd::kinematics::JointVector joints() {
     const ExecutorSnapshot s = nurbsd::daemon::test::poll(*executor_);
     nurbsd::kinematics::JointVector q(6);
@@ -102,13 +81,7 @@ class RunFromKrlLine : public ::testing::Test {
     for (int j = 0; j < 6; ++j) q[j] = c[std::size_t(j)] / counts_per_deg * M_PI / 180.0;
     return k().forward(q).translation();
   }
-
-  static MotionJobExecutor* executor_;
-  static std::shared_ptr<nurbsd::daemon::SimulatedDrives> drives_;
 };
-
-MotionJobExecutor* RunFromKrlLine::executor_ = nullptr;
-std::shared_ptr<nurbsd::daemon::SimulatedDrives> RunFromKrlLine::drives_;
 
 std::size_t first_at(const std::vector<Counts>& v, const Counts& c) {
   return std::size_t(std::find(v.begin(), v.end(), c) - v.begin());
