@@ -18,6 +18,8 @@ add_library(nurbsd_interp
   MotionBlock.cpp
   ParameterFile.cpp
   ParameterTable.cpp
+  ReplaceFile.cpp
+  ToolTableFile.cpp
   ProgramReader.cpp
   WorkCoordinates.cpp
   NurbsCurveAssembler.cpp

@@ -1,7 +1,8 @@
 #pragma once
 // The machine's tool table: what G43 H, G41/G42 D and M6 know of a tool. It comes from the
-// machine file's [[tools]] (machines/README.md), and a program may change its own copy with
-// G10 L1/L10/L11. Tool 0 is "no tool": it is always there, with length and diameter 0.
+// machine file's [[tools]] or its tool table file (ToolTableFile.hpp), and a program changes the
+// interpreter's copy with G10 L1/L10/L11, which the daemon keeps in that file for the next job.
+// Tool 0 is "no tool": it is always there, with length and diameter 0.
 
 #include <Eigen/Core>
 #include <initializer_list>

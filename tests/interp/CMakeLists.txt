@@ -8,6 +8,7 @@ add_executable(interp_tests
   NurbsBlocksTest.cpp
   OffsetsTest.cpp
   ParameterFileTest.cpp
+  ToolTableFileTest.cpp
   ProgramErrorTest.cpp
   StreamingTest.cpp
   ProgramPathSourceTest.cpp

@@ -16,6 +16,9 @@
 
 namespace nurbsd::interp::test {
 
+// rs274 without an INI file works in inches: its tool tables and numbered parameters are in them.
+constexpr double rs274_machine_unit_mm = 25.4;
+
 struct CanonStep {
   enum class Kind { traverse, feed, arc, dwell, message };
   Kind kind = Kind::traverse;

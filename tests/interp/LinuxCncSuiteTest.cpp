@@ -16,8 +16,8 @@
 #include <vector>
 
 #include "CanonTrace.hpp"
-#include "LinuxCncToolTable.hpp"
 #include "interp/GcodeInterpreter.hpp"
+#include "interp/ToolTableFile.hpp"
 
 namespace nurbsd::interp::test {
 namespace {
@@ -146,7 +146,7 @@ Outcome run_nurbsd(const std::vector<ProgramRun>& runs) {
   for (const ProgramRun& run : runs) {
     InterpreterSettings settings;
     settings.parameter_unit_mm = rs274_machine_unit_mm;
-    if (run.tool_table) settings.tools = read_linuxcnc_tool_table(*run.tool_table);
+    if (run.tool_table) settings.tools = read_tool_table_file(*run.tool_table, rs274_machine_unit_mm).value().tools;
     std::ifstream program(run.program);
     GcodeInterpreter interpreter(program, run.program.filename().string(), settings);
     try {

@@ -16,10 +16,10 @@
 #include <sstream>
 
 #include "CanonTrace.hpp"
-#include "LinuxCncToolTable.hpp"
 #include "RandomContour.hpp"
 #include "RandomProgram.hpp"
 #include "interp/GcodeInterpreter.hpp"
+#include "interp/ToolTableFile.hpp"
 
 namespace nurbsd::interp::test {
 namespace {
@@ -127,7 +127,7 @@ TEST(Rs274Differential, CompensatedContoursMatchLinuxCnc) {
                                       RandomContour::tool1_diameter_mm / rs274_machine_unit_mm);
   InterpreterSettings settings;
   settings.parameter_unit_mm = rs274_machine_unit_mm;
-  settings.tools = read_linuxcnc_tool_table(table);
+  settings.tools = read_tool_table_file(table, rs274_machine_unit_mm).value().tools;
   unsigned first = 1, count = 150;
   if (const char* s = std::getenv("NURBSD_COMP_SEED")) {
     first = static_cast<unsigned>(std::strtoul(s, nullptr, 10));
