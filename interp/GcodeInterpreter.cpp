@@ -19,6 +19,13 @@ constexpr const char* offset_letters = "IJK";
 
 int system_of(int work_offset_code) { return work_offset_code <= 59 ? work_offset_code - 53 : work_offset_code - 584; }
 
+// Selects coordinate system 1..9 (G54..G59.3) as a G5x word does; the caller then moves the program
+// coordinates (offsets_changed).
+void select_system(WorkCoordinates& coords, ModalState& modal, int system) {
+  coords.select(system);
+  modal.work_offset_code = system <= 6 ? 53 + system : 584 + system;
+}
+
 }  // namespace
 
 GcodeInterpreter::GcodeInterpreter(std::istream& program, std::string file_name, InterpreterSettings settings)
@@ -45,11 +52,17 @@ GcodeInterpreter::GcodeInterpreter(std::istream& program, std::string file_name,
     if (index >= parameter::first_system && system <= parameter::systems)
       system_defined_[static_cast<std::size_t>(system)] = true;
   }
-  coords_.select(1);  // every program starts in G54
+  // The system #5220 selects (a G55 of MDI, or of a job that ended without M2/M30), as LinuxCNC's
+  // init starts in it; out of 1..9, or without an origin: G54.
+  const int kept = static_cast<int>(parameters_.get(parameter::system_number) + 0.0001);
+  const int system = kept >= 1 && kept <= parameter::systems && system_defined_[static_cast<std::size_t>(kept)] ? kept : 1;
+  coords_.select(1);  // start_mm is in G54
   parameters_.set_named("_VALUE", 0.0);
   parameters_.set_named("_VALUE_RETURNED", 0.0);
   offsets_changed();
   set_program_position(settings_.start_mm);
+  select_system(coords_, modal_, system);
+  offsets_changed();
 }
 
 std::map<int, double> GcodeInterpreter::persistent_parameters() const {
@@ -356,7 +369,12 @@ void GcodeInterpreter::execute_ordinary() {
                                               : EventKind::program_end;
     if (kind == EventKind::program_end) finish_comp();  // M2/M30 end compensation (G40)
     emit_event(kind, c.key, *c.word);
-    if (kind == EventKind::program_end) finished_ = true;
+    if (kind == EventKind::program_end) {
+      finished_ = true;
+      // M2/M30 go back to G54, as LinuxCNC's (its convert_stop): the next program starts there.
+      select_system(coords_, modal_, 1);
+      offsets_changed();
+    }
   }
 }
 
