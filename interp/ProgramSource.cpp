@@ -89,6 +89,11 @@ std::optional<std::map<int, double>> ProgramSource::persistent_parameters() cons
   return gcode_->interpreter.persistent_parameters();
 }
 
+std::optional<ToolTable> ProgramSource::tool_table() const {
+  if (!gcode_) return std::nullopt;
+  return gcode_->interpreter.tools();
+}
+
 ProgramCheck check_program_file(std::istream& program, const std::string& file_name, const InterpreterSettings& settings) {
   if (program_kind(file_name) == ProgramKind::gcode) return check_program(program, file_name, settings);
   krl::KrlInterpreter krl(program, file_name);

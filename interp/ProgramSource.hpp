@@ -14,6 +14,7 @@
 #include "interp/InterpreterSettings.hpp"
 #include "interp/ProgramCheck.hpp"
 #include "interp/ProgramStops.hpp"
+#include "interp/ToolTable.hpp"
 #include "kinematics/MachineKinematics.hpp"
 #include "planner/limits/MotionLimits.hpp"
 #include "planner/orientation/OrientationMode.hpp"
@@ -59,6 +60,9 @@ class ProgramSource final : public planner::PathSource {
   // A G-code program's parameters a parameter file keeps (GcodeInterpreter::persistent_parameters),
   // as far as the interpreter has read; empty for KRL.
   std::optional<std::map<int, double>> persistent_parameters() const;
+  // A G-code program's tool table as far as the interpreter has read (the machine's, with its
+  // G10 L1/L10/L11); empty for KRL.
+  std::optional<ToolTable> tool_table() const;
 
  private:
   struct Gcode;

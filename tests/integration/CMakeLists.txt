@@ -26,6 +26,8 @@ foreach(case commands two_daemons status_rate shutdown nurbsctl krl operator hom
     ENVIRONMENT "CYCLONEDDS_URI=${NURBSD_DDS_LOOPBACK};PYTHONDONTWRITEBYTECODE=1;NURBSD_INSECURE=1")
   math(EXPR dds_domain "${dds_domain} + 1")
 endforeach()
+# Two daemon restarts and nine jobs on the real-time simulator: 70 s on the 2-core development VM.
+set_tests_properties(daemon_parameters PROPERTIES TIMEOUT 240)
 
 # DDS Security end to end: a cell of its own, the daemons secured as shipped, independent clients.
 add_test(NAME daemon_security

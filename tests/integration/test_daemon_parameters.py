@@ -1,6 +1,9 @@
-"""The parameter file on nurbsd-sim (the shipped gantry, G54 at machine X 300): an MDI G10 L2 survives a SIGKILL
-of the daemon, and the restarted daemon's G54 job goes where it says; a damaged file names its line and no
-job runs from it. The machine's X is its first joint in the status (a gantry's X motor, machine coordinates)."""
+"""The parameter file and the tool table file on nurbsd-sim (the shipped gantry, G54 at machine (300, 300, -75),
+tool 1 50 mm long): an MDI G10 L2 survives a SIGKILL of the daemon, and the restarted daemon's G54 job goes where
+it says; a damaged file names its line and no job runs from it; a job's G10 L1 is the next job's tool length,
+and a job's G55 the next job's system (LinuxCNC's #5220), also after a restart. The machine's X is its first
+joint in the status (a gantry's X motor, machine coordinates), its Z the fourth with the sign turned (the Z
+motor counts downwards: joint = -machine Z)."""
 import tempfile
 import time
 import unittest
@@ -11,7 +14,8 @@ from nurbsd_dds import Client, Daemon, test_arguments
 ARGS, UNITTEST_ARGV = test_arguments()
 MACHINE = "gantry-kept"
 STATES = {"idle", "loaded", "running", "paused", "done", "aborted", "fault", "jogging", "mdi"}
-KEEPING = '\n[interpreter]\nparameter_file = "kept.var"\n'
+KEEPING = '\n[interpreter]\nparameter_file = "kept.var"\ntool_table_file = "tool.tbl"\n'
+G54_Z = -75.0
 
 
 class ParameterFile(unittest.TestCase):
@@ -21,6 +25,11 @@ class ParameterFile(unittest.TestCase):
         self.programs = self.folder / "programs"
         self.programs.mkdir()
         (self.programs / "g54.ngc").write_text("G54 G0 X0\nM2\n")
+        (self.programs / "g43.ngc").write_text("G54 G43 H1 G0 Z0\nM2\n")
+        (self.programs / "g10l1.ngc").write_text("G10 L1 P1 Z30\nM2\n")
+        # G55 at machine (200, 250, -75), selected, and no M2 (which would go back to G54, as LinuxCNC's).
+        (self.programs / "g55.ngc").write_text("G10 L2 P2 X200 Y250 Z-75\nG55\nG0 X10\n")
+        (self.programs / "xy0.ngc").write_text("G0 X0 Y0\nM2\n")
         self.client = Client(ARGS.domain)
         self.daemon = None
 
@@ -53,6 +62,55 @@ class ParameterFile(unittest.TestCase):
             time.sleep(0.05)
         raise AssertionError(f"{program} not done:\n{self.daemon.log()}")
 
+    def run_job(self, program):
+        for verb, argument in (("load", program), ("start", "")):
+            reply = self.reply(verb, argument)
+            self.assertTrue(reply.accepted, f"{verb} {program}: {reply.message}")
+        return self.wait_done(program)
+
+    def restart(self):
+        self.assertEqual(self.daemon.stop(), 0, self.daemon.log())
+        self.start_daemon()
+
+    def test_a_jobs_tool_length_holds_for_the_next_job_and_after_a_restart(self):
+        self.start_daemon()
+        # G54 Z0 with tool 1's offset: machine Z = -75 + length, the Z joint its negative.
+        self.assertAlmostEqual(self.run_job("g43.ngc").joints[3], -(G54_Z + 50.0), delta=1e-3)
+        self.run_job("g10l1.ngc")
+        table = self.folder / "tool.tbl"
+        changed = f"program 'g10l1.ngc' changed tool 1: Z30 D6 (was Z50 D6); kept in {table}"
+        deadline = time.monotonic() + 20
+        while changed not in self.daemon.log() and time.monotonic() < deadline:
+            time.sleep(0.05)
+        self.assertIn(changed, self.daemon.log())
+        self.assertEqual(table.read_text(), "T1 P1 Z30 D6\nT2 P2 Z75 D3\n")
+        self.assertAlmostEqual(self.run_job("g43.ngc").joints[3], -(G54_Z + 30.0), delta=1e-3)
+        self.restart()
+        self.assertAlmostEqual(self.run_job("g43.ngc").joints[3], -(G54_Z + 30.0), delta=1e-3)
+        self.assertIn(f"tool table kept in {table} (2 tools read", self.daemon.log())
+
+    def test_a_jobs_coordinate_system_holds_for_the_next_job_and_after_a_restart(self):
+        self.start_daemon()
+        self.assertAlmostEqual(self.run_job("g55.ngc").joints[0], 210.0, delta=1e-3)  # G55 X10
+        # A jog (its own program selects G54 and ends with M2) leaves the system as the job left it.
+        jog = self.reply("jog", "X 100 -10")
+        self.assertTrue(jog.accepted, jog.message)
+        deadline = time.monotonic() + 30
+        while time.monotonic() < deadline:
+            status = self.client.wait_state(MACHINE, STATES)
+            if status.state in ("idle", "done") and abs(status.joints[0] - 200.0) < 1e-3:
+                break
+            time.sleep(0.05)
+        else:
+            raise AssertionError(f"the jog did not end at X 200:\n{self.daemon.log()}")
+        status = self.run_job("xy0.ngc")  # no G5x word: in G55, where g55.ngc left it
+        self.assertAlmostEqual(status.joints[0], 200.0, delta=1e-3)
+        self.assertAlmostEqual(status.joints[1], 250.0, delta=1e-3)
+        self.assertAlmostEqual(self.run_job("xy0.ngc").joints[0], 300.0, delta=1e-3)  # xy0's M2: G54
+        self.run_job("g55.ngc")
+        self.restart()
+        self.assertAlmostEqual(self.run_job("xy0.ngc").joints[0], 200.0, delta=1e-3)
+
     def test_an_mdi_work_offset_survives_a_kill(self):
         self.start_daemon()
         mdi = self.reply("mdi", "G10 L2 P1 X312.5")
@@ -84,6 +142,14 @@ class ParameterFile(unittest.TestCase):
         self.assertFalse(mdi.accepted)
         self.assertIn("kept.var:2:", mdi.message)
         self.assertEqual((self.folder / "kept.var").read_text(), "5221 300\n5222 three hundred\n")
+
+    def test_a_damaged_tool_table_refuses_jobs_naming_its_line(self):
+        (self.folder / "tool.tbl").write_text("T1 P1 Z30 D6\nT1 P1 Z40 D6\n")
+        self.start_daemon()
+        load = self.reply("load", "g54.ngc")
+        self.assertFalse(load.accepted)
+        self.assertIn("tool.tbl:2: tool 1 again: line 1 gave it already", load.message)
+        self.assertEqual((self.folder / "tool.tbl").read_text(), "T1 P1 Z30 D6\nT1 P1 Z40 D6\n")
 
 
 if __name__ == "__main__":

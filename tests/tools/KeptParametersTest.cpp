@@ -6,6 +6,7 @@
 #include <fstream>
 #include <map>
 #include <sstream>
+#include <vector>
 
 #include "MachineFile.hpp"
 #include "ProgramTrajectory.hpp"
@@ -15,11 +16,12 @@
 namespace nurbsd::test {
 namespace {
 
-// The shipped gantry (G54 at machine (300, 300, -75)) keeping its parameters in kept.var beside it.
-std::filesystem::path gantry_keeping(const std::filesystem::path& dir) {
+// The shipped gantry (G54 at machine (300, 300, -75); tool 1 50 mm long, 6 mm across; tool 2 75 mm,
+// 3 mm) keeping its parameters in kept.var beside it, and what `more` adds to [interpreter].
+std::filesystem::path gantry_keeping(const std::filesystem::path& dir, const std::string& more = "") {
   std::ifstream in(NURBSD_GANTRY_TOML);
   std::string text((std::istreambuf_iterator<char>(in)), {});
-  return write_file(dir / "gantry.toml", text + "\n[interpreter]\nparameter_file = \"kept.var\"\n");
+  return write_file(dir / "gantry.toml", text + "\n[interpreter]\nparameter_file = \"kept.var\"\n" + more);
 }
 
 // Runs `program` as a job from the machine's start; the last setpoint's machine position.
@@ -30,6 +32,9 @@ Eigen::Vector3d run_job(const machine::MachineFile& m, const std::string& progra
   while (job.next(sp)) last = sp;
   // The daemon keeps them once the job's planning has ended.
   m.kept_parameters->replace(*job.source().persistent_parameters());
+  // ... and its tool table when it changed a tool.
+  const interp::ToolTable tools = *job.source().tool_table();
+  if (m.kept_tools && !machine::tool_changes(m.kept_tools->tools(), tools).empty()) m.kept_tools->replace(tools);
   return last.machine;
 }
 
@@ -58,6 +63,46 @@ TEST(KeptParameters, AJobsWorkOffsetMovesTheNextJobAfterARestart) {
   // A program that leaves X out starts where the tool stands, counted in the kept G54: G91 X5 from
   // machine X 300 (the start) ends at 305, not at the old G54's 300 + 5 + (10 - 300).
   EXPECT_NEAR(run_job(m, "G91 G0 X5\nM2\n").x(), 305.0, 1e-9);
+  std::filesystem::remove_all(dir);
+}
+
+// As LinuxCNC's init starts in the system #5220 names: a job that selected G55 and ended without
+// M2 leaves the next one in G55, also after a restart; M2 goes back to G54.
+TEST(KeptParameters, TheSelectedSystemHoldsForTheNextJobAfterARestart) {
+  const auto dir = temp_dir("kept-g55");
+  const auto file = gantry_keeping(dir);
+  run_job(machine::load_machine_file(file), "G10 L2 P2 X200 Y250 Z-75\nG55\n");
+  const machine::MachineFile m = machine::load_machine_file(file);
+  EXPECT_EQ(m.kept_parameters->values().at(5220), 2.0);
+  // X0 Y0 of G55 is machine (200, 250), of G54 (300, 300).
+  const Eigen::Vector3d in_g55 = run_job(m, "G0 X0 Y0\nM2\n");
+  EXPECT_NEAR(in_g55.x(), 200.0, 1e-9);
+  EXPECT_NEAR(in_g55.y(), 250.0, 1e-9);
+  EXPECT_NEAR(run_job(m, "G0 X0 Y0\nM2\n").x(), 300.0, 1e-9);  // after the M2
+  std::filesystem::remove_all(dir);
+}
+
+// A G10 L1 of one job is the next job's tool length, also after a restart, from the tool table file.
+TEST(KeptToolTable, AJobsToolLengthHoldsForTheNextJobAfterARestart) {
+  const auto dir = temp_dir("kept-tools");
+  const auto file = gantry_keeping(dir, "tool_table_file = \"tool.tbl\"\n");
+  const std::string g43 = "G43 H1 G0 Z0\nM2\n";  // machine Z = G54's -75 + tool 1's length
+  {
+    const machine::MachineFile m = machine::load_machine_file(file);
+    ASSERT_TRUE(m.kept_tools);
+    EXPECT_FALSE(m.kept_tools->read_from_file());
+    EXPECT_NEAR(run_job(m, g43).z(), -25.0, 1e-9);  // [[tools]]: 50 mm
+    EXPECT_FALSE(std::filesystem::exists(dir / "tool.tbl"));  // nothing changed, nothing written
+    run_job(m, "G10 L1 P1 Z30\nM2\n");
+    EXPECT_EQ(machine::tool_changes(m.interpreter.tools, m.kept_tools->tools()),
+              std::vector<std::string>{"tool 1: Z30 D6 (was Z50 D6)"});
+    EXPECT_NEAR(run_job(m, g43).z(), -45.0, 1e-9);
+  }
+  std::ifstream in(dir / "tool.tbl");
+  EXPECT_EQ(std::string((std::istreambuf_iterator<char>(in)), {}), "T1 P1 Z30 D6\nT2 P2 Z75 D3\n");
+  const machine::MachineFile m = machine::load_machine_file(file);
+  EXPECT_TRUE(m.kept_tools->read_from_file());
+  EXPECT_NEAR(run_job(m, g43).z(), -45.0, 1e-9);
   std::filesystem::remove_all(dir);
 }
 

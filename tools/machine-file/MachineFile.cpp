@@ -100,14 +100,22 @@ void read_homes(const std::filesystem::path& file, const toml::table& root, Mach
   m.interpreter.g30_home_mm = r.vector3_or("g30_mm", Eigen::Vector3d::Zero());
 }
 
-// [interpreter].parameter_file: relative to the machine file; without it nothing is kept.
+// [interpreter].parameter_file and tool_table_file: relative to the machine file; without them
+// nothing is kept. The tool table starts from [[tools]] (read before) while its file does not exist.
 void read_interpreter(const std::filesystem::path& file, const toml::table& root, MachineFile& m) {
   const toml::table* interpreter = root["interpreter"].as_table();
   if (!interpreter) return;
   const MachineTableReader r(file, *interpreter, "[interpreter]");
-  if (!r.has("parameter_file")) return;
-  const std::filesystem::path kept = r.string("parameter_file", "the parameter file's name (relative to the machine file)");
-  m.kept_parameters = std::make_shared<KeptParameters>(kept.is_absolute() ? kept : file.parent_path() / kept);
+  const auto beside = [&](const char* key, const char* what) {
+    const std::filesystem::path kept = r.string(key, what);
+    return kept.is_absolute() ? kept : file.parent_path() / kept;
+  };
+  if (r.has("parameter_file"))
+    m.kept_parameters = std::make_shared<KeptParameters>(
+        beside("parameter_file", "the parameter file's name (relative to the machine file)"));
+  if (r.has("tool_table_file"))
+    m.kept_tools = std::make_shared<KeptToolTable>(
+        beside("tool_table_file", "the tool table file's name (relative to the machine file)"), m.interpreter.tools);
 }
 
 // A gantry's axis limits are its motors' (the slower of two on one axis; jerk infinite unless

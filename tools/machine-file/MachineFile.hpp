@@ -22,6 +22,7 @@
 #include "planner/orientation/OrientationMode.hpp"
 #include "tools/machine-file/HomingPlan.hpp"
 #include "tools/machine-file/KeptParameters.hpp"
+#include "tools/machine-file/KeptToolTable.hpp"
 #include "tools/machine-file/MachineFileError.hpp"
 #include "tools/machine-file/SoftLimits.hpp"
 
@@ -37,6 +38,8 @@ struct MachineFile {
   interp::InterpreterSettings interpreter;
   // [interpreter].parameter_file: the offsets and homes kept from job to job; null: nothing kept.
   std::shared_ptr<KeptParameters> kept_parameters;
+  // [interpreter].tool_table_file: the tool table kept from job to job; null: [[tools]] for every job.
+  std::shared_ptr<KeptToolTable> kept_tools;
   kinematics::MachineKinematics kinematics;
   // A robot's tool orientation along G-code moves ([kinematics] orientation_mode).
   planner::OrientationMode orientation_mode = planner::OrientationMode::fixed_orient;

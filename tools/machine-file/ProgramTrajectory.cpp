@@ -43,6 +43,7 @@ interp::InterpreterSettings ProgramTrajectory::interpreter_at(const MachineFile&
                                                             const Eigen::Vector3d& machine_position) {
   interp::InterpreterSettings settings = machine.interpreter;
   if (machine.kept_parameters) settings.parameters = machine.kept_parameters->values();
+  if (machine.kept_tools) settings.tools = machine.kept_tools->tools();
   // G54 as the interpreter will start in it: the machine file's origin, then what the parameter
   // file kept (G10 L2 P1, G92) over it.
   interp::ParameterTable table;

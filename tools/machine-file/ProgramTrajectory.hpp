@@ -39,7 +39,8 @@ class ProgramTrajectory {
   static Start machine_start(const MachineFile& machine);
   // The machine's interpreter settings for a program starting with the tool at `machine_position`
   // (start_mm in G54 program coordinates): an axis its first move leaves out stays where it is,
-  // and G91 counts from there, as on a controller.
+  // and G91 counts from there, as on a controller. With what the parameter file and the tool table
+  // file kept (offsets, homes, the selected system, tools).
   static interp::InterpreterSettings interpreter_at(const MachineFile& machine, const Eigen::Vector3d& machine_position);
 
   // Keeps references to program and machine. Throws interp::ProgramError (a KRL program on a

@@ -191,7 +191,9 @@ int run(const Arguments& a) {
     return 1;
   }
   // A program with an error never produces partial motion: validate all of it first.
-  const interp::ProgramCheck check = interp::check_program_file(in, a.program, machine.interpreter);
+  const interp::ProgramCheck check = interp::check_program_file(
+      in, a.program,
+      machine::ProgramTrajectory::interpreter_at(machine, machine::ProgramTrajectory::machine_start(machine).machine));
   if (!check.ok()) {
     std::cerr << check.error->what() << '\n';
     return 1;

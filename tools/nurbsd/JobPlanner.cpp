@@ -234,6 +234,7 @@ void JobPlanner::run(std::stop_token stop) {
   {
     std::lock_guard lock(mutex_);
     kept_ = motion_.source().persistent_parameters();
+    kept_tools_ = motion_.source().tool_table();
     ended_ = true;
   }
   changed_.notify_all();
@@ -248,6 +249,11 @@ void JobPlanner::stop() {
 std::optional<std::map<int, double>> JobPlanner::persistent_parameters() const {
   std::lock_guard lock(mutex_);
   return ended_ ? kept_ : std::nullopt;
+}
+
+std::optional<interp::ToolTable> JobPlanner::tool_table() const {
+  std::lock_guard lock(mutex_);
+  return ended_ ? kept_tools_ : std::nullopt;
 }
 
 }  // namespace nurbsd::daemon

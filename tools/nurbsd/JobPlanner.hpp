@@ -81,6 +81,8 @@ class JobPlanner {
   // setpoint queued, a failure, stop()): as far as the interpreter read, which at the end of a
   // job is the whole program. Empty before, and for KRL.
   std::optional<std::map<int, double>> persistent_parameters() const;
+  // Its tool table (G10 L1/L10/L11 included) likewise.
+  std::optional<interp::ToolTable> tool_table() const;
 
  private:
   struct Request {
@@ -127,6 +129,7 @@ class JobPlanner {
   CodesStatus codes_status_;
   bool ended_ = false;
   std::optional<std::map<int, double>> kept_;
+  std::optional<interp::ToolTable> kept_tools_;
   std::jthread thread_;
 };
 

@@ -86,6 +86,17 @@ MotionJobExecutor::MotionJobExecutor(std::shared_ptr<const machine::MachineFile>
   else
     spdlog::info("offsets and homes kept in {} ({} parameters read)", machine_.kept_parameters->file().string(),
                  machine_.kept_parameters->values().size());
+  if (!machine_.kept_tools)
+    spdlog::info("{}: no [interpreter].tool_table_file: tool table changes by programs (G10 L1, L10, L11) hold for "
+                 "their job only; every job starts from [[tools]]", machine_.path.string());
+  else if (const std::string error = machine_.kept_tools->error(); !error.empty())
+    spdlog::error("the tool table file is damaged: {}; jobs are refused until it is fixed or removed", error);
+  else if (machine_.kept_tools->read_from_file())
+    spdlog::info("tool table kept in {} ({} tools read; the machine file's [[tools]] are not used while it exists)",
+                 machine_.kept_tools->file().string(), machine_.kept_tools->tools().tools().size());
+  else
+    spdlog::info("tool table kept in {} (not there yet: the machine file's [[tools]] until a program changes a tool)",
+                 machine_.kept_tools->file().string());
   DriveBus opened = open_bus(machine_, bus);
   drives_ = std::move(opened.drives);
   bus_ = std::move(opened.bus);
@@ -191,23 +202,47 @@ void MotionJobExecutor::drop_job() {
 }
 
 std::string MotionJobExecutor::parameter_refusal() const {
-  if (!machine_.kept_parameters) return "";
-  const std::string error = machine_.kept_parameters->error();
-  return error.empty() ? "" : "the parameter file is damaged, so no job runs from it: " + error;
+  if (machine_.kept_parameters)
+    if (const std::string error = machine_.kept_parameters->error(); !error.empty())
+      return "the parameter file is damaged, so no job runs from it: " + error;
+  if (machine_.kept_tools)
+    if (const std::string error = machine_.kept_tools->error(); !error.empty())
+      return "the tool table file is damaged, so no job runs from it: " + error;
+  return "";
 }
 
 void MotionJobExecutor::keep_parameters() {
-  if (!machine_.kept_parameters || !job_ || kept_job_ == job_id_) return;
+  if (!job_ || kept_job_ == job_id_) return;
   const std::optional<std::map<int, double>> parameters = job_->persistent_parameters();
   if (!parameters) return;  // still planning
   kept_job_ = job_id_;
-  if (*parameters == machine_.kept_parameters->values()) return;
+  if (const std::optional<interp::ToolTable> tools = job_->tool_table()) keep_tools(*tools);
+  if (!machine_.kept_parameters || *parameters == machine_.kept_parameters->values()) return;
   try {
     machine_.kept_parameters->replace(*parameters);
     ++kept_version_;
   } catch (const std::exception& e) {
     spdlog::error("the job's offsets and homes are not kept: {}", e.what());
   }
+}
+
+void MotionJobExecutor::keep_tools(const interp::ToolTable& tools) {
+  const interp::ToolTable before = machine_.kept_tools ? machine_.kept_tools->tools() : machine_.interpreter.tools;
+  const std::vector<std::string> changes = machine::tool_changes(before, tools);
+  if (changes.empty()) return;
+  std::string kept;
+  if (!machine_.kept_tools) {
+    kept = "not kept: the machine has no [interpreter].tool_table_file, the next job starts from [[tools]] again";
+  } else {
+    try {
+      machine_.kept_tools->replace(tools);
+      ++kept_version_;
+      kept = "kept in " + machine_.kept_tools->file().string();
+    } catch (const std::exception& e) {
+      kept = std::string("not kept: ") + e.what();
+    }
+  }
+  for (const std::string& change : changes) spdlog::info("program '{}' changed {}; {}", running_.name, change, kept);
 }
 
 ExecutorResult MotionJobExecutor::load(const ProgramText& program) {
@@ -282,6 +317,7 @@ ExecutorResult MotionJobExecutor::start_at(int line, bool check) {
                                           approach.length_mm, approach.duration_s, how);
   if (check) return {true, summary};
   if (ExecutorResult started = run_job(r.approach, approach); !started.ok) return started;
+  kept_job_ = job_id_;  // the approach's own G54 and M2 are not the program's: nothing of it is kept
   after_approach_ = at_rest ? AfterApproach{Loaded{program, full, origin.machine, origin.joints, kept_version_}, line}
                             : AfterApproach{Loaded{r.program, rest, r.point, r.joints, kept_version_}, 0};
   spdlog::info("start at {}", summary);
@@ -382,6 +418,7 @@ ExecutorResult MotionJobExecutor::jog(const std::string& argument) {
     if (!plan.ok()) return ExecutorResult::failure("jog " + argument + ": " + plan.error);
   }
   if (ExecutorResult r = run_job(jog.program, plan); !r.ok) return r;
+  kept_job_ = job_id_;  // the jog's own G54 and M2 are not the operator's: nothing of it is kept
   // The keep-alive counts from the start of the motion, not from the command (finding a robot's reach takes a while).
   jog_ = Jog{command, std::chrono::steady_clock::now() + JogCommand::keep_alive, false};
   spdlog::info("jog '{}': {:.3f} {} planned", argument, plan.length_mm, "mm of path");

@@ -102,11 +102,14 @@ class MotionJobExecutor final : public JobExecutor {
   kinematics::JointVector joint_position() const;
   // Leaves the job: its planner thread is stopped and the loop follows nothing.
   void drop_job();
-  // The machine's parameter file is damaged: why no job runs; else empty.
+  // The machine's parameter file or tool table file is damaged: why no job runs; else empty.
   std::string parameter_refusal() const;
-  // The job's offsets and homes into the parameter file, once its planning has ended (done,
-  // aborted or faulted: as LinuxCNC writes its var file at a program's end); once per job.
+  // The job's offsets and homes into the parameter file, and its tool table into the tool table
+  // file, once its planning has ended (done, aborted or faulted: as LinuxCNC writes its var file at
+  // a program's end); once per job. Jogs and a run from a line's approach keep nothing.
   void keep_parameters();
+  // The tools the job changed: logged one by one (the operator sees them), and kept.
+  void keep_tools(const interp::ToolTable& tools);
   bool moving() const;
   // Runs `program` (validated: plan) as the next job from where the machine stands.
   // first_line / start: run from a line of a program planned from where it started.
@@ -143,7 +146,7 @@ class MotionJobExecutor final : public JobExecutor {
   std::unique_ptr<JobPlanner> job_;
   std::uint32_t job_id_ = 0;
   std::uint32_t kept_job_ = 0;      // the last job whose parameters were kept
-  std::uint64_t kept_version_ = 0;  // counts the parameter file's replacements
+  std::uint64_t kept_version_ = 0;  // counts the parameter and tool table files' replacements
   double job_length_mm_ = 0.0;
   double feed_override_ = 1.0;
   double spindle_override_ = 1.0;

@@ -15,9 +15,11 @@ DryRun dry_run(const ProgramText& program, const machine::MachineFile& machine, 
                const std::optional<kinematics::JointVector>& start_joints, std::int32_t probe_line) {
   DryRun result;
   {
-    // The interpreter alone first: its errors come at once, without planning up to them.
+    // The interpreter alone first: its errors come at once, without planning up to them. With what
+    // the parameter and tool table files kept, as the job has it (a tool a G10 L1 of the last job added).
     std::istringstream text(program.text);
-    const interp::ProgramCheck check = interp::check_program_file(text, program.name, machine.interpreter);
+    const interp::ProgramCheck check = interp::check_program_file(
+        text, program.name, machine::ProgramTrajectory::interpreter_at(machine, start_machine));
     if (!check.ok()) {
       result.error = check.error->what();
       return result;
