@@ -18,7 +18,8 @@ nurbsd_unit_tests(motion_executor_tests PROPERTIES DISCOVERY_TIMEOUT 30)
 
 # The machine codes in a job on the gantry's simulated drives (spindle node 5, I/O node 6), with the
 # operator's verbs at a program stop. Waits on a real-time loop's timing: alone.
-add_executable(machine_codes_job_tests MachineCodesJobTest.cpp RunFromLineToolTest.cpp RunFromLineKeptOffsetTest.cpp)
+add_executable(machine_codes_job_tests MachineCodesJobTest.cpp RunFromLineToolTest.cpp RunFromLineKeptOffsetTest.cpp
+               DryRunKeptToolTest.cpp)
 target_link_libraries(machine_codes_job_tests PRIVATE nurbsd_simulated_drives GTest::gtest_main)
 target_compile_definitions(machine_codes_job_tests PRIVATE NURBSD_GANTRY_TOML="${PROJECT_SOURCE_DIR}/machines/gantry-xyz.toml")
 nurbsd_unit_tests(machine_codes_job_tests PROPERTIES RUN_SERIAL TRUE DISCOVERY_TIMEOUT 30)
