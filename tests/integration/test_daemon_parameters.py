@@ -130,6 +130,17 @@ class ParameterFile(unittest.TestCase):
         status = self.wait_done("g54.ngc")
         # G54 X0 is machine X 312.5 (the machine file's 300 without the kept G10).
         self.assertAlmostEqual(status.joints[0], 312.5, delta=1e-3)
+        # A jog's target is a machine position: 12.5 mm back is machine X 300, whatever G54 is kept.
+        jog = self.reply("jog", "X 100 -12.5")
+        self.assertTrue(jog.accepted, jog.message)
+        deadline = time.monotonic() + 30
+        while time.monotonic() < deadline:
+            status = self.client.wait_state(MACHINE, STATES)
+            if status.state in ("idle", "done") and abs(status.joints[0] - 300.0) < 1e-3:
+                break
+            time.sleep(0.05)
+        else:
+            raise AssertionError(f"the jog ended at X {status.joints[0]}, not 300:\n{self.daemon.log()}")
         self.assertIn(f"offsets and homes kept in {kept}", self.daemon.log())
 
     def test_a_damaged_file_refuses_jobs_naming_its_line(self):

@@ -80,12 +80,10 @@ JogProgram gantry_jog(const JogCommand& jog, const machine::MachineFile& machine
   std::string error;
   const auto target = target_in(jog, now[a], lo, hi, "axis " + axis, "mm", error);
   if (!target) return refuse(error);
-  // G54 program coordinates without a tool offset: machine = program + G54.
-  const auto g54 = machine.interpreter.work_offsets.find(54);
-  const double offset = g54 == machine.interpreter.work_offsets.end() ? 0.0 : g54->second[a];
+  // G53: the target is a machine position, whatever G54 the parameter file keeps.
   JogProgram p;
   p.length = std::abs(*target - now[a]);
-  p.program = {"jog", {}, fmt::format("G21 G90 G17 G54 G49 G64\nG1 {}{:.9f} F{:.9f}\nM2\n", axis, *target - offset,
+  p.program = {"jog", {}, fmt::format("G21 G90 G17 G54 G49 G64\nG53 G1 {}{:.9f} F{:.9f}\nM2\n", axis, *target,
                                       speed * 60.0)};
   return p;
 }
