@@ -56,6 +56,9 @@ function(nurbsd_unit_tests target)
   gtest_discover_tests(${target} ${args})
   if(NURBSD_TEST_PCH)
     target_precompile_headers(${target} REUSE_FROM nurbsd_test_pch)
+    # Where the compiler cannot use the header as built (gcc, for a program whose flags differ), it reads
+    # the header's text, which needs the include paths of what it includes.
+    target_link_libraries(${target} PRIVATE Eigen3::Eigen fmt::fmt)
   endif()
   # Where the program is not built (the Release suite), gtest's stand-in test TARGET_NOT_BUILT is a unit
   # test too: -L unit still fails on it, -LE unit leaves it out.
