@@ -23,9 +23,11 @@ add_library(nurbsd_interp
   NurbsCurveAssembler.cpp
   ProgramCheck.cpp
   ProgramError.cpp
+  ProgramFiles.cpp
   ProgramPathSource.cpp
   ProgramSource.cpp
   ProgramStops.cpp
+  SubroutinePath.cpp
   UniformNurbsAssembler.cpp
 )
 target_include_directories(nurbsd_interp PUBLIC ${PROJECT_SOURCE_DIR})

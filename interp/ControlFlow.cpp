@@ -3,6 +3,8 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <filesystem>
+#include <optional>
 
 #include "interp/ProgramError.hpp"
 
@@ -14,20 +16,37 @@ using K = OwordKeyword;
 
 std::string name_of(const std::string& label) { return "O" + label; }
 
-std::string where_of(const SourceLocation& at) { return fmt::format("line {}", at.line); }
+// Where `what` is, seen from `here`: its line, and its file when that is another one.
+std::string where_of(const SourceLocation& what, const SourceLocation& here) {
+  if (what.file_name() == here.file_name()) return fmt::format("line {}", what.line);
+  return fmt::format("{} line {}", what.file_name(), what.line);
+}
 
 bool ends_loop(K k) { return k == K::endwhile || k == K::while_loop || k == K::endrepeat; }
 
 }  // namespace
 
 void ControlFlow::require_seek(const SourceLocation& at, const char* what) const {
-  if (!reader_.can_seek())
+  if (!files_.can_seek())
     throw ProgramError(at, fmt::format("{} needs a program that can be read again: this one comes from a pipe", what));
 }
 
-bool ControlFlow::in_call() const {
-  return std::any_of(frames_.begin(), frames_.end(),
-                     [](const Frame& f) { return f.kind == FrameKind::call || f.kind == FrameKind::fanuc_call; });
+bool ControlFlow::in_call() const { return innermost_call() != nullptr; }
+
+const ControlFlow::Frame* ControlFlow::innermost_call() const {
+  auto call = std::find_if(frames_.rbegin(), frames_.rend(), [](const Frame& f) {
+    return f.kind == FrameKind::call || f.kind == FrameKind::fanuc_call;
+  });
+  return call == frames_.rend() ? nullptr : &*call;
+}
+
+std::string ControlFlow::no_file(const std::string& label) const {
+  const std::string file = subroutine_file_name(label);
+  if (file.empty())
+    return fmt::format(", and {} is no file name (letters, digits, _ - and . only): a program cannot name a path",
+                       name_of(label));
+  if (path_.empty()) return fmt::format(", and there is no subroutine path to look for {} in", file);
+  return fmt::format(", and no {} is in {}", file, path_.described());
 }
 
 bool ControlFlow::skip(const LexedLine& line, bool m99, const SourceLocation& at) {
@@ -39,10 +58,12 @@ bool ControlFlow::skip(const LexedLine& line, bool m99, const SourceLocation& at
   if (!line.oword) return false;
   const OwordStatement& o = *line.oword;
   if (s.kind == SkipKind::search) {
-    // Definitions met on the way are remembered; the one searched for is called.
+    // Definitions met on the way are remembered; the one searched for is called. A subroutine
+    // file gives its own subroutine only (LinuxCNC): another one in it is not taken.
     if (o.keyword != K::sub && o.keyword != K::program_number) return false;
+    if (s.in_file && o.label != s.label) return false;
     if (!definitions_.count(o.label))
-      definitions_.emplace(o.label, Definition{reader_.mark(), at, o.keyword == K::program_number});
+      definitions_.emplace(o.label, Definition{files_.mark(), at, o.keyword == K::program_number});
     if (o.label != s.label) return false;
     Skip done = std::move(s);
     skip_.reset();
@@ -79,7 +100,8 @@ void ControlFlow::end_of_stream(const SourceLocation& at) const {
     const Skip& s = *skip_;
     switch (s.kind) {
       case SkipKind::search:
-        throw ProgramError(s.at, fmt::format("subroutine {} is not defined in this program", name_of(s.label)));
+        throw ProgramError(s.at, fmt::format("subroutine {} is not defined in this program{}", name_of(s.label),
+                                             no_file(s.label)));
       case SkipKind::definition:
         throw ProgramError(s.at, s.fanuc ? fmt::format("subprogram {} has no M99 to end it", name_of(s.label))
                                          : fmt::format("{} sub has no {} endsub", name_of(s.label), name_of(s.label)));
@@ -93,6 +115,18 @@ void ControlFlow::end_of_stream(const SourceLocation& at) const {
                                          f.kind == FrameKind::branch ? "if" : f.kind == FrameKind::call ? "a call" : "a loop"));
   }
   (void)at;
+}
+
+void ControlFlow::end_of_file(const SourceLocation& at) const {
+  if (skip_ && skip_->kind == SkipKind::search && skip_->in_file)
+    throw ProgramError(skip_->at, fmt::format("{} has no {}: a subroutine file holds the subroutine it is named after",
+                                              *files_.file_name(), skip_->fanuc ? name_of(skip_->label)
+                                                                           : name_of(skip_->label) + " sub"));
+  const Frame* call = innermost_call();
+  const std::string label = call ? call->label : std::string("?");
+  const bool fanuc = call && call->kind == FrameKind::fanuc_call;
+  throw ProgramError(at, fmt::format("the subroutine file ends inside {} (called at {}): it has no {}", name_of(label),
+                                     call ? where_of(call->at, at) : "?", fanuc ? "M99" : name_of(label) + " endsub"));
 }
 
 void ControlFlow::execute(const OwordStatement& s, const SourceLocation& at) {
@@ -127,9 +161,12 @@ void ControlFlow::define(const OwordStatement& s, const SourceLocation& at, bool
   if (in_call())
     throw ProgramError(at, fmt::format("{} is defined inside a subroutine: definitions cannot nest", name_of(s.label)));
   auto found = definitions_.find(s.label);
-  if (found != definitions_.end() && found->second.at.line != at.line)
-    throw ProgramError(at, fmt::format("{} is defined twice (first at {})", name_of(s.label), where_of(found->second.at)));
-  if (found == definitions_.end()) definitions_.emplace(s.label, Definition{reader_.mark(), at, fanuc});
+  // Met again at its own line: the main program run again by M99.
+  if (found != definitions_.end() &&
+      (found->second.at.line != at.line || found->second.at.file_name() != at.file_name()))
+    throw ProgramError(at, fmt::format("{} is defined twice (first at {})", name_of(s.label),
+                                       where_of(found->second.at, at)));
+  if (found == definitions_.end()) definitions_.emplace(s.label, Definition{files_.mark(), at, fanuc});
   skip_ = Skip{SkipKind::definition, s.label, K::endsub, fanuc, at, {}, {}};
 }
 
@@ -144,23 +181,36 @@ void ControlFlow::call(const std::string& label, std::vector<double> arguments, 
                                        limits_.max_call_depth, name_of(label)));
   auto found = definitions_.find(label);
   if (found == definitions_.end()) {
-    // Called before its definition: read on for it, then come back.
-    skip_ = Skip{SkipKind::search, label, K::sub, fanuc, at, std::move(arguments), reader_.mark(), repeats};
+    // Not defined yet: its own file first, as LinuxCNC looks, then read on for it and come back.
+    const ProgramMark resume = files_.mark();
+    if (const std::optional<std::filesystem::path> file = path_.find(label)) {
+      if (!files_.open(*file))
+        throw ProgramError(at, fmt::format("{} cannot be opened for {}", file->string(), name_of(label)));
+      skip_ = Skip{SkipKind::search, label, K::sub, fanuc, at, std::move(arguments), resume, repeats, true};
+      return;
+    }
+    // A later definition in a subroutine file is not looked for (LinuxCNC, issue #3880): it would
+    // stand beside the file's own subroutine.
+    if (!files_.in_program())
+      throw ProgramError(at, fmt::format("subroutine {} is not defined before this call{}: a subroutine file can call "
+                                         "the program's subroutines and subroutine files only",
+                                         name_of(label), no_file(label)));
+    skip_ = Skip{SkipKind::search, label, K::sub, fanuc, at, std::move(arguments), resume, repeats};
     return;
   }
-  enter(found->second, label, std::move(arguments), at, fanuc, repeats, reader_.mark());
+  enter(found->second, label, std::move(arguments), at, fanuc, repeats, files_.mark());
 }
 
 void ControlFlow::enter(const Definition& d, const std::string& label, std::vector<double> arguments,
                         const SourceLocation& at, bool fanuc, int repeats, const ProgramMark& resume) {
   if (d.fanuc != fanuc)
     throw ProgramError(at, fanuc ? fmt::format("M98 calls {}, an O-word sub (at {}): call it with {} call",
-                                               name_of(label), where_of(d.at), name_of(label))
+                                               name_of(label), where_of(d.at, at), name_of(label))
                                  : fmt::format("{} call names a Fanuc subprogram (at {}): call it with M98 P{}",
-                                               name_of(label), where_of(d.at), label));
+                                               name_of(label), where_of(d.at, at), label));
   frames_.push_back(Frame{fanuc ? FrameKind::fanuc_call : FrameKind::call, label, resume, at, std::max(repeats, 1)});
   if (!fanuc) parameters_.push_call(arguments);
-  reader_.seek(d.body);
+  files_.seek(d.body);
 }
 
 void ControlFlow::leave_call(const OwordStatement& s, const SourceLocation& at) {
@@ -178,7 +228,7 @@ void ControlFlow::leave_call(const OwordStatement& s, const SourceLocation& at) 
   parameters_.pop_call();
   parameters_.set_named("_VALUE_RETURNED", s.arguments.empty() ? 0.0 : 1.0);
   parameters_.set_named("_VALUE", s.arguments.empty() ? 0.0 : s.arguments.front());
-  reader_.seek(resume);
+  files_.seek(resume);
 }
 
 void ControlFlow::call_fanuc(const std::string& label, int repeats, const SourceLocation& at) {
@@ -203,7 +253,7 @@ void ControlFlow::fanuc_return(const SourceLocation& at) {
   }
   ProgramMark resume = f.mark;
   frames_.pop_back();
-  reader_.seek(resume);
+  files_.seek(resume);
 }
 
 void ControlFlow::jump_back(const ProgramMark& mark, const SourceLocation& at) {
@@ -211,7 +261,7 @@ void ControlFlow::jump_back(const ProgramMark& mark, const SourceLocation& at) {
     throw ProgramError(at, fmt::format("more than {} loop iterations (the iteration limit): this program would "
                                        "not end",
                                        limits_.max_iterations));
-  reader_.seek(mark);
+  files_.seek(mark);
 }
 
 double ControlFlow::condition(const OwordStatement& s, const SourceLocation& at) const {
@@ -234,7 +284,7 @@ void ControlFlow::loop_statement(const OwordStatement& s, const SourceLocation& 
   switch (s.keyword) {
     case K::do_loop:
       require_seek(at, "a do loop");
-      frames_.push_back(Frame{FrameKind::do_loop, s.label, reader_.mark(), at, 0});
+      frames_.push_back(Frame{FrameKind::do_loop, s.label, files_.mark(), at, 0});
       return;
     case K::while_loop:
       if (top_is && top->kind == FrameKind::do_loop) {
@@ -246,7 +296,7 @@ void ControlFlow::loop_statement(const OwordStatement& s, const SourceLocation& 
       }
       require_seek(at, "a while loop");
       if (condition(s, at) != 0.0) {
-        frames_.push_back(Frame{FrameKind::while_loop, s.label, reader_.line_start(), at, 0});
+        frames_.push_back(Frame{FrameKind::while_loop, s.label, files_.line_start(), at, 0});
       } else {
         skip_ = Skip{SkipKind::past, s.label, K::endwhile, false, at, {}, {}};
       }
@@ -264,7 +314,7 @@ void ControlFlow::loop_statement(const OwordStatement& s, const SourceLocation& 
       double n = condition(s, at);
       if (n >= 1.0) {
         require_seek(at, "repeat");
-        frames_.push_back(Frame{FrameKind::repeat, s.label, reader_.mark(), at, static_cast<int>(n)});
+        frames_.push_back(Frame{FrameKind::repeat, s.label, files_.mark(), at, static_cast<int>(n)});
       } else {
         skip_ = Skip{SkipKind::past, s.label, K::endrepeat, false, at, {}, {}};
       }

@@ -6,6 +6,10 @@
 // by reading its lines for O-words only. What it keeps is bounded by the call depth and the number
 // of subroutines, never by the lines executed; a total iteration limit and a call depth limit stop
 // a program that would not end (an error at the line that hit it).
+// A subroutine the program does not define before its call is looked for as a file of its own
+// (`<name>.ngc` along the SubroutinePath, LinuxCNC's SUBROUTINE_PATH) and read there, with its own
+// line numbers, as if it stood in the program; only the program itself is read on for a later
+// definition.
 
 #include <cstddef>
 #include <map>
@@ -15,8 +19,9 @@
 
 #include "interp/LexedLine.hpp"
 #include "interp/ParameterTable.hpp"
-#include "interp/ProgramReader.hpp"
+#include "interp/ProgramFiles.hpp"
 #include "interp/SourceLocation.hpp"
+#include "interp/SubroutinePath.hpp"
 
 namespace nurbsd::interp {
 
@@ -27,8 +32,8 @@ struct ControlLimits {
 
 class ControlFlow {
  public:
-  ControlFlow(ProgramReader& reader, ParameterTable& parameters, ControlLimits limits)
-      : reader_(reader), parameters_(parameters), limits_(limits) {}
+  ControlFlow(ProgramFiles& files, ParameterTable& parameters, ControlLimits limits, SubroutinePath path = {})
+      : files_(files), parameters_(parameters), limits_(limits), path_(std::move(path)) {}
 
   // Lines are being skipped (a sub definition, a branch not taken, a search for a subroutine):
   // lex them ControlOnly and hand them to skip().
@@ -44,6 +49,8 @@ class ControlFlow {
 
   // The end of the stream: throws if a definition, a search or a construct is still open.
   void end_of_stream(const SourceLocation& at) const;
+  // The end of a subroutine file (at its last line): always an error, the call is still open.
+  [[noreturn]] void end_of_file(const SourceLocation& at) const;
   // Whether the line executing now is inside a subroutine call.
   bool in_call() const;
 
@@ -78,12 +85,16 @@ class ControlFlow {
     std::vector<double> arguments;
     ProgramMark resume;
     int repeats = 1;
+    bool in_file = false;  // search: in the subroutine file opened for the call
   };
 
   void define(const OwordStatement& s, const SourceLocation& at, bool fanuc);
   void call(const std::string& label, std::vector<double> arguments, const SourceLocation& at, bool fanuc, int repeats);
   void enter(const Definition& d, const std::string& label, std::vector<double> arguments, const SourceLocation& at,
              bool fanuc, int repeats, const ProgramMark& resume);
+  // Why a call finds no subroutine file: ", and no x.ngc is in 'subs'".
+  std::string no_file(const std::string& label) const;
+  const Frame* innermost_call() const;
   void leave_call(const OwordStatement& s, const SourceLocation& at);
   void loop_statement(const OwordStatement& s, const SourceLocation& at);
   void branch_statement(const OwordStatement& s, const SourceLocation& at);
@@ -92,9 +103,10 @@ class ControlFlow {
   double condition(const OwordStatement& s, const SourceLocation& at) const;
   void require_seek(const SourceLocation& at, const char* what) const;
 
-  ProgramReader& reader_;
+  ProgramFiles& files_;
   ParameterTable& parameters_;
   ControlLimits limits_;
+  SubroutinePath path_;
   std::vector<Frame> frames_;
   std::map<std::string, Definition, std::less<>> definitions_;
   std::optional<Skip> skip_;

@@ -24,11 +24,11 @@ int system_of(int work_offset_code) { return work_offset_code <= 59 ? work_offse
 GcodeInterpreter::GcodeInterpreter(std::istream& program, std::string file_name, InterpreterSettings settings)
     : in_(program),
       settings_(std::move(settings)),
-      reader_(in_),
-      flow_(reader_, parameters_, settings_.limits),
+      files_(in_, std::move(file_name)),
+      flow_(files_, parameters_, settings_.limits, settings_.subroutine_path),
       coords_(parameters_, settings_.parameter_unit_mm),
       tools_(settings_.tools) {
-  line_at_.file = std::make_shared<const std::string>(std::move(file_name));
+  line_at_.file = files_.file_name();
   // The machine file's offsets and homes, then what the parameter file kept from the last job.
   for (const auto& [code, origin] : settings_.work_offsets) {
     coords_.set_origin(system_of(code), origin);
@@ -82,8 +82,12 @@ std::optional<MotionBlock> GcodeInterpreter::next_block() {
 }
 
 bool GcodeInterpreter::read_line() {
-  if (!reader_.next(line_)) return false;
-  line_at_.line = reader_.line();
+  if (!files_.next(line_)) {
+    if (!files_.in_program()) flow_.end_of_file(line_at_);
+    return false;
+  }
+  if (line_at_.file != files_.file_name()) line_at_.file = files_.file_name();  // into or out of a subroutine file
+  line_at_.line = files_.line();
   line_at_.column = 1;
   if (line_.size() > max_line_length)
     throw ProgramError(line_at_, fmt::format("line is longer than {} characters", max_line_length));

@@ -2,8 +2,10 @@
 // RS274/NGC (LinuxCNC's dialect: O-word control flow, named parameters, offsets, canned cycles)
 // with Fanuc M98/M99 and G06.2 and the LinuxCNC NURBS dialects, pulled block by block from a
 // stream: next_block() reads only as many lines as it needs, and loops and calls seek back in the
-// stream, so memory does not grow with the program or with the lines executed. Errors are thrown
-// as ProgramError (file:line:col); after one, every call rethrows it.
+// stream, so memory does not grow with the program or with the lines executed. A subroutine the
+// program does not define is read from its own file (InterpreterSettings::subroutine_path); its
+// blocks and errors name that file and its lines. Errors are thrown as ProgramError
+// (file:line:col); after one, every call rethrows it.
 
 #include <Eigen/Core>
 #include <array>
@@ -26,7 +28,7 @@
 #include "interp/NurbsCurveAssembler.hpp"
 #include "interp/ParameterTable.hpp"
 #include "interp/ProgramError.hpp"
-#include "interp/ProgramReader.hpp"
+#include "interp/ProgramFiles.hpp"
 #include "interp/ToolTable.hpp"
 #include "interp/UniformNurbsAssembler.hpp"
 #include "interp/WorkCoordinates.hpp"
@@ -46,7 +48,7 @@ class GcodeInterpreter {
   const ParameterTable& parameters() const { return parameters_; }
   const InterpreterSettings& settings() const { return settings_; }
   const ToolTable& tools() const { return tools_; }
-  int lines_read() const { return reader_.line(); }
+  int lines_read() const { return files_.program_lines(); }  // of the program, not its subroutine files
 
   // The parameters a parameter file keeps from job to job (#5161..#5390: homes, G92, the work
   // coordinate systems), as they stand now.
@@ -113,7 +115,7 @@ class GcodeInterpreter {
 
   std::istream& in_;
   InterpreterSettings settings_;
-  ProgramReader reader_;
+  ProgramFiles files_;
   SourceLocation line_at_;
   std::string line_;
   LineLexer lexer_;

@@ -10,6 +10,7 @@
 
 #include "interp/ControlFlow.hpp"
 #include "interp/MachineCodeSettings.hpp"
+#include "interp/SubroutinePath.hpp"
 #include "interp/ToolTable.hpp"
 
 namespace nurbsd::interp {
@@ -41,6 +42,9 @@ struct InterpreterSettings {
   // (MachineCodeCheck); empty, as for the interpreter alone: they are read and not checked.
   std::optional<MachineCodeSettings> machine_codes;
   ControlLimits limits;
+  // Where a subroutine the program does not define is looked for (`<name>.ngc`): the machine file's
+  // [interpreter].subroutine_path; empty: only the program's own subroutines.
+  SubroutinePath subroutine_path;
   // The unit of the numbered parameters that hold lengths (offsets, homes, the tool in the
   // spindle): the machine's, mm. LinuxCNC's standalone interpreter keeps them in inches (25.4).
   double parameter_unit_mm = 1.0;

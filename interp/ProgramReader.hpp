@@ -13,6 +13,7 @@ namespace nurbsd::interp {
 struct ProgramMark {
   std::int64_t offset = 0;  // bytes from the start of the stream
   int line = 0;             // the line number read last before the mark
+  int file = 0;             // which file (ProgramFiles): 0 the program, then its subroutine files
 };
 
 class ProgramReader {

@@ -10,6 +10,7 @@ add_executable(interp_tests
   ParameterFileTest.cpp
   ProgramErrorTest.cpp
   StreamingTest.cpp
+  SubroutineFileTest.cpp
   ProgramPathSourceTest.cpp
   MachineCodeCheckTest.cpp
 )
