@@ -3,6 +3,7 @@
 // motion is compared step by step with the canonical calls LinuxCNC's rs274 wrote for it in the
 // case's `expected`: every traverse, feed and arc end point, arc centre, turn and plane, feed
 // rate, dwell and operator message; a case whose test.sh expects rs274 to fail must be refused.
+// A case's INI file (rs274 -i) may give only the subroutine directories (LinuxCncIni.hpp).
 
 #include <gtest/gtest.h>
 
@@ -16,6 +17,7 @@
 #include <vector>
 
 #include "CanonTrace.hpp"
+#include "LinuxCncIni.hpp"
 #include "LinuxCncToolTable.hpp"
 #include "interp/GcodeInterpreter.hpp"
 
@@ -39,10 +41,6 @@ const std::map<std::string, std::string> out_of_scope = {
     {"iniparam", "INI file parameters #<_ini[...]>"},
     {"iniparam-failassign", "INI file parameters #<_ini[...]>"},
     {"m19", "M19 spindle orientation (INI spindle): no spindle here (issue #21)"},
-    {"sequence-number", "subroutine files from an INI SUBROUTINE_PATH"},
-    {"sub-call-from-sub", "subroutine files from an INI SUBROUTINE_PATH"},
-    {"nested-sub-error", "subroutine files from an INI SUBROUTINE_PATH"},
-    {"nested-sub-in-file-error", "subroutine files from an INI SUBROUTINE_PATH"},
     {"m98m99/09-disable-fanuc-subs", "INI switch DISABLE_FANUC_STYLE_SUB"},
     {"m98m99/12-M99-endless-main-program", "runs the whole LinuxCNC with a HAL motion logger"},
     {"g33.1", "G33.1 rigid tapping: spindle-synchronised motion, no spindle here (issue #21)"},
@@ -95,7 +93,7 @@ struct ProgramRun {
   fs::path program;
   std::optional<fs::path> tool_table;
   bool refused = false;  // the test expects rs274 to fail
-  bool ini = false;
+  std::optional<fs::path> ini;
 };
 
 // The rs274 runs of a case's test.sh, in order.
@@ -116,7 +114,7 @@ std::vector<ProgramRun> runs_of(const fs::path& dir) {
     while (words >> w) args.push_back(w);
     for (std::size_t i = 0; i < args.size(); ++i) {
       if (args[i] == "-t" && i + 1 < args.size()) run.tool_table = dir / args[++i];
-      else if (args[i] == "-i" && i + 1 < args.size()) { run.ini = true; ++i; }
+      else if (args[i] == "-i" && i + 1 < args.size()) run.ini = dir / args[++i];
       else if (args[i] == "-n" && i + 1 < args.size()) ++i;
       else if (args[i] == "-g") continue;
       else if (args[i].size() > 4 && args[i].substr(args[i].size() - 4) == ".ngc") run.program = dir / args[i];
@@ -147,6 +145,7 @@ Outcome run_nurbsd(const std::vector<ProgramRun>& runs) {
     InterpreterSettings settings;
     settings.parameter_unit_mm = rs274_machine_unit_mm;
     if (run.tool_table) settings.tools = read_linuxcnc_tool_table(*run.tool_table);
+    if (run.ini) settings.subroutine_path = read_linuxcnc_ini(*run.ini, run.ini->parent_path()).subroutine_path;
     std::ifstream program(run.program);
     GcodeInterpreter interpreter(program, run.program.filename().string(), settings);
     try {
@@ -168,7 +167,11 @@ TEST_P(LinuxCncSuite, MotionMatchesRs274) {
   const fs::path dir = suite_dir / name;
   std::vector<ProgramRun> runs = runs_of(dir);
   ASSERT_FALSE(runs.empty()) << "no rs274 run found in " << (dir / "test.sh");
-  for (const ProgramRun& r : runs) ASSERT_FALSE(r.ini) << "an in-scope case needs no INI file: " << name;
+  for (const ProgramRun& r : runs) {
+    if (!r.ini) continue;
+    ASSERT_TRUE(read_linuxcnc_ini(*r.ini, dir).other_settings.empty())
+        << "an in-scope case's INI file gives [RS274NGC] SUBROUTINE_PATH only: " << name;
+  }
   std::ifstream expected_file(dir / "expected");
   std::vector<CanonStep> expected = parse_canon(expected_file);
   Outcome got = run_nurbsd(runs);

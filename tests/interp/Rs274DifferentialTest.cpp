@@ -12,6 +12,7 @@
 #include <filesystem>
 #include <iostream>
 #include <fstream>
+#include <map>
 #include <memory>
 #include <sstream>
 
@@ -94,10 +95,11 @@ std::string line_of(const std::string& program, int line_number) {
   return line;
 }
 
-// rs274 with a tool table; its stderr ends with the error sentence and the line it was on.
-PeerRun rs274_run(const fs::path& dir, const fs::path& table, const fs::path& program) {
+// rs274 with its options (a tool table -t, an INI file -i); its stderr ends with the error sentence
+// and the line it was on.
+PeerRun rs274_run(const fs::path& dir, const std::string& options, const fs::path& program) {
   const fs::path errors = dir / "stderr.txt";
-  std::string command = "cd '" + dir.string() + "' && HOME='" + dir.string() + "' '" NURBSD_RS274 "' -t '" + table.string() + "' -g '" +
+  std::string command = "cd '" + dir.string() + "' && HOME='" + dir.string() + "' '" NURBSD_RS274 "' " + options + " -g '" +
                         program.string() + "' 2>'" + errors.string() + "'";
   std::unique_ptr<FILE, int (*)(FILE*)> pipe(::popen(command.c_str(), "r"), ::pclose);
   PeerRun run;
@@ -139,7 +141,7 @@ TEST(Rs274Differential, CompensatedContoursMatchLinuxCnc) {
     const std::string program = RandomContour(seed).generate();
     const fs::path file = dir / "contour.ngc";
     std::ofstream(file) << program;
-    const PeerRun peer = rs274_run(dir, table, file);
+    const PeerRun peer = rs274_run(dir, "-t '" + table.string() + "'", file);
     std::istringstream peer_out(peer.output);
     std::vector<CanonStep> expected = parse_canon(peer_out);
     std::istringstream in(program);
@@ -173,6 +175,67 @@ TEST(Rs274Differential, CompensatedContoursMatchLinuxCnc) {
   }
   std::cout << "[ compared ] " << contours << " contours, " << steps << " canonical steps, " << refused
             << " refused by both at the same line\n";
+  fs::remove_all(dir);
+}
+
+// Subroutine files (LinuxCNC's SUBROUTINE_PATH, nurbsd's subroutine_path): programs that call them,
+// from loops, from each other and with M98, run by rs274 with an INI file naming the folder; every
+// step and message compared, and the programs LinuxCNC refuses refused by both. Debian 12's rs274
+// (2.9.0~pre1, 2023) predates LinuxCNC #3880: it runs a definition inside a file's subroutine and a
+// call from one to a subroutine later in its file, which LinuxCNC now refuses; those two are judged
+// by the suite's nested-sub-error and nested-sub-in-file-error (LinuxCncSuiteTest) instead.
+TEST(Rs274Differential, SubroutineFilesRunAsLinuxCncRunsThem) {
+  ASSERT_TRUE(fs::exists(NURBSD_RS274)) << NURBSD_RS274 << " is missing: run tools/install-deps.sh (linuxcnc-uspace)";
+  const fs::path dir = fs::temp_directory_path() / ("nurbsd-rs274-subs-" + std::to_string(::getpid()));
+  fs::create_directories(dir / "subs");
+  std::ofstream(dir / "test.ini") << "[RS274NGC]\nSUBROUTINE_PATH=subs\n";
+  const std::map<std::string, std::string> files = {
+      {"square.ngc", "(the square's side is #1)\no<square> sub\n(DEBUG,square at line #<_line> side #1)\n"
+                     "G91 G1 X#1\nG1 Y#1\nG1 X-#1\nG1 Y-#1\nG90\no<square> endsub [#1 * 4]\nM2\n"},
+      {"arcs.ngc", "o<arcs> sub\nG2 X[#1 + 10] Y#2 I5 J0\no<square> call [#3]\n(DEBUG,arcs got #<_value>)\n"
+                   "o1 if [#3 GT 1]\no<arcs> return [#3]\no1 endif\nG1 X0 Y0\no<arcs> endsub\nM2\n"},
+      {"100.ngc", "O100\nG91 G1 Z-1\nG90\nM99\n"},
+      {"nosub.ngc", "o<other> sub\no<other> endsub\nM2\n"},
+  };
+  for (const auto& [name, text] : files) std::ofstream(dir / "subs" / name) << text;
+  struct Case {
+    std::string program;
+    bool refused;
+  };
+  const std::vector<Case> cases = {
+      {"G21 F600\nG0 X0 Y0\no<square> call [5]\n(DEBUG,perimeter #<_value> line #<_line>)\n"
+       "o1 repeat [3]\no<square> call [#<_value> / 10]\no1 endrepeat\nG0 X20\no<arcs> call [20] [0] [2]\n"
+       "(DEBUG,returned #<_value>)\no<arcs> call [20] [0] [0.5]\nM98 P100 L2\nG1 X1\nM2\n", false},
+      {"G21 F600\no2 while [#<_value> LT 40]\no<square> call [#<_value> + 3]\no2 endwhile\nM2\n", false},
+      {"G21\no<missing> call\nM2\n", true},
+      {"G21\no<nosub> call\nM2\n", true},
+  };
+  InterpreterSettings settings;
+  settings.parameter_unit_mm = rs274_machine_unit_mm;
+  settings.subroutine_path = SubroutinePath({dir / "subs"});
+  int steps = 0;
+  for (const Case& c : cases) {
+    const fs::path file = dir / "main.ngc";
+    std::ofstream(file) << c.program;
+    const PeerRun peer = rs274_run(dir, "-i test.ini", file);
+    EXPECT_EQ(!peer.error.empty(), c.refused) << "rs274: " << peer.error << "\n" << c.program;
+    std::istringstream peer_out(peer.output);
+    const std::vector<CanonStep> expected = parse_canon(peer_out);
+    std::istringstream in(c.program);
+    GcodeInterpreter interpreter(in, "main.ngc", settings);
+    std::vector<CanonStep> got;
+    std::string error;
+    try {
+      while (auto block = interpreter.next_block())
+        if (auto step = canon_step(*block)) got.push_back(*step);
+    } catch (const ProgramError& e) {
+      error = e.what();
+    }
+    EXPECT_EQ(!error.empty(), c.refused) << "nurbsd: " << error << "\n" << c.program;
+    if (auto difference = compare_steps(expected, got)) ADD_FAILURE() << *difference << "\n" << c.program;
+    steps += static_cast<int>(expected.size());
+  }
+  std::cout << "[ compared ] " << cases.size() << " programs with subroutine files, " << steps << " canonical steps\n";
   fs::remove_all(dir);
 }
 
