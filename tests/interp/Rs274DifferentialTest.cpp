@@ -196,6 +196,8 @@ TEST(Rs274Differential, SubroutineFilesRunAsLinuxCncRunsThem) {
                    "o1 if [#3 GT 1]\no<arcs> return [#3]\no1 endif\nG1 X0 Y0\no<arcs> endsub\nM2\n"},
       {"100.ngc", "O100\nG91 G1 Z-1\nG90\nM99\n"},
       {"nosub.ngc", "o<other> sub\no<other> endsub\nM2\n"},
+      {"withhelper.ngc", "o<beside> sub\nG1 X8\no<beside> endsub\no<withhelper> sub\no<beside> call\n"
+                         "o<withhelper> endsub\nM2\n"},
   };
   for (const auto& [name, text] : files) std::ofstream(dir / "subs" / name) << text;
   struct Case {
@@ -209,6 +211,7 @@ TEST(Rs274Differential, SubroutineFilesRunAsLinuxCncRunsThem) {
       {"G21 F600\no2 while [#<_value> LT 40]\no<square> call [#<_value> + 3]\no2 endwhile\nM2\n", false},
       {"G21\no<missing> call\nM2\n", true},
       {"G21\no<nosub> call\nM2\n", true},
+      {"G21 F600\no<withhelper> call\nM2\n", true},
   };
   InterpreterSettings settings;
   settings.parameter_unit_mm = rs274_machine_unit_mm;

@@ -40,6 +40,13 @@ class SubroutineFiles : public ::testing::Test {
     return s;
   }
   std::vector<MotionBlock> run(const std::string& program) { return test::run(program, settings()); }
+  // The program's error, which must stand in `file` at `line` and say `text`.
+  void expect_error(const std::string& program, const fs::path& file, int line, const std::string& text) {
+    const ProgramError e = error_of(program);
+    EXPECT_EQ(e.where().file_name(), file.string()) << e.what();
+    EXPECT_EQ(e.where().line, line) << e.what();
+    EXPECT_NE(e.message().find(text), std::string::npos) << e.what();
+  }
   ProgramError error_of(const std::string& program) { return test::error_of(program, settings()); }
 
   fs::path dir_;
@@ -138,22 +145,15 @@ TEST_F(SubroutineFiles, ADefinitionInsideTheFilesSubroutineIsRefusedThere) {
   // LinuxCNC's nested-sub-error.
   const fs::path sub = write("subs/nested.ngc", "o<nested> sub\no100 sub\n(DEBUG,inner)\no100 endsub\n"
                                                 "o100 call\no<nested> endsub\nM2\n");
-  const ProgramError e = error_of("o<nested> call [7]\nM2\n");
-  EXPECT_EQ(e.where().file_name(), sub.string());
-  EXPECT_EQ(e.where().line, 2);
-  EXPECT_NE(e.message().find("O100 is defined inside a subroutine"), std::string::npos) << e.what();
+  expect_error("o<nested> call [7]\nM2\n", sub, 2, "O100 is defined inside a subroutine");
 }
 
 TEST_F(SubroutineFiles, ASubroutineFileDoesNotReadOnForALaterDefinitionButTheProgramDoes) {
   // LinuxCNC's nested-sub-in-file-error: o200 stands after the file's endsub; no 200.ngc.
   const fs::path sub = write("subs/sequential.ngc", "o<sequential> sub\n(DEBUG,sequential #1)\no200 call\n"
                                                     "o<sequential> endsub\n\no200 sub\nG1 X5\no200 endsub\nM2\n");
-  const ProgramError e = error_of("o<sequential> call [7]\nM2\n");
-  EXPECT_EQ(e.where().file_name(), sub.string());
-  EXPECT_EQ(e.where().line, 3);
-  EXPECT_NE(e.message().find("subroutine O200 is not defined before this call, and no 200.ngc is in"),
-            std::string::npos)
-      << e.what();
+  expect_error("o<sequential> call [7]\nM2\n", sub, 3,
+               "subroutine O200 is not defined before this call, and no 200.ngc is in");
   // A file's subroutine may call one the program defined before the call; the program itself may
   // define one after its own call.
   write("subs/calls200.ngc", "o<calls200> sub\no200 call\no<calls200> endsub\n");
@@ -164,27 +164,28 @@ TEST_F(SubroutineFiles, ASubroutineFileDoesNotReadOnForALaterDefinitionButThePro
             std::string::npos);
 }
 
+TEST_F(SubroutineFiles, OnlyTheFilesOwnSubroutineIsTakenFromIt) {
+  // LinuxCNC reads past o<beside> to o<withhelper> without defining it: the call finds neither a
+  // definition nor beside.ngc.
+  const fs::path sub = write("subs/withhelper.ngc", "o<beside> sub\nG1 X8\no<beside> endsub\n"
+                                                    "o<withhelper> sub\no<beside> call\no<withhelper> endsub\n");
+  expect_error("F100\no<withhelper> call\nM2\n", sub, 5,
+               "subroutine O<BESIDE> is not defined before this call, and no beside.ngc is in");
+}
+
 TEST_F(SubroutineFiles, AFileWithoutItsSubroutineOrItsEndsubIsAnError) {
   const fs::path wrong = write("subs/wrong.ngc", "o<other> sub\nG1 X1\no<other> endsub\n");
-  ProgramError e = error_of("F100\nG1 X0\no<wrong> call\nM2\n");
-  EXPECT_EQ(e.where().file_name(), "test.ngc");
-  EXPECT_EQ(e.where().line, 3);
-  EXPECT_NE(e.message().find(wrong.string() + " has no O<WRONG> sub"), std::string::npos) << e.what();
+  expect_error("F100\nG1 X0\no<wrong> call\nM2\n", "test.ngc", 3, wrong.string() + " has no O<WRONG> sub");
   const fs::path open = write("subs/open.ngc", "o<open> sub\nG1 X1\nG1 X2\n");
-  e = error_of("F100\no<open> call\nM2\n");
-  EXPECT_EQ(e.where().file_name(), open.string());
-  EXPECT_EQ(e.where().line, 3);
-  EXPECT_NE(e.message().find("ends inside O<OPEN> (called at test.ngc line 2): it has no O<OPEN> endsub"),
-            std::string::npos)
-      << e.what();
+  expect_error("F100\no<open> call\nM2\n", open, 3,
+               "ends inside O<OPEN> (called at test.ngc line 2): it has no O<OPEN> endsub");
 }
 
 TEST_F(SubroutineFiles, TheFileIsFoundBeforeALaterDefinitionAndTheTwoClash) {
   // LinuxCNC looks for the file first; the program's own definition then defines it a second time.
   const fs::path sub = write("subs/twice.ngc", "o<twice> sub\nG1 X1\no<twice> endsub\n");
-  const ProgramError e = error_of("F100\no<twice> call\no<twice> sub\nG1 X2\no<twice> endsub\nM2\n");
-  EXPECT_EQ(e.where().line, 3);
-  EXPECT_NE(e.message().find("defined twice (first at " + sub.string() + " line 1)"), std::string::npos) << e.what();
+  expect_error("F100\no<twice> call\no<twice> sub\nG1 X2\no<twice> endsub\nM2\n", "test.ngc", 3,
+               "defined twice (first at " + sub.string() + " line 1)");
 }
 
 TEST_F(SubroutineFiles, CallsInALoopReadTheFileAgainAndCountOnlyTheProgramsLines) {
