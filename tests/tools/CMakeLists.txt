@@ -53,7 +53,7 @@ function(nurbs_plan_test target label)
 endfunction()
 
 nurbs_plan_test(nurbs_plan_tests unit NurbsPlanLimitsTest.cpp NurbsPlanActionsTest.cpp NurbsPlanOutputTest.cpp MachineFileTest.cpp KeptParametersTest.cpp
-                NurbsPlanMachineCodesTest.cpp)
+                NurbsPlanMachineCodesTest.cpp SubroutinePathTest.cpp)
 # A robot's joints through the planner: the KR6's setpoints inside its joint limits, refusals before motion.
 nurbs_plan_test(nurbs_plan_joint_tests unit NurbsPlanJointLimitsTest.cpp)
 # KRL programs (.src) on the KR6 through nurbs-plan.

@@ -100,11 +100,27 @@ void read_homes(const std::filesystem::path& file, const toml::table& root, Mach
   m.interpreter.g30_home_mm = r.vector3_or("g30_mm", Eigen::Vector3d::Zero());
 }
 
+// [interpreter].subroutine_path: directories relative to the machine file, each of which must exist
+// (LinuxCNC drops a missing one without a word: here a typo is an error at load).
+interp::SubroutinePath read_subroutine_path(const std::filesystem::path& file, const MachineTableReader& r) {
+  const std::string expected = "an array of directories (relative to the machine file) for subroutine files";
+  std::vector<std::filesystem::path> dirs;
+  for (const std::filesystem::path dir : r.strings("subroutine_path", expected)) {
+    std::filesystem::path resolved = std::filesystem::absolute(dir.is_absolute() ? dir : file.parent_path() / dir);
+    std::error_code error;
+    if (!std::filesystem::is_directory(resolved, error))
+      r.fail("subroutine_path", fmt::format("'{}' is not a directory; expected {}", resolved.lexically_normal().string(), expected));
+    dirs.push_back(resolved.lexically_normal());
+  }
+  return interp::SubroutinePath(std::move(dirs));
+}
+
 // [interpreter].parameter_file: relative to the machine file; without it nothing is kept.
 void read_interpreter(const std::filesystem::path& file, const toml::table& root, MachineFile& m) {
   const toml::table* interpreter = root["interpreter"].as_table();
   if (!interpreter) return;
   const MachineTableReader r(file, *interpreter, "[interpreter]");
+  if (r.has("subroutine_path")) m.interpreter.subroutine_path = read_subroutine_path(file, r);
   if (!r.has("parameter_file")) return;
   const std::filesystem::path kept = r.string("parameter_file", "the parameter file's name (relative to the machine file)");
   m.kept_parameters = std::make_shared<KeptParameters>(kept.is_absolute() ? kept : file.parent_path() / kept);

@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include "tools/machine-file/MachineFileError.hpp"
 
@@ -50,6 +51,18 @@ class MachineTableReader {
     const double v = number(key, expected);
     if (!(v > 0.0)) fail(key, "expected " + expected + " greater than 0");
     return v;
+  }
+
+  std::vector<std::string> strings(const std::string& key, const std::string& expected) const {
+    const toml::array* a = table_[key].as_array();
+    if (!a) fail(key, "expected " + expected);
+    std::vector<std::string> out;
+    for (const toml::node& n : *a) {
+      const auto v = n.value<std::string>();
+      if (!v || v->empty()) fail(key, "expected " + expected);
+      out.push_back(*v);
+    }
+    return out;
   }
 
   Eigen::Vector3d vector3_or(const std::string& key, const Eigen::Vector3d& fallback) const {
