@@ -9,8 +9,8 @@ ProgramFiles::ProgramFiles(std::istream& program, std::string file_name) {
 
 void ProgramFiles::seek(const ProgramMark& mark) {
   current_ = static_cast<std::size_t>(mark.file);
-  // Back into a file where its reader stands (a return from another file): nothing to seek, so
-  // a program from a pipe can call a subroutine file.
+  // Back into a file where its reader stands (a return from another file, or the entry into the
+  // subroutine just found): nothing to seek.
   ProgramReader& r = reader();
   if (r.mark().offset == mark.offset && r.mark().line == mark.line) return;
   r.seek(mark);

@@ -39,9 +39,10 @@ nurbsd_unit_tests(operator_verbs_kr6_tests RELEASE_TOO PROPERTIES RUN_SERIAL TRU
 
 # The KR6 in the daemon: LOAD's dry run refuses the joints' travel and the wrist singularity before
 # motion; the real-time follower solves each setpoint with the orientation it carries.
-add_executable(dry_run_joint_tests DryRunJointLimitsTest.cpp SetpointFollowerOrientationTest.cpp)
+add_executable(dry_run_joint_tests DryRunJointLimitsTest.cpp SetpointFollowerOrientationTest.cpp DryRunSubroutineFilesTest.cpp)
 target_link_libraries(dry_run_joint_tests PRIVATE nurbsd_motion GTest::gtest_main)
-target_compile_definitions(dry_run_joint_tests PRIVATE NURBSD_KR6_TOML="${PROJECT_SOURCE_DIR}/machines/kr6r900.toml")
+target_compile_definitions(dry_run_joint_tests PRIVATE NURBSD_KR6_TOML="${PROJECT_SOURCE_DIR}/machines/kr6r900.toml"
+                                                       NURBSD_GANTRY_TOML="${PROJECT_SOURCE_DIR}/machines/gantry-xyz.toml")
 nurbsd_unit_tests(dry_run_joint_tests)
 
 # The fail-safe of the motion pipeline in-process: drives disabled at start, planner failures through
