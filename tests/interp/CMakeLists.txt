@@ -11,6 +11,7 @@ add_executable(interp_tests
   ToolTableFileTest.cpp
   ProgramErrorTest.cpp
   StreamingTest.cpp
+  SubroutineFileTest.cpp
   ProgramPathSourceTest.cpp
   MachineCodeCheckTest.cpp
 )

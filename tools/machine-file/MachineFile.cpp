@@ -100,12 +100,28 @@ void read_homes(const std::filesystem::path& file, const toml::table& root, Mach
   m.interpreter.g30_home_mm = r.vector3_or("g30_mm", Eigen::Vector3d::Zero());
 }
 
+// [interpreter].subroutine_path: directories relative to the machine file, each of which must exist
+// (LinuxCNC drops a missing one without a word: here a typo is an error at load).
+interp::SubroutinePath read_subroutine_path(const std::filesystem::path& file, const MachineTableReader& r) {
+  const std::string expected = "an array of directories (relative to the machine file) for subroutine files";
+  std::vector<std::filesystem::path> dirs;
+  for (const std::filesystem::path dir : r.strings("subroutine_path", expected)) {
+    std::filesystem::path resolved = std::filesystem::absolute(dir.is_absolute() ? dir : file.parent_path() / dir);
+    std::error_code error;
+    if (!std::filesystem::is_directory(resolved, error))
+      r.fail("subroutine_path", fmt::format("'{}' is not a directory; expected {}", resolved.lexically_normal().string(), expected));
+    dirs.push_back(resolved.lexically_normal());
+  }
+  return interp::SubroutinePath(std::move(dirs));
+}
+
 // [interpreter].parameter_file and tool_table_file: relative to the machine file; without them
 // nothing is kept. The tool table starts from [[tools]] (read before) while its file does not exist.
 void read_interpreter(const std::filesystem::path& file, const toml::table& root, MachineFile& m) {
   const toml::table* interpreter = root["interpreter"].as_table();
   if (!interpreter) return;
   const MachineTableReader r(file, *interpreter, "[interpreter]");
+  if (r.has("subroutine_path")) m.interpreter.subroutine_path = read_subroutine_path(file, r);
   const auto beside = [&](const char* key, const char* what) {
     const std::filesystem::path kept = r.string(key, what);
     return kept.is_absolute() ? kept : file.parent_path() / kept;
