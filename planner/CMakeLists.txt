@@ -1,8 +1,11 @@
 # nurbsd_planner: one library, its sources grouped by the subfolders planner/README.md describes.
 add_library(nurbsd_planner
-  # Curves: lines, arcs and helices, NURBS, the blend quintic, trimmed pieces, curvature and frames.
+  # Curves: lines, arcs and helices, NURBS, the blend quintic, trimmed pieces, curvature and frames,
+  # derivatives beside a knot, the corners inside a curve.
   geometry/CircularArc.cpp
   geometry/CurveFrame.cpp
+  geometry/DerivativesBeside.cpp
+  geometry/InnerCorners.cpp
   geometry/InterpolatingSpline.cpp
   geometry/Line.cpp
   geometry/Nurbs.cpp
@@ -50,6 +53,7 @@ add_library(nurbsd_planner
   joints/SetpointJoints.cpp
   # From a path source to setpoints: the planning side and the real-time side.
   trajectory/BlockInterpolator.cpp
+  trajectory/InnerCornerSplit.cpp
   trajectory/PathInterpolator.cpp
   trajectory/PathPlanner.cpp
   trajectory/PoseInterpolator.cpp

@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 
 #include "planner/geometry/CurveFrame.hpp"
+#include "planner/geometry/DerivativesBeside.hpp"
 #include "planner/arclength/GaussLegendre.hpp"
 
 namespace nurbsd::planner {
@@ -15,8 +16,10 @@ namespace {
 // Largest curvature on [a, b]: a uniform scan, then golden-section refinement around the best sample.
 double max_curvature_on(const Curve& curve, double a, double b) {
   constexpr int samples = 8;
-  // The right end is taken just inside, so a curvature jump at a knot counts on both of its sides.
-  const double b_inside = b - 1e-10 * (b - a);
+  // The right end is taken just inside, so a curvature jump at a knot counts on both of its sides; either
+  // end further in where C' vanishes (a repeated control point), whose curvature is rounding (DerivativesBeside).
+  const double b_inside = parameter_beside(curve, b, a, 1e-10 * (b - a));
+  a = parameter_beside(curve, a, b, 0.0);
   auto k_at = [&](double u) { return curvature(curve.derivatives(u, 2)); };
   int best = 0;
   double best_k = -1.0;

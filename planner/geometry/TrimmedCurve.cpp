@@ -17,10 +17,13 @@ TrimmedCurve::TrimmedCurve(std::shared_ptr<const Curve> base, double u0, double 
     throw std::invalid_argument(fmt::format("TrimmedCurve: [{}, {}] leaves the base curve's range [{}, {}]", u0, u1,
                                             base_->u_begin(), base_->u_end()));
   if (!(u0 < u1)) throw std::invalid_argument(fmt::format("TrimmedCurve: empty range [{}, {}]", u0, u1));
+  const std::vector<double> breaks = base_->breakpoints();
+  const bool at_break = u1 < base_->u_end() && std::find(breaks.begin(), breaks.end(), u1) != breaks.end();
+  u1_inside_ = at_break ? std::max(u0, std::nextafter(u1, u0)) : u1;
 }
 
 CurveDerivatives TrimmedCurve::derivatives(double u, int order) const {
-  return base_->derivatives(std::clamp(u, u0_, u1_), order);
+  return base_->derivatives(u >= u1_ ? u1_inside_ : std::max(u, u0_), order);
 }
 
 std::vector<double> TrimmedCurve::breakpoints() const {

@@ -1,7 +1,10 @@
 #pragma once
 // A curve restricted to [u0, u1] of another curve, in the other curve's own parametrisation: what is
-// left of a programmed block after corner blends have cut its ends. Shares the base curve, copies none
-// of its geometry.
+// left of a programmed block after corner blends have cut its ends, or a piece of a curve between the
+// corners inside it (InnerCornerSplit). Shares the base curve, copies none of its geometry. Where u1 is
+// a breakpoint of the base, the end is the piece before it: the base's derivatives one ulp below u1 (a
+// NURBS evaluates the span that begins at a knot at the knot itself, and at a corner its tangent is the
+// next piece's).
 
 #include <memory>
 
@@ -26,6 +29,7 @@ class TrimmedCurve final : public Curve {
   std::shared_ptr<const Curve> base_;
   double u0_;
   double u1_;
+  double u1_inside_;  // where u1 is evaluated: u1, or one ulp below it at a breakpoint of the base
 };
 
 }  // namespace nurbsd::planner

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 
+#include "planner/geometry/DerivativesBeside.hpp"
+
 namespace nurbsd::planner {
 
 ArcLengthDerivatives arc_length_derivatives(const CurveDerivatives& d) {
@@ -41,12 +43,14 @@ double axis_jerk_speed_limit(const Curve& curve, const ArcLengthInterval& in, co
   constexpr double max_turn = 0.01;  // rad per piece
   const double turn = in.k_max * (in.s1 - in.s0);
   const int pieces = std::clamp(static_cast<int>(std::ceil(turn / max_turn)), 4, 256);
-  const double du = (in.u1 - in.u0) / pieces;
-  CurveDerivatives d = curve.derivatives(in.u0, 3);
+  // Not at an end where C' vanishes (a repeated control point): its derivatives in arc length are rounding.
+  const double u0 = parameter_beside(curve, in.u0, in.u1, 0.0), u1 = parameter_beside(curve, in.u1, in.u0, 0.0);
+  const double du = (u1 - u0) / pieces;
+  CurveDerivatives d = curve.derivatives(u0, 3);
   ArcLengthDerivatives a = arc_length_derivatives(d);
   double sigma_a = d.d1.norm();
   for (int j = 1; j <= pieces; ++j) {
-    const CurveDerivatives e = curve.derivatives(j == pieces ? in.u1 : in.u0 + du * j, 3);
+    const CurveDerivatives e = curve.derivatives(j == pieces ? u1 : u0 + du * j, 3);
     const ArcLengthDerivatives b = arc_length_derivatives(e);
     const double sigma_b = e.d1.norm();
     const double h = std::max(sigma_a, sigma_b) * du;  // arc length of the piece, from above

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 
+#include "planner/geometry/DerivativesBeside.hpp"
 #include "planner/limits/AxisJerkLimit.hpp"
 #include "planner/limits/CentripetalLimit.hpp"
 #include "planner/limits/ChordErrorLimit.hpp"
@@ -55,7 +56,8 @@ AxisShares axis_shares(const Curve& curve, const ArcLengthInterval& in) {
 
 // At a breakpoint inside the curve (a knot of a quadratic NURBS is C1 only) the curvature can step:
 // the intervals on either side get the jerk bound of that step, as a tangent join between two curves
-// does (curvature_step_speed_limit). The two sides are evaluated a hair off the knot.
+// does (curvature_step_speed_limit). The two sides are evaluated a hair off the knot, further in where
+// C'(u) = 0 there (a repeated control point: DerivativesBeside).
 void limit_curvature_steps(const ArcLengthTable& table, const MotionLimits& limits, std::vector<SpeedLimitInterval>& out) {
   const auto& intervals = table.intervals();
   const Curve& curve = table.curve();
@@ -63,8 +65,9 @@ void limit_curvature_steps(const ArcLengthTable& table, const MotionLimits& limi
   for (std::size_t k = 0; k + 1 < intervals.size(); ++k) {
     if (intervals[k].span == intervals[k + 1].span) continue;
     const double u = intervals[k].u1;
-    const double v = curvature_step_speed_limit(arc_length_derivatives(curve.derivatives(u - hair, 3)),
-                                                arc_length_derivatives(curve.derivatives(u + hair, 3)), limits);
+    const double v = curvature_step_speed_limit(arc_length_derivatives(derivatives_beside(curve, u, intervals[k].u0, hair)),
+                                                arc_length_derivatives(derivatives_beside(curve, u, intervals[k + 1].u1, hair)),
+                                                limits);
     out[k].v_max = std::min(out[k].v_max, v);
     out[k + 1].v_max = std::min(out[k + 1].v_max, v);
   }

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 
+#include "planner/geometry/DerivativesBeside.hpp"
 #include "planner/limits/KinkSpeedLimit.hpp"
 
 namespace nurbsd::planner {
@@ -19,16 +20,11 @@ double curvature_step_limit(const ArcLengthDerivatives& in, const ArcLengthDeriv
 }
 
 // Tangent and curvature where a curve starts (at_end false) or ends. A curve whose first or last
-// control points coincide (LinuxCNC's G5.2 examples) has C'(u) = 0 there: its direction is the limit
-// from inside, taken a hair in.
+// control points coincide (LinuxCNC's G5.2 examples, a piece that ends at a G5.2 corner) has C'(u) = 0
+// there: its direction and curvature are the limits from inside (DerivativesBeside).
 ArcLengthDerivatives end_derivatives(const Curve& curve, bool at_end) {
   const double u = at_end ? curve.u_end() : curve.u_begin();
-  CurveDerivatives d = curve.derivatives(u, 3);
-  if (!(d.d1.norm() > 1e-12 * (1.0 + d.point.norm()))) {
-    const double hair = 1e-7 * (curve.u_end() - curve.u_begin());
-    d = curve.derivatives(at_end ? u - hair : u + hair, 3);
-  }
-  return arc_length_derivatives(d);
+  return arc_length_derivatives(derivatives_beside(curve, u, at_end ? curve.u_begin() : curve.u_end(), 0.0));
 }
 
 }  // namespace

@@ -6,6 +6,7 @@
 
 #include "planner/limits/CurveSpeedLimit.hpp"
 #include "planner/limits/MoveSpeedLimits.hpp"
+#include "planner/trajectory/InnerCornerSplit.hpp"
 
 namespace nurbsd::planner {
 
@@ -97,7 +98,8 @@ void PathPlanner::add(PathItem& item) {
     if (item.event != 0 || item.wait) next_stop_ = PlannedStop{0.0, item.event, item.line, item.wait};
     return;
   }
-  splice_.add(item, spliced_);
+  // A corner inside the move's curve is joined as a corner between two moves.
+  for (PathItem& piece : split_at_inner_corners(std::move(item))) splice_.add(piece, spliced_);
   append_spliced();
 }
 

@@ -1,9 +1,9 @@
 #pragma once
-// The planning side of a trajectory: pulls moves from a PathSource, joins each to the next
-// (CornerSplice: a G64 P blend, the junction speed limit, or a stop for G61, a dwell, the end),
-// gives every segment its speed limits (CurveSpeedLimit), feeds them to the LookaheadPlanner and
-// publishes what the interpolator may run: the segments, and the speed-plan pieces that no later
-// re-plan can change.
+// The planning side of a trajectory: pulls moves from a PathSource, splits each at the corners inside
+// its curve (InnerCornerSplit), joins each to the next (CornerSplice: a G64 P blend, the junction speed
+// limit, or a stop for G61, a dwell, the end), gives every segment its speed limits (CurveSpeedLimit),
+// feeds them to the LookaheadPlanner and publishes what the interpolator may run: the segments, and the
+// speed-plan pieces that no later re-plan can change.
 //
 // The planner runs on its own clock ahead of the interpolator: plan_until(t) re-plans in steps
 // of plan_step_s until every piece up to t is final (a piece is final once the lookahead has been
