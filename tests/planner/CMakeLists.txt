@@ -35,9 +35,9 @@ if(NURBSD_PEER_TESTS)
   gtest_discover_tests(scurve_peer_tests PROPERTIES LABELS peer)
 endif()
 
-# G64 corner blends, and spliced into the whole trajectory.
+# G64 corner blends, and spliced into the whole trajectory; corners inside one curve.
 add_executable(corner_blend_tests TrimmedCurveTest.cpp QuinticBezierTest.cpp SampledMaximumTest.cpp CornerBlendTest.cpp
-  PathBlendTest.cpp)
+  PathBlendTest.cpp InnerCornersTest.cpp)
 target_link_libraries(corner_blend_tests PRIVATE nurbsd_planner GTest::gtest_main)
 nurbsd_unit_tests(corner_blend_tests)
 

@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <memory>
 
 #include "ExpectThrowWith.hpp"
@@ -15,16 +16,18 @@ TEST(TrimmedCurve, EvaluatesTheBaseInItsOwnParametrisation) {
   const TrimmedCurve trimmed(base, 0.2, 0.7);
   EXPECT_EQ(trimmed.u_begin(), 0.2);
   EXPECT_EQ(trimmed.u_end(), 0.7);
+  // 0.7 is a knot of the base: the trim's end is the span before it, one ulp below (InnerCornerSplit).
+  const double end_inside = std::nextafter(0.7, 0.0);
   for (double u : {0.2, 0.35, 0.5, 0.7}) {
     const auto a = trimmed.derivatives(u);
-    const auto b = base->derivatives(u);
+    const auto b = base->derivatives(u == 0.7 ? end_inside : u);
     EXPECT_EQ(a.point, b.point);
     EXPECT_EQ(a.d1, b.d1);
     EXPECT_EQ(a.d2, b.d2);
     EXPECT_EQ(a.d3, b.d3);
   }
   EXPECT_EQ(trimmed.point(0.0), base->point(0.2)) << "outside the range the nearer end, as every curve";
-  EXPECT_EQ(trimmed.point(0.9), base->point(0.7));
+  EXPECT_EQ(trimmed.point(0.9), base->point(end_inside));
 }
 
 TEST(TrimmedCurve, KeepsTheBaseBreakpointsInside) {

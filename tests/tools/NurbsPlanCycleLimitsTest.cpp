@@ -6,6 +6,8 @@
 //  - KR6, x_tangent_pose: G1 into a tangent G2 (the turn rate steps from 0 to v k).
 //  - gantry at 33.3 Hz: a G0 into the paper's G06.2 circle at a right angle (the corner was cut).
 //  - gantry at 1 kHz: a G61 square (two corners passed at a^2/j instead of stopped).
+// And one the limits property found (tools/plan-limits-soak 1000 5550000, seed 5550723): a corner inside one
+// NURBS block, a quadratic's double knot (or a G5.2's repeated control point), passed at full feed.
 
 #include <gtest/gtest.h>
 
@@ -14,6 +16,7 @@
 #include <map>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <Eigen/Core>
@@ -124,6 +127,58 @@ TEST(NurbsPlanCycleLimits, GantryG61SquareStopsAtEveryCorner) {
   expect_within_limits(p, p.cycle, "gantry G61 square");
 }
 
+
+// A quadratic NURBS whose knot 0.5 is double: the curve is only C0 there, two straight legs (the control
+// points on each side line up) that meet at a right angle at (50, 0), inside one block. As Fanuc G06.2, as
+// LinuxCNC G6.2 (the same curve: K knot, R weight, P order), and as LinuxCNC G5.2, whose knots are uniform
+// and which makes the same corner with a repeated control point (C'(u) = 0 at the knot from both sides).
+// Before the corner was split off, each passed it at the full 100 mm/s: at 33.3 Hz the chord cut it by
+// 0.71 mm (tolerance 0.005), at 1 kHz X's jerk was 667 times its limit; the G5.2 one never ended (its
+// curvature near the repeated point, 300 mm from the origin in machine coordinates, was rounding: 9e13 /mm).
+TEST(NurbsPlanCycleLimits, GantryStopsAtACornerInsideANurbs) {
+  const std::string head = "G21 G90 G17 G54 G64\nG1 F6000 X0 Y0 Z0\n";
+  const std::pair<const char*, std::string> programs[] = {
+      {"fanuc-double-knot.ngc",
+       "G06.2 P3 K0 X0 Y0 Z0 R1\nK0 X25 Y0 Z0 R1\nK0 X50 Y0 Z0 R1\nK0.5 X50 Y25 Z0 R1\nK0.5 X50 Y50 Z0 R1\nK1\nK1\nK1\n"},
+      {"linuxcnc-double-knot.ngc",
+       "G6.2 P3 K0 X0 Y0 R1\nX25 Y0 R1 K0\nX50 Y0 R1 K0\nX50 Y25 R1 K0.5\nX50 Y50 R1 K0.5\nG6.2 K1\nG6.2 K1\nG6.2 K1\n"},
+      {"g5-repeated-point.ngc", "G5.2 P1 L3\nX25 Y0 P1\nX50 Y0 P1\nX50 Y0 P1\nX50 Y25 P1\nX50 Y50 P1\nG5.3\n"},
+  };
+  for (const auto& [name, curve] : programs) {
+    for (const double hz : {33.3, 1000.0}) {
+      const std::string what = std::string(name) + " at " + std::to_string(hz) + " Hz";
+      const Plan p = plan(name, head + curve + "M2\n", NURBSD_GANTRY_TOML, "--cycle-hz " + std::to_string(hz));
+      ASSERT_EQ(p.run.status, 0) << what << ": " << p.run.out;
+      // A right angle is a stop at either rate (its junction speed is below one cycle of path acceleration):
+      // a setpoint at rest on the corner, and so no chord across it.
+      const CornerPass pass = corner_pass(p.csv, {50, 0, 0}, 1e9);
+      std::printf("[ %s ] the corner is %.6f mm from the setpoints' polyline, %.6f mm from the nearest\n", what.c_str(),
+                  pass.cut, pass.nearest);
+      EXPECT_LE(pass.nearest, 1e-9) << what << ": the corner is passed, not stopped at";
+      EXPECT_LE(pass.cut, p.machine.limits.tolerance_mm) << what;
+      expect_within_limits(p, 1.0 / hz, what.c_str());
+      // Both legs and the end are reached: the plan neither stalls nor cuts the path short.
+      EXPECT_NEAR(p.csv.rows.back()[p.csv.column.at("y")], 50.0, 1e-6) << what;
+    }
+  }
+}
+
+// The property's own case, cut down: a G06.2 with the double knot 0.8499 at 138.9 Hz (chord error 58x).
+TEST(NurbsPlanCycleLimits, SoakCaseDoubleKnotKeepsTheChordAndEveryMotor) {
+  const double hz = 138.929;
+  const Plan p = plan("soak-5550723.ngc",
+                      "G21 G90 G17 G54 G64\nG1 F6588\nG1 X156.2749 Y125.1031 Z9.3179\n"
+                      "G06.2 P3 K0.0000 X156.2749 Y125.1031 Z9.3179 R1.000\nK0.0000 X181.9189 Y135.4666 Z9.0185 R1.735\n"
+                      "K0.0000 X143.7568 Y116.2322 Z11.5699 R1.544\nK0.8499 X178.2032 Y143.4610 Z11.8259 R1.961\n"
+                      "K0.8499 X143.8336 Y121.4752 Z9.9234 R1.000\nK1.0000\nK1.0000\nK1.0000\nM2\n",
+                      NURBSD_GANTRY_TOML, "--cycle-hz 138.929 --fit-tolerance 0.008250334165464255");
+  ASSERT_EQ(p.run.status, 0) << p.run.out;
+  // The curve passes through its middle control point at the double knot, where it turns by 168 deg.
+  const CornerPass pass = corner_pass(p.csv, {143.7568, 116.2322, 11.5699}, 1e9);
+  std::printf("[ soak 5550723 ] the corner is %.6f mm from the setpoints' polyline\n", pass.cut);
+  EXPECT_LE(pass.cut, p.machine.limits.tolerance_mm);
+  expect_within_limits(p, 1.0 / hz, "soak 5550723");
+}
 
 // Turns on the spot (issue #14): a move that only turns the tool, planned rest to rest as a rotation
 // about one axis at a fixed point.
