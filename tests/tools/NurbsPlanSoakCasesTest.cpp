@@ -138,7 +138,7 @@ TEST(NurbsPlanSoakCases, CloseKnotsDoNotHoldTheSpanBeforeThemToACrawl) {
                          NURBSD_GANTRY_TOML, hz, "");
   ASSERT_EQ(p.run.status, 0) << p.run.out;
   expect_within_limits(p, 1.0 / hz, "close knots");
-  // 323 mm: 2.1 s at F9175 (153 mm/s), more where the curves bend; 312 s before.
+  // 323 mm: 2.1 s at the machine's 250 mm/s, more where the curves bend; 312 s before.
   const double t_end = p.csv.rows.back()[p.csv.column.at("t")];
   std::printf("[ close knots ] the plan takes %.3f s\n", t_end);
   EXPECT_LT(t_end, 10.0);
