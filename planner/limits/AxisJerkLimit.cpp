@@ -43,12 +43,8 @@ double axis_jerk_speed_limit(const Curve& curve, const ArcLengthInterval& in, co
   constexpr double max_turn = 0.01;  // rad per piece
   const double turn = in.k_max * (in.s1 - in.s0);
   const int pieces = std::clamp(static_cast<int>(std::ceil(turn / max_turn)), 4, 256);
-  // The interval's own side of its end, one ulp in: at a knot a NURBS evaluates the span that begins there,
-  // whose curvature rate (83 /mm^2 of curvature over 1 um beyond a pair of close knots) held the 1.1 mm
-  // before the knot to 0.0097 mm/s. Not at an end where C' vanishes (a repeated control point), whose
-  // derivatives in arc length are rounding (DerivativesBeside).
-  const double u0 = parameter_beside(curve, in.u0, in.u1, 0.0);
-  const double u1 = parameter_beside(curve, std::nextafter(in.u1, in.u0), in.u0, 0.0);
+  // Not at an end where C' vanishes (a repeated control point): its derivatives in arc length are rounding.
+  const double u0 = parameter_beside(curve, in.u0, in.u1, 0.0), u1 = parameter_beside(curve, in.u1, in.u0, 0.0);
   const double du = (u1 - u0) / pieces;
   CurveDerivatives d = curve.derivatives(u0, 3);
   ArcLengthDerivatives a = arc_length_derivatives(d);

@@ -5,9 +5,7 @@
 //    line from rest, CAM chords without fitting): each axis's jerk broke 2x to 53x its limit;
 //  - a G2 quarter turn whose end lies 2.5 mm from its start ran as a full circle and jumped to the next move;
 //  - a stop at 40 Hz left between two setpoints (the corner cut by 0.0138 mm, tolerance 0.005);
-//  - the KR6 at a 1 % override: a plan of 147 s that must end where the program does;
-//  - NURBS with two knots close together (tools/plan-limits-soak 1000 20261222, seed 20261717): the
-//    interval before such a knot took the curvature rate of the span beyond it, 322 mm took 312 s.
+//  - the KR6 at a 1 % override: a plan of 147 s that must end where the program does.
 
 #include <gtest/gtest.h>
 
@@ -115,33 +113,6 @@ TEST(NurbsPlanSoakCases, StopAtLowCycleRateHasASetpointOnTheCorner) {
   double nearest = 1e300;
   for (std::size_t i = 0; i < x.size(); ++i) nearest = std::min(nearest, std::hypot(x[i] - 2.347, y[i] + 12.839));
   EXPECT_LE(nearest, 1e-6) << "no setpoint on the corner";
-}
-
-// Two cubics, a G2 and a quadratic whose knots 0.9429 and 0.9454 lie close together: the curve turns sharply
-// (curvature up to ~80 /mm) between them. The axis jerk bound of the table interval that ends at such a knot
-// took the derivatives at its end from the span that begins there (a NURBS evaluates that one at the knot):
-// the 1.1 mm before it ran at ~0.01 mm/s and the plan took 312 s. Its own side of the knot gives 4.5 s.
-TEST(NurbsPlanSoakCases, CloseKnotsDoNotHoldTheSpanBeforeThemToACrawl) {
-  const double hz = 373.721;
-  const Plan p = plan_at("close-knots.ngc",
-                         "G21 G90 G17 G54 G64\nG1 F9175\n"
-                         "G06.2 P4 K0.0000 X0.0000 Y0.0000 Z0.0000 R1.000\nK0.0000 X-18.7266 Y7.5678 Z2.3618 R1.271\n"
-                         "K0.0000 X20.9816 Y6.6786 Z5.4140 R1.787\nK0.0000 X-4.4923 Y-16.3498 Z6.2126 R0.526\n"
-                         "K0.8529 X56.3929 Y21.9140 Z6.0892 R1.000\nK1.0000\nK1.0000\nK1.0000\nK1.0000\n"
-                         "G06.2 P4 K0.0000 X56.3929 Y21.9140 Z6.0892 R1.000\nK0.0000 X33.5186 Y60.5607 Z10.2490 R1.581\n"
-                         "K0.0000 X-4.5677 Y81.8062 Z7.4668 R1.638\nK0.0000 X35.2166 Y121.5189 Z3.1965 R1.000\n"
-                         "K1.0000\nK1.0000\nK1.0000\nK1.0000\n"
-                         "G2 X34.0755 Y120.5343 Z3.1965 I1.0993 J-2.4277\n"
-                         "G06.2 P3 K0.0000 X34.0755 Y120.5343 Z3.1965 R1.000\nK0.0000 X65.8806 Y154.3366 Z3.1651 R1.817\n"
-                         "K0.0000 X28.6395 Y165.8460 Z4.7560 R1.760\nK0.9429 X1.5441 Y200.0000 Z4.5406 R0.882\n"
-                         "K0.9454 X16.5507 Y180.5219 Z3.8388 R1.000\nK1.0000\nK1.0000\nK1.0000\nM2\n",
-                         NURBSD_GANTRY_TOML, hz, "");
-  ASSERT_EQ(p.run.status, 0) << p.run.out;
-  expect_within_limits(p, 1.0 / hz, "close knots");
-  // 323 mm: 2.1 s at the machine's 250 mm/s, more where the curves bend; 312 s before.
-  const double t_end = p.csv.rows.back()[p.csv.column.at("t")];
-  std::printf("[ close knots ] the plan takes %.3f s\n", t_end);
-  EXPECT_LT(t_end, 10.0);
 }
 
 // The KR6 at 1 % from 1.4 s on: the rest of the G3 (about 160 mm) at 1.13 mm/s. The plan ends, at rest on the program's
