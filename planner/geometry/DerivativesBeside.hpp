@@ -8,7 +8,7 @@
 // near the knot, and the speed limit from it stopped the machine there for good. There the point moves
 // further in, tenfold at a time from 1e-6 up to 1e-1 of the way, until |C'| is at least 1e-2 of the
 // chord's parametric speed over the way (|C(toward) - C(u)| / |toward - u|): the rounding then leaves
-// about 1e-10 /mm of curvature and 1e-6 /mm^2 of its rate (3000 mm from the origin). Near such a point the
+// about 1e-9 /mm of curvature and 1e-6 /mm^2 of its rate (3000 mm from the origin). Near such a point the
 // arc length grows with the square of the parameter (or faster), so what is skipped is some 1e-4 of the
 // way's length; where C'' x C''' != 0 the curvature grows without bound toward the point, and that
 // stretch is not seen.

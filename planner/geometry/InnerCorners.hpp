@@ -4,7 +4,7 @@
 // CurveSpeedLimit as a tangent join is), m = degree only C0 (a Fanuc G06.2 / LinuxCNC G6.2 double knot of
 // a quadratic), a corner unless the two control-polygon legs that meet at its point line up. A knot where
 // C'(u) = 0 on one side (a repeated control point: a LinuxCNC G5.2, whose knots are uniform, writes a
-// corner so) is one as well. The curvature on either side is finite (zero where those legs are straight),
+// corner so) can be one as well. The curvature on either side is finite (zero where those legs are straight),
 // so the speed limits along the curve never see such a point: PathPlanner splits the move there
 // (split_at_inner_corners) and passes it as the corner between two blocks.
 
