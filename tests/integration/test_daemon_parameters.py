@@ -68,6 +68,18 @@ class ParameterFile(unittest.TestCase):
             self.assertTrue(reply.accepted, f"{verb} {program}: {reply.message}")
         return self.wait_done(program)
 
+    def jog_to_machine_x(self, jog, x):
+        reply = self.reply("jog", jog)
+        self.assertTrue(reply.accepted, reply.message)
+        deadline = time.monotonic() + 30
+        status = None
+        while time.monotonic() < deadline:
+            status = self.client.wait_state(MACHINE, STATES)
+            if status.state in ("idle", "done") and abs(status.joints[0] - x) < 1e-3:
+                return
+            time.sleep(0.05)
+        raise AssertionError(f"jog {jog} ended at X {status.joints[0]}, not {x}:\n{self.daemon.log()}")
+
     def restart(self):
         self.assertEqual(self.daemon.stop(), 0, self.daemon.log())
         self.start_daemon()
@@ -93,16 +105,7 @@ class ParameterFile(unittest.TestCase):
         self.start_daemon()
         self.assertAlmostEqual(self.run_job("g55.ngc").joints[0], 210.0, delta=1e-3)  # G55 X10
         # A jog (its own program selects G54 and ends with M2) leaves the system as the job left it.
-        jog = self.reply("jog", "X 100 -10")
-        self.assertTrue(jog.accepted, jog.message)
-        deadline = time.monotonic() + 30
-        while time.monotonic() < deadline:
-            status = self.client.wait_state(MACHINE, STATES)
-            if status.state in ("idle", "done") and abs(status.joints[0] - 200.0) < 1e-3:
-                break
-            time.sleep(0.05)
-        else:
-            raise AssertionError(f"the jog did not end at X 200:\n{self.daemon.log()}")
+        self.jog_to_machine_x("X 100 -10", 200.0)
         status = self.run_job("xy0.ngc")  # no G5x word: in G55, where g55.ngc left it
         self.assertAlmostEqual(status.joints[0], 200.0, delta=1e-3)
         self.assertAlmostEqual(status.joints[1], 250.0, delta=1e-3)
@@ -131,16 +134,7 @@ class ParameterFile(unittest.TestCase):
         # G54 X0 is machine X 312.5 (the machine file's 300 without the kept G10).
         self.assertAlmostEqual(status.joints[0], 312.5, delta=1e-3)
         # A jog's target is a machine position: 12.5 mm back is machine X 300, whatever G54 is kept.
-        jog = self.reply("jog", "X 100 -12.5")
-        self.assertTrue(jog.accepted, jog.message)
-        deadline = time.monotonic() + 30
-        while time.monotonic() < deadline:
-            status = self.client.wait_state(MACHINE, STATES)
-            if status.state in ("idle", "done") and abs(status.joints[0] - 300.0) < 1e-3:
-                break
-            time.sleep(0.05)
-        else:
-            raise AssertionError(f"the jog ended at X {status.joints[0]}, not 300:\n{self.daemon.log()}")
+        self.jog_to_machine_x("X 100 -12.5", 300.0)
         self.assertIn(f"offsets and homes kept in {kept}", self.daemon.log())
 
     def test_a_damaged_file_refuses_jobs_naming_its_line(self):
