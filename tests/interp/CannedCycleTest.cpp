@@ -97,7 +97,7 @@ TEST(CannedCycle, RefusalsNameTheirReason) {
   EXPECT_PROGRAM_ERROR("G0 Z5\nF100 G81 X1 Z3 R1\n", 2, 6, "R (1.0000) is below the depth Z (3.0000)");
   EXPECT_PROGRAM_ERROR("G0 Z5\nF100 G81 X1 Z-1\n", 2, 6, "G81 needs R");
   EXPECT_PROGRAM_ERROR("G0 Z5\nF100 G83 X1 Z-1 R1\n", 2, 6, "G83 needs Q");
-  EXPECT_PROGRAM_ERROR("G84 X1 Z-1 R1\n", 1, 1, "needs a spindle");
+  EXPECT_PROGRAM_ERROR("G84 X1 Z-1 R1\n", 1, 1, "needs the feed synchronised with the spindle");
   EXPECT_PROGRAM_ERROR("G0 Z5\nG81 X1 Z-1 R1\n", 2, 1, "G81 needs a feed rate");
 }
 
