@@ -34,7 +34,7 @@ void GcodeInterpreter::set_tool_length(const CodeWord& code) {
     std::optional<Tool> found = tools_.find(tool);
     if (!found)
       throw ProgramError(block_.at(h ? *h : *code.word),
-                         fmt::format("tool {} is not in the machine file's tool table", tool));
+                         fmt::format("tool {} is not in the machine's tool table", tool));
     offset = found->offset_mm;
     modal_.length_offset_tool = tool;
   } else if (code.key == 431) {

@@ -75,13 +75,13 @@ void MachineCodeCheck::check_event(const MachineEvent& event, const SourceLocati
     case EventKind::tool_change: {
       const int tool = static_cast<int>(event.value);
       if (!tools_->find(tool))
-        throw ProgramError(at, fmt::format("M6: tool {} is not in the machine file's tool table", tool));
+        throw ProgramError(at, fmt::format("M6: tool {} is not in the machine's tool table", tool));
       on_ = false;  // the change stops the spindle
       return;
     }
     case EventKind::tool_set:
       if (event.value != 0 && !tools_->find(static_cast<int>(event.value)))  // Q0: the spindle is empty
-        throw ProgramError(at, fmt::format("M61: tool {:g} is not in the machine file's tool table", event.value));
+        throw ProgramError(at, fmt::format("M61: tool {:g} is not in the machine's tool table", event.value));
       return;
     case EventKind::output_on:
     case EventKind::output_off:

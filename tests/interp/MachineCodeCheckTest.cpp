@@ -59,13 +59,13 @@ TEST(MachineCodeCheck, SpeedBeyondTheSpindlesRange) {
 // LinuxCNC's M61 Q: the tool in the spindle without a change (run from a line puts it on its modal line).
 TEST(MachineCodeCheck, M61SaysWhichToolIsInTheSpindle) {
   EXPECT_TRUE(check("M61 Q2\nG43\nG0 X1\nM61 Q0\n", mill()).ok());
-  EXPECT_EQ(error_line("G0 X1\n M61 Q7\n", mill()), "mill.ngc:2:2: error: M61: tool 7 is not in the machine file's tool table");
+  EXPECT_EQ(error_line("G0 X1\n M61 Q7\n", mill()), "mill.ngc:2:2: error: M61: tool 7 is not in the machine's tool table");
   EXPECT_EQ(error_line("M61\n", mill()), "mill.ngc:1:1: error: M61 needs Q, the number of the tool in the spindle");
 }
 
 TEST(MachineCodeCheck, ToolChangeToAToolNotInTheTable) {
   EXPECT_EQ(error_line("T1 M6\nG0 X1\nT7\nM6\n", mill()),
-            "mill.ngc:4:1: error: M6: tool 7 is not in the machine file's tool table");
+            "mill.ngc:4:1: error: M6: tool 7 is not in the machine's tool table");
   EXPECT_TRUE(check("M6 T0\nT7\nT1 M6\n", mill()).ok());  // tool 0 is no tool; selecting 7 alone changes nothing
 }
 
@@ -74,10 +74,10 @@ TEST(MachineCodeCheck, ToolChangeToAToolNotInTheTable) {
 TEST(MachineCodeCheck, ToolTableIsTheInterpretersOwn) {
   EXPECT_TRUE(check("G10 L1 P7 Z40 R2\nT7 M6\nG43\n", mill()).ok());
   EXPECT_EQ(error_line("T7 M6\nG10 L1 P7 Z40\n", mill()),
-            "mill.ngc:1:4: error: M6: tool 7 is not in the machine file's tool table");
+            "mill.ngc:1:4: error: M6: tool 7 is not in the machine's tool table");
   // The machine file's tools keep their numbers and lengths: T2 is there, T3 is not.
   EXPECT_TRUE(check("T2 M6\n", mill()).ok());
-  EXPECT_EQ(error_line("T3 M6\n", mill()), "mill.ngc:1:4: error: M6: tool 3 is not in the machine file's tool table");
+  EXPECT_EQ(error_line("T3 M6\n", mill()), "mill.ngc:1:4: error: M6: tool 3 is not in the machine's tool table");
 }
 
 TEST(MachineCodeCheck, SpindleCodesOnAMachineWithoutASpindle) {

@@ -95,7 +95,7 @@ TEST(Offsets, G10L1AndL10SetTheToolTable) {
   expect_near(ends[1], Vector3d(0, 0, 30));
   // L10: tool 4's length makes the current machine Z30 read Z0.
   expect_near(ends[2], Vector3d(0, 0, 30));
-  EXPECT_PROGRAM_ERROR("G43 H9\n", 1, 5, "tool 9 is not in the machine file's tool table");
+  EXPECT_PROGRAM_ERROR("G43 H9\n", 1, 5, "tool 9 is not in the machine's tool table");
 }
 
 TEST(Offsets, G43DotOneTakesTheLengthFromTheProgram) {

@@ -75,8 +75,8 @@ TEST(ProgramError, ModalStateAndValues) {
   EXPECT_PROGRAM_ERROR("G4 P-1\n", 1, 4, "dwell time P-1 is negative");
   EXPECT_PROGRAM_ERROR("G64 P-1\n", 1, 5, "blend tolerance P-1 is negative");
   EXPECT_PROGRAM_ERROR("G56\n", 1, 1, "work offset G56 is not defined in the machine file");
-  EXPECT_PROGRAM_ERROR("G43 H3\n", 1, 5, "tool 3 is not in the machine file's tool table");
-  EXPECT_PROGRAM_ERROR("T4 M6\nG43\n", 2, 1, "tool 4 is not in the machine file's tool table");
+  EXPECT_PROGRAM_ERROR("G43 H3\n", 1, 5, "tool 3 is not in the machine's tool table");
+  EXPECT_PROGRAM_ERROR("T4 M6\nG43\n", 2, 1, "tool 4 is not in the machine's tool table");
   EXPECT_PROGRAM_ERROR("G0 X[1/0]\n", 1, 7, "division by zero");
   EXPECT_PROGRAM_ERROR("G0 X1\n" + std::string(70000, ' ') + "\n", 2, 1, "line is longer than 65536 characters");
 }

@@ -143,7 +143,7 @@ TEST(NurbsPlanMachineCodes, RefusesWhatTheMachineCannotDoAtItsSource) {
   EXPECT_EQ(refused("s.ngc", "G21\nG0 X1\nS25000 M3\n", NURBSD_GANTRY_TOML),
             at + "s.ngc:3:1: error: S25000 is above the spindle's maximum of 24000 rpm ([spindle].max_rpm)\n");
   EXPECT_EQ(refused("t.ngc", "G21\nT7 M6\n", NURBSD_GANTRY_TOML),
-            at + "t.ngc:2:4: error: M6: tool 7 is not in the machine file's tool table\n");
+            at + "t.ngc:2:4: error: M6: tool 7 is not in the machine's tool table\n");
   EXPECT_EQ(refused("m3.ngc", "G21\nS1000 M3\n", NURBSD_KR6_TOML),
             at + "m3.ngc:2:1: error: S1000: this machine has no spindle (no [spindle] in its machine file)\n");
   EXPECT_EQ(refused("m3b.ngc", "G21\nM3\n", NURBSD_KR6_TOML),

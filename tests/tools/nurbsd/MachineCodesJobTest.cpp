@@ -215,7 +215,7 @@ TEST_F(MachineCodesJob, BadProgramsAreRefusedAtLoad) {
   const auto refused = [](const char* text) { return executor_->load(program("bad.ngc", text)).message; };
   EXPECT_EQ(refused("G21\nS30000 M3\n"),
             "bad.ngc:2:1: error: S30000 is above the spindle's maximum of 24000 rpm ([spindle].max_rpm)");
-  EXPECT_EQ(refused("T9 M6\n"), "bad.ngc:1:4: error: M6: tool 9 is not in the machine file's tool table");
+  EXPECT_EQ(refused("T9 M6\n"), "bad.ngc:1:4: error: M6: tool 9 is not in the machine's tool table");
   EXPECT_TRUE(refused("G0 X1\nG96 S200 M3\n").starts_with("bad.ngc:2:1: error: G96 (constant surface speed) is not supported"));
 }
 
