@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "interp/GcodeInterpreter.hpp"
+#include "tests/UnderAddressSanitizer.hpp"
 
 namespace nurbsd::interp {
 namespace {
@@ -18,15 +19,6 @@ long peak_rss_kb() {
   getrusage(RUSAGE_SELF, &usage);
   return usage.ru_maxrss;
 }
-
-// AddressSanitizer: gcc says __SANITIZE_ADDRESS__, clang __has_feature(address_sanitizer).
-#if defined(__SANITIZE_ADDRESS__)
-#define NURBSD_UNDER_ASAN 1
-#elif defined(__has_feature)
-#if __has_feature(address_sanitizer)
-#define NURBSD_UNDER_ASAN 1
-#endif
-#endif
 
 TEST(ControlFlow, ALongLoopRunsInBoundedMemory) {
   // 200 000 turns of a loop make as many moves as a 200 000-line file, and keep nothing of them.

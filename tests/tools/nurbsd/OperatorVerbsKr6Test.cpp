@@ -10,6 +10,7 @@
 #include <fmt/format.h>
 
 #include "interp/krl/KukaFrame.hpp"
+#include "tests/UnderAddressSanitizer.hpp"
 #include "tests/tools/nurbsd/SimulatedExecutor.hpp"
 
 namespace {
@@ -137,15 +138,6 @@ TEST_F(OperatorVerbsKr6, MdiInKrlRunsFromHereAndKeepsVelCp) {
   EXPECT_NE(axis.message.find("unknown axis 'A7'"), std::string::npos) << axis.message;
   EXPECT_FALSE(executor_->mdi("BAS(#INITMOV, 0)").ok);
 }
-
-// AddressSanitizer: gcc says __SANITIZE_ADDRESS__, clang __has_feature(address_sanitizer).
-#if defined(__SANITIZE_ADDRESS__)
-#define NURBSD_UNDER_ASAN 1
-#elif defined(__has_feature)
-#if __has_feature(address_sanitizer)
-#define NURBSD_UNDER_ASAN 1
-#endif
-#endif
 
 TEST_F(OperatorVerbsKr6, ContinuousCartesianJogRunsAlongItsAxisWhileKeptAliveAndStopsOnItsRamp) {
   const Eigen::Isometry3d before = pose();
